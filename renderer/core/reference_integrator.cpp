@@ -1,0 +1,1 @@
+// CPU reference integrator (in progress).

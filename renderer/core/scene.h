@@ -1,0 +1,101 @@
+// The scene value type: atmosphere, sun, camera, terrain and render settings, with Earth defaults.
+// Units: km and 1/km, angles in degrees, exposure in EV. Conventions: docs/conventions.md.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+
+namespace sky::core {
+
+using Rgb = glm::dvec3;  // per-channel value for the R, G, B wavelengths (680, 550, 440 nm)
+
+enum class MiePhase { kCornetteShanks, kHenyeyGreenstein };
+enum class Method { kRaymarch, kLut };
+enum class Tonemap { kAces, kReinhard, kNone };
+
+// Defaults: shared/design/references.md (Hillaire 2020 and Bruneton 2017 demos).
+struct Planet {
+  double radius_km = 6360.0;
+  double atmosphere_height_km = 100.0;
+  Rgb ground_albedo{0.3, 0.3, 0.3};
+  bool operator==(const Planet&) const = default;
+};
+
+struct Rayleigh {
+  Rgb scattering_per_km{5.802e-3, 13.558e-3, 33.100e-3};
+  double scale_height_km = 8.0;
+  bool operator==(const Rayleigh&) const = default;
+};
+
+struct Mie {
+  Rgb scattering_per_km{3.996e-3, 3.996e-3, 3.996e-3};
+  Rgb absorption_per_km{0.444e-3, 0.444e-3, 0.444e-3};
+  double scale_height_km = 1.2;
+  double g = 0.8;
+  MiePhase phase = MiePhase::kCornetteShanks;
+  bool operator==(const Mie&) const = default;
+};
+
+// Ozone density is a tent: 0 below peak - half_width, 1 at the peak, 0 above peak + half_width.
+struct Ozone {
+  Rgb absorption_per_km{0.650e-3, 1.881e-3, 0.085e-3};
+  double peak_altitude_km = 25.0;
+  double half_width_km = 15.0;
+  bool operator==(const Ozone&) const = default;
+};
+
+struct Sun {
+  double elevation_deg = 30.0;
+  double azimuth_deg = 0.0;
+  Rgb irradiance{1.0, 1.0, 1.0};  // spectral irradiance at the top of the atmosphere, per channel
+  double angular_radius_deg = 0.2678;
+  bool show_disk = true;
+  bool operator==(const Sun&) const = default;
+};
+
+struct Camera {
+  glm::dvec3 position_km{0.0, 1.5, 0.0};  // relative to the origin at sea level on top of the planet
+  double yaw_deg = 0.0;                    // azimuth of the view direction
+  double pitch_deg = 5.0;                  // elevation of the view direction
+  double fov_y_deg = 60.0;
+  double exposure_ev = 0.0;  // image = radiance * 2^exposure_ev before tone mapping
+  bool operator==(const Camera&) const = default;
+};
+
+struct Terrain {
+  bool enabled = true;
+  std::uint32_t seed = 1;
+  double extent_km = 40.0;  // side of the square heightfield centred on the origin
+  double max_height_km = 1.2;
+  Rgb albedo{0.12, 0.11, 0.09};
+  bool operator==(const Terrain&) const = default;
+};
+
+struct RenderSettings {
+  Method method = Method::kRaymarch;  // "lut" becomes the default with the LUT pipeline
+  int view_samples = 32;
+  int light_samples = 8;  // 0: no light march (approximation: sun transmittance not sampled)
+  bool multiple_scattering = true;
+  Tonemap tonemap = Tonemap::kAces;
+  bool operator==(const RenderSettings&) const = default;
+};
+
+// The atmosphere alone: what the transmittance and multiple-scattering LUTs depend on.
+struct Atmosphere {
+  Planet planet;
+  Rayleigh rayleigh;
+  Mie mie;
+  Ozone ozone;
+  bool operator==(const Atmosphere&) const = default;
+};
+
+struct Scene {
+  Atmosphere atmosphere;
+  Sun sun;
+  Camera camera;
+  Terrain terrain;
+  RenderSettings render;
+  bool operator==(const Scene&) const = default;
+};
+
+}  // namespace sky::core

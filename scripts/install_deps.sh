@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages skyeditor builds and tests with, only those that are missing.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libglm-dev nlohmann-json3-dev libboost-dev libcli11-dev libgtest-dev
+  libglfw3-dev libimgui-dev libstb-dev libegl-dev libepoxy-dev libtinyexr-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+((${#missing[@]} == 0)) && exit 0
+
+echo "skyeditor: installing missing packages: ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

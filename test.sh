@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs missing packages, builds and runs the whole ctest suite.
+#   ./test.sh              Release build under build/
+#   ./test.sh --sanitize   Debug build with AddressSanitizer + UndefinedBehaviorSanitizer under build-sanitize/
+# Extra arguments after the mode go to ctest (e.g. ./test.sh -L core).
+set -euo pipefail
+root="$(cd "$(dirname "$0")" && pwd)"
+mode=release
+if [ "${1:-}" = "--sanitize" ]; then mode=sanitize; shift; fi
+"$root/scripts/install_deps.sh"
+dir="$("$root/scripts/build.sh" "$mode")"
+cd "$root/$dir"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+ctest --output-on-failure -j"$(nproc)" "$@"

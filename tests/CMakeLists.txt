@@ -1,0 +1,13 @@
+# Tests by layer, labelled for ctest -L: core, presets, cli, layering (gl and gui come with their layers).
+include(GoogleTest)
+
+function(sky_add_gtest name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(presets)
+add_subdirectory(cli)
+add_subdirectory(layering)
