@@ -4,6 +4,7 @@ add_library(sky_core
   atmosphere.cpp
   geometry.cpp
   reference_integrator.cpp
+  scene_fields.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -8,8 +8,10 @@
 
 namespace sky::core {
 
+double ExpNegative(double x) { return x < kExpUnderflow ? std::exp(-x) : 0.0; }
+
 double ExponentialDensity(double altitude_km, double scale_height_km) {
-  return std::exp(-std::max(altitude_km, 0.0) / scale_height_km);
+  return ExpNegative(std::max(altitude_km, 0.0) / scale_height_km);
 }
 
 double TentDensity(double altitude_km, double peak_altitude_km, double half_width_km) {

@@ -14,6 +14,10 @@ struct Densities {
   double ozone;
 };
 Densities DensitiesAt(const Atmosphere& atmosphere, double altitude_km);
+// exp(-x), flushed to 0 where it would leave the normal range (x >= 690, exp(-690) ~ 1e-300):
+// subnormal values are physically irrelevant here, slow, and defeat relative error tolerances.
+inline constexpr double kExpUnderflow = 690.0;
+double ExpNegative(double x);
 double ExponentialDensity(double altitude_km, double scale_height_km);
 double TentDensity(double altitude_km, double peak_altitude_km, double half_width_km);
 

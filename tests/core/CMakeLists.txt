@@ -1,0 +1,8 @@
+sky_add_gtest(core_tests core
+  geometry_test.cpp
+  phase_test.cpp
+  transmittance_test.cpp
+  single_scattering_test.cpp
+  extreme_test.cpp
+)
+target_link_libraries(core_tests PRIVATE sky::core Boost::headers)

@@ -1,0 +1,23 @@
+// Diagnostic formatting shared by the CLI and the editor's status line.
+#include "presets/diagnostic.h"
+
+#include <algorithm>
+
+namespace sky::presets {
+
+std::string Diagnostic::ToString() const {
+  const std::string position = "line " + std::to_string(line) + ", column " + std::to_string(column);
+  if (line > 0 && !pointer.empty()) return pointer + ": " + message + " (" + position + ")";
+  if (line > 0) return position + ": " + message;
+  if (!pointer.empty()) return pointer + ": " + message;
+  return message;
+}
+
+const char* SeverityName(Severity severity) { return severity == Severity::kError ? "error" : "warning"; }
+
+bool HasErrors(const std::vector<Diagnostic>& diagnostics) {
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& d) { return d.severity == Severity::kError; });
+}
+
+}  // namespace sky::presets

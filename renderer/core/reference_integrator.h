@@ -1,0 +1,62 @@
+// The CPU reference: double-precision single scattering by adaptive Gauss–Kronrod quadrature
+// (Boost.Math), split at every feature of the integrand. The oracle for every GPU test; it shares
+// no code with the shaders, only the scene structs and the geometry/physics primitives.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "renderer/core/atmosphere.h"
+#include "renderer/core/scene.h"
+
+namespace sky::core {
+
+struct ReferenceOptions {
+  double relative_tolerance = 1e-8;  // per integral, relative to its L1 norm
+  unsigned max_depth = 12;           // bisection depth of the adaptive quadrature
+  long max_subdivisions = 1000;      // bisections per integral: bounds the work on degenerate geometry
+};
+
+class ReferenceIntegrator {
+ public:
+  explicit ReferenceIntegrator(const Atmosphere& atmosphere, ReferenceOptions options = {});
+
+  const Atmosphere& atmosphere() const { return atmosphere_; }
+
+  // Integrated densities (km) of each constituent along the straight segment a -> b.
+  Densities DensityIntegral(const glm::dvec3& a, const glm::dvec3& b) const;
+  // Optical depth (dimensionless, per channel) and transmittance along a -> b. The segment is
+  // taken as given: the planet does not block it.
+  Rgb OpticalDepth(const glm::dvec3& a, const glm::dvec3& b) const;
+  Rgb Transmittance(const glm::dvec3& a, const glm::dvec3& b) const;
+  // Transmittance from a point to the top of the atmosphere along a unit direction; 0 when the
+  // ray hits the ground. Points below the ground are moved up onto it first.
+  Rgb TransmittanceToSpace(const glm::dvec3& point, const glm::dvec3& direction) const;
+
+  // Single-scattered radiance (per unit of sun irradiance times `sun_irradiance`) reaching
+  // `camera_km` from the unit view direction: Rayleigh + Mie, with ozone absorption, the
+  // planet's shadow on the sun path and a black ground. Cameras below the ground are clamped
+  // onto it; cameras in space integrate from where the ray enters the atmosphere.
+  Rgb SingleScattering(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
+                       const glm::dvec3& sun_direction, const Rgb& sun_irradiance) const;
+
+  // The view-ray segment [t_begin, t_end] inside the atmosphere and above the ground, if any.
+  struct Segment {
+    glm::dvec3 origin;  // the clamped camera position
+    double t_begin;
+    double t_end;
+    bool hits_ground;
+  };
+  bool ViewSegment(const glm::dvec3& camera_km, const glm::dvec3& view_direction, Segment* segment) const;
+
+  // The camera position with its altitude clamped to be at or above the ground.
+  glm::dvec3 ClampAboveGround(const glm::dvec3& position_km) const;
+
+ private:
+  Atmosphere atmosphere_;
+  ReferenceOptions options_;
+  glm::dvec3 center_;
+  double radius_;
+  double top_radius_;
+};
+
+}  // namespace sky::core

@@ -1,0 +1,67 @@
+# Command-line tests (ctest -L cli): run the skyeditor binary through expect.sh, which checks the
+# exit code and regexes on the output: expect.sh EXIT_CODE REGEX... -- COMMAND ARGS...
+set(SKY_EXPECT "${CMAKE_CURRENT_SOURCE_DIR}/expect.sh")
+set(SKY_CLI_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(sky_cli_test name)
+  add_test(NAME cli.${name} COMMAND bash "${SKY_EXPECT}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+set(SKY_BIN $<TARGET_FILE:skyeditor>)
+string(REPLACE "." "\\." SKY_VERSION_REGEX "${PROJECT_VERSION}")
+
+# The runner itself must be able to fail.
+sky_cli_test(expect_detects_wrong_exit_code 0 "!unused" -- false)
+sky_cli_test(expect_detects_missing_output 0 "never printed" -- true)
+sky_cli_test(expect_detects_forbidden_output 0 "!hello" -- echo hello)
+set_tests_properties(cli.expect_detects_wrong_exit_code cli.expect_detects_missing_output
+                     cli.expect_detects_forbidden_output PROPERTIES WILL_FAIL TRUE)
+
+# Global behaviour.
+sky_cli_test(no_arguments_prints_help 0 "^Usage: skyeditor" "^ +validate " "^ +presets " -- ${SKY_BIN})
+sky_cli_test(help 0 "^Usage: skyeditor" "validate" "presets" -- ${SKY_BIN} --help)
+sky_cli_test(version 0 "^skyeditor ${SKY_VERSION_REGEX}$" -- ${SKY_BIN} --version)
+sky_cli_test(unknown_option 2 "--frobnicate" -- ${SKY_BIN} --frobnicate)
+sky_cli_test(unknown_subcommand 2 "frobnicate" -- ${SKY_BIN} frobnicate)
+
+# validate
+sky_cli_test(validate_help 0 "^Usage: skyeditor validate" "FILE" -- ${SKY_BIN} validate --help)
+sky_cli_test(validate_without_files 2 "required" -- ${SKY_BIN} validate)
+sky_cli_test(validate_unknown_option 2 "--strictest" -- ${SKY_BIN} validate --strictest ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(validate_broken 1
+  "broken\\.json: error: /mie/g: must be in \\[-0\\.999, 0\\.999\\], got 1\\.2$"
+  "broken\\.json: error: /sun/elevation_deg: must be a number, got \"abc\"$"
+  "broken\\.json: error: /sun/irradiance: must be an array of 3 numbers"
+  "broken\\.json: error: /render/tonemap: must be one of \"aces\", \"reinhard\", \"none\", got \"filmic\"$"
+  "!broken\\.json: ok"
+  -- ${SKY_BIN} validate ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(validate_truncated 1 "truncated\\.json: error: line 4, column [0-9]+: " "!: ok$"
+  -- ${SKY_BIN} validate ${SKY_CLI_DATA}/truncated.json)
+sky_cli_test(validate_warning_only_is_ok 0
+  "unknown_key\\.json: warning: /sun/color_temperature_k: unknown key" "unknown_key\\.json: ok$"
+  -- ${SKY_BIN} validate ${SKY_CLI_DATA}/unknown_key.json)
+sky_cli_test(validate_missing_file 1
+  "/nonexistent-skyeditor-dir/preset\\.json: error: .*/nonexistent-skyeditor-dir/preset\\.json.*No such file"
+  -- ${SKY_BIN} validate /nonexistent-skyeditor-dir/preset.json)
+sky_cli_test(validate_reports_each_file 1 "unknown_key\\.json: ok$" "broken\\.json: error: " "!broken\\.json: ok"
+  -- ${SKY_BIN} validate ${SKY_CLI_DATA}/unknown_key.json ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(validate_unknown_builtin 1 "builtin:venus: error: .*earth-clear"
+  -- ${SKY_BIN} validate builtin:venus)
+
+# presets, and each resource file through validate (as a file and as builtin:NAME)
+sky_cli_test(presets_help 0 "^Usage: skyeditor presets" -- ${SKY_BIN} presets --help)
+sky_cli_test(presets_print 0 "\"format\": \"skyeditor-preset\"" "\"name\": \"Mars\"" -- ${SKY_BIN} presets --print mars)
+sky_cli_test(presets_print_unknown 1 "venus" -- ${SKY_BIN} presets --print venus)
+file(GLOB SKY_PRESET_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/presets/*.json")
+list(LENGTH SKY_PRESET_FILES SKY_PRESET_COUNT)
+if(NOT SKY_PRESET_COUNT EQUAL 6)
+  message(FATAL_ERROR "expected the six built-in presets under resources/presets, found ${SKY_PRESET_COUNT}")
+endif()
+foreach(file IN LISTS SKY_PRESET_FILES)
+  get_filename_component(stem "${file}" NAME_WE)
+  sky_cli_test(presets_lists_${stem} 0 "^${stem} +[^ ]" -- ${SKY_BIN} presets)
+  sky_cli_test(validate_file_${stem} 0 "${stem}\\.json: ok$" "!error|warning" -- ${SKY_BIN} validate "${file}")
+  sky_cli_test(validate_builtin_${stem} 0 "^builtin:${stem}: ok$" "!error|warning"
+    -- ${SKY_BIN} validate builtin:${stem})
+endforeach()

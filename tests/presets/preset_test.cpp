@@ -1,0 +1,294 @@
+// ParsePreset and ToJson: defaults, the minimal sunset, format and version rules, unknown keys,
+// every problem reported, parse positions, and the written layout.
+#include "presets/preset.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/core/scene_fields.h"
+#include "tests/presets/test_support.h"
+
+namespace sky::presets {
+using core::FieldDescriptor;
+using core::SceneFields;
+using core::SceneSections;
+namespace {
+
+using testing::Dump;
+using testing::Find;
+using testing::PresetText;
+
+TEST(ParsePreset, MinimalSunsetTakesDefaultsForEverythingElse) {
+  const LoadResult result =
+      ParsePreset(R"({"format": "skyeditor-preset", "version": 1, "sun": {"elevation_deg": 3}})");
+  ASSERT_TRUE(result.Ok()) << Dump(result.diagnostics);
+  EXPECT_TRUE(result.diagnostics.empty()) << Dump(result.diagnostics);
+  core::Scene expected;
+  expected.sun.elevation_deg = 3.0;
+  EXPECT_EQ(result.preset->scene, expected);
+  EXPECT_EQ(result.preset->name, "Untitled");
+  EXPECT_EQ(result.preset->unknown_json, "");
+}
+
+TEST(ParsePreset, EmptyPresetIsTheDefaultScene) {
+  const LoadResult result = ParsePreset(PresetText(""));
+  ASSERT_TRUE(result.Ok()) << Dump(result.diagnostics);
+  EXPECT_EQ(result.preset->scene, core::Scene{});
+}
+
+TEST(ParsePreset, EmptySectionKeepsDefaults) {
+  const LoadResult result = ParsePreset(PresetText(R"("mie": {}, "camera": {"fov_y_deg": 90})"));
+  ASSERT_TRUE(result.Ok()) << Dump(result.diagnostics);
+  EXPECT_EQ(result.preset->scene.atmosphere.mie, core::Mie{});
+  EXPECT_EQ(result.preset->scene.camera.fov_y_deg, 90.0);
+  EXPECT_EQ(result.preset->scene.camera.pitch_deg, core::Camera{}.pitch_deg);
+}
+
+TEST(ParsePreset, ReadsNameAndDescription) {
+  const LoadResult result = ParsePreset(PresetText(R"("name": "Dusk \u00e9", "description": "one line")"));
+  ASSERT_TRUE(result.Ok()) << Dump(result.diagnostics);
+  EXPECT_EQ(result.preset->name, "Dusk \xc3\xa9");
+  EXPECT_EQ(result.preset->description, "one line");
+}
+
+TEST(ParsePreset, NameMustBeAString) {
+  const LoadResult result = ParsePreset(PresetText(R"("name": 5, "description": null)"));
+  EXPECT_FALSE(result.Ok());
+  ASSERT_NE(Find(result.diagnostics, "/name"), nullptr) << Dump(result.diagnostics);
+  EXPECT_EQ(Find(result.diagnostics, "/name")->message, "must be a string, got 5");
+  EXPECT_NE(Find(result.diagnostics, "/description"), nullptr) << Dump(result.diagnostics);
+}
+
+TEST(ParsePreset, FormatIsRequired) {
+  const LoadResult result = ParsePreset(R"({"version": 1})");
+  EXPECT_FALSE(result.Ok());
+  const Diagnostic* format = Find(result.diagnostics, "/format");
+  ASSERT_NE(format, nullptr) << Dump(result.diagnostics);
+  EXPECT_NE(format->message.find("missing"), std::string::npos);
+}
+
+TEST(ParsePreset, WrongFormatIsRefused) {
+  for (const char* value : {R"("skyeditor-scene")", "1", "null", R"(["skyeditor-preset"])"}) {
+    const LoadResult result = ParsePreset(std::string(R"({"format": )") + value + R"(, "version": 1})");
+    EXPECT_FALSE(result.Ok()) << value;
+    const Diagnostic* format = Find(result.diagnostics, "/format");
+    ASSERT_NE(format, nullptr) << value << "\n" << Dump(result.diagnostics);
+    EXPECT_EQ(format->message, std::string(R"(must be "skyeditor-preset", got )") + value);
+  }
+}
+
+TEST(ParsePreset, VersionIsRequired) {
+  const LoadResult result = ParsePreset(R"({"format": "skyeditor-preset"})");
+  EXPECT_FALSE(result.Ok());
+  EXPECT_NE(Find(result.diagnostics, "/version"), nullptr) << Dump(result.diagnostics);
+}
+
+TEST(ParsePreset, NewerVersionIsRefusedWithoutReadingTheRest) {
+  const LoadResult result =
+      ParsePreset(R"({"format": "skyeditor-preset", "version": 2, "mie": {"g": 7}, "shiny": true})");
+  EXPECT_FALSE(result.Ok());
+  ASSERT_EQ(result.diagnostics.size(), 1u) << Dump(result.diagnostics);
+  EXPECT_EQ(result.diagnostics[0].ToString(), "/version: version 2 is newer than this build supports (1)");
+}
+
+TEST(ParsePreset, VersionMustBeAPositiveInteger) {
+  for (const char* value : {R"("1")", "1.5", "0", "-1", "true", "null"}) {
+    const LoadResult result =
+        ParsePreset(std::string(R"({"format": "skyeditor-preset", "version": )") + value + "}");
+    EXPECT_FALSE(result.Ok()) << value;
+    EXPECT_NE(Find(result.diagnostics, "/version"), nullptr) << value << "\n" << Dump(result.diagnostics);
+  }
+  EXPECT_EQ(ParsePreset(R"({"format": "skyeditor-preset", "version": "1"})").diagnostics.at(0).message,
+            R"(must be an integer, got "1")");
+  EXPECT_TRUE(ParsePreset(R"({"format": "skyeditor-preset", "version": 1.0})").Ok());
+}
+
+TEST(ParsePreset, DocumentMustBeAnObject) {
+  for (const char* text : {"[]", "5", R"("skyeditor-preset")", "null"}) {
+    const LoadResult result = ParsePreset(text);
+    EXPECT_FALSE(result.Ok()) << text;
+    ASSERT_FALSE(result.diagnostics.empty()) << text;
+    EXPECT_EQ(result.diagnostics[0].pointer, "");
+    EXPECT_NE(result.diagnostics[0].message.find("must be a JSON object"), std::string::npos) << text;
+  }
+}
+
+TEST(ParsePreset, SectionMustBeAnObject) {
+  const LoadResult result = ParsePreset(PresetText(R"("sun": 5, "camera": [1, 2])"));
+  EXPECT_FALSE(result.Ok());
+  ASSERT_NE(Find(result.diagnostics, "/sun"), nullptr) << Dump(result.diagnostics);
+  EXPECT_EQ(Find(result.diagnostics, "/sun")->message, "must be an object, got 5");
+  EXPECT_NE(Find(result.diagnostics, "/camera"), nullptr) << Dump(result.diagnostics);
+}
+
+TEST(ParsePreset, ExampleMessagesFromTheFormat) {
+  const LoadResult result =
+      ParsePreset(PresetText(R"("mie": {"g": 1.2, "phase": "isotropic"}, "sun": {"elevation_deg": "abc"})"));
+  EXPECT_FALSE(result.Ok());
+  std::vector<std::string> lines;
+  for (const Diagnostic& d : result.diagnostics) lines.push_back(d.ToString());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "/mie/g: must be in [-0.999, 0.999], got 1.2"), lines.end())
+      << Dump(result.diagnostics);
+  EXPECT_NE(std::find(lines.begin(), lines.end(), R"(/sun/elevation_deg: must be a number, got "abc")"),
+            lines.end())
+      << Dump(result.diagnostics);
+  EXPECT_NE(
+      std::find(lines.begin(), lines.end(),
+                R"(/mie/phase: must be one of "cornette-shanks", "henyey-greenstein", got "isotropic")"),
+      lines.end())
+      << Dump(result.diagnostics);
+}
+
+TEST(ParsePreset, ReportsEveryProblemNotOnlyTheFirst) {
+  const LoadResult result = ParsePreset(R"({
+    "format": "skyeditor-preset", "version": 1, "name": false,
+    "planet": {"radius_km": 0, "ground_albedo": [0.3, 1.5, -1]},
+    "mie": {"g": 1.2},
+    "ozone": {"half_width_km": "wide"},
+    "sun": {"show_disk": "yes"},
+    "camera": {"position_km": [0, 1]},
+    "terrain": {"seed": -1},
+    "render": {"method": "path-tracing", "view_samples": 2.5}
+  })");
+  EXPECT_FALSE(result.Ok());
+  for (const char* pointer :
+       {"/name", "/planet/radius_km", "/planet/ground_albedo/1", "/planet/ground_albedo/2", "/mie/g",
+        "/ozone/half_width_km", "/sun/show_disk", "/camera/position_km", "/terrain/seed", "/render/method",
+        "/render/view_samples"}) {
+    EXPECT_NE(Find(result.diagnostics, pointer), nullptr) << pointer << "\n" << Dump(result.diagnostics);
+  }
+  EXPECT_EQ(result.diagnostics.size(), 11u) << Dump(result.diagnostics);
+}
+
+TEST(ParsePreset, UnknownKeysWarnByPointerAndSurviveARoundTrip) {
+  const LoadResult first = ParsePreset(PresetText(R"(
+    "x-author": "me",
+    "sun": {"elevation_deg": 10, "color_temperature_k": 5800},
+    "clouds": {"layers": [{"altitude_km": 2, "cover": 0.5}], "enabled": true},
+    "a/b~c": 1)"));
+  ASSERT_TRUE(first.Ok()) << Dump(first.diagnostics);
+  for (const char* pointer : {"/x-author", "/sun/color_temperature_k", "/clouds", "/a~1b~0c"}) {
+    const Diagnostic* warning = Find(first.diagnostics, pointer, Severity::kWarning);
+    ASSERT_NE(warning, nullptr) << pointer << "\n" << Dump(first.diagnostics);
+    EXPECT_NE(warning->message.find("unknown key"), std::string::npos);
+  }
+  EXPECT_EQ(first.diagnostics.size(), 4u) << Dump(first.diagnostics);  // not one per nested key of /clouds
+  EXPECT_EQ(first.preset->scene.sun.elevation_deg, 10.0);
+
+  const std::string saved = ToJson(*first.preset);
+  EXPECT_NE(saved.find("\"color_temperature_k\": 5800"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"altitude_km\": 2"), std::string::npos) << saved;
+  const LoadResult second = ParsePreset(saved);
+  ASSERT_TRUE(second.Ok()) << Dump(second.diagnostics);
+  EXPECT_EQ(*second.preset, *first.preset);
+  const auto sorted = [](const std::vector<Diagnostic>& diagnostics) {
+    std::vector<std::string> lines;
+    for (const Diagnostic& d : diagnostics) lines.push_back(d.ToString());
+    std::sort(lines.begin(), lines.end());
+    return lines;
+  };
+  EXPECT_EQ(sorted(second.diagnostics), sorted(first.diagnostics));
+  EXPECT_EQ(ToJson(*second.preset), saved);
+}
+
+TEST(ParsePreset, UnknownKeyInsideASectionIsWrittenInThatSection) {
+  const LoadResult loaded = ParsePreset(PresetText(R"("render": {"denoise": true})"));
+  ASSERT_TRUE(loaded.Ok()) << Dump(loaded.diagnostics);
+  const std::string saved = ToJson(*loaded.preset);
+  const std::size_t render = saved.find("\"render\": {");
+  const std::size_t denoise = saved.find("\"denoise\": true");
+  ASSERT_NE(render, std::string::npos);
+  ASSERT_NE(denoise, std::string::npos);
+  EXPECT_GT(denoise, render);
+  EXPECT_EQ(saved.find("\"denoise\"", denoise + 1), std::string::npos);  // once
+}
+
+TEST(ParsePreset, WarningsAloneAreOk) {
+  const LoadResult result = ParsePreset(PresetText(R"("comment": "hello")"));
+  EXPECT_TRUE(result.Ok());
+  EXPECT_FALSE(HasErrors(result.diagnostics));
+  ASSERT_EQ(result.diagnostics.size(), 1u);
+  EXPECT_EQ(result.diagnostics[0].severity, Severity::kWarning);
+}
+
+TEST(ParsePreset, DuplicateKeysAreErrors) {
+  const LoadResult result = ParsePreset(PresetText(R"("sun": {"elevation_deg": 3, "elevation_deg": 40})"));
+  EXPECT_FALSE(result.Ok());
+  const Diagnostic* duplicate = Find(result.diagnostics, "/sun/elevation_deg");
+  ASSERT_NE(duplicate, nullptr) << Dump(result.diagnostics);
+  EXPECT_NE(duplicate->message.find("duplicate key"), std::string::npos);
+}
+
+TEST(ParsePreset, ParseErrorsGiveLineAndColumn) {
+  const LoadResult result = ParsePreset("{\n  \"format\": \"skyeditor-preset\",\n  \"version\": NaN\n}\n");
+  EXPECT_FALSE(result.Ok());
+  ASSERT_EQ(result.diagnostics.size(), 1u) << Dump(result.diagnostics);
+  EXPECT_EQ(result.diagnostics[0].line, 3);
+  EXPECT_GE(result.diagnostics[0].column, 14);  // the N of NaN is byte 14 of line 3
+  EXPECT_LE(result.diagnostics[0].column, 16);
+  EXPECT_EQ(result.diagnostics[0].ToString().rfind("line 3, column ", 0), 0u)
+      << result.diagnostics[0].ToString();
+  EXPECT_EQ(result.diagnostics[0].message.find("[json.exception"), std::string::npos);
+}
+
+TEST(ParsePreset, HugeNumberNamesTheFieldAndNeverBecomesInfinity) {
+  const LoadResult result = ParsePreset(PresetText(R"("sun": {"elevation_deg": 1e999})"));
+  EXPECT_FALSE(result.Ok());
+  const Diagnostic* huge = Find(result.diagnostics, "/sun/elevation_deg");
+  ASSERT_NE(huge, nullptr) << Dump(result.diagnostics);
+  EXPECT_EQ(huge->message, "must be a finite number, got 1e999");
+  EXPECT_GT(huge->line, 0);
+
+  const LoadResult in_array = ParsePreset(PresetText(R"("camera": {"position_km": [0, -1e400, 0]})"));
+  EXPECT_NE(Find(in_array.diagnostics, "/camera/position_km/1"), nullptr) << Dump(in_array.diagnostics);
+}
+
+TEST(ToJson, WritesEveryFieldInTableOrderWithTwoSpaceIndent) {
+  const std::string text = ToJson(Preset{});
+  EXPECT_EQ(
+      text.rfind("{\n  \"format\": \"skyeditor-preset\",\n  \"version\": 1,\n  \"name\": \"Untitled\",", 0),
+      0u)
+      << text;
+  EXPECT_EQ(text.back(), '\n');
+  std::size_t previous = 0;
+  for (const std::string_view section : SceneSections()) {
+    const std::size_t at = text.find("\n  \"" + std::string(section) + "\": {\n");
+    ASSERT_NE(at, std::string::npos) << section << "\n" << text;
+    EXPECT_GT(at, previous) << section;
+    previous = at;
+  }
+  for (const FieldDescriptor& field : SceneFields()) {
+    const std::size_t section = text.find("\n  \"" + std::string(field.Section()) + "\": {\n");
+    const std::size_t key = text.find("\n    \"" + std::string(field.Key()) + "\": ", section);
+    EXPECT_NE(key, std::string::npos) << field.pointer << "\n" << text;
+    EXPECT_LT(key, text.find("\n  }", section)) << field.pointer << " is not in its section";
+  }
+  const LoadResult back = ParsePreset(text);
+  ASSERT_TRUE(back.Ok()) << Dump(back.diagnostics);
+  EXPECT_TRUE(back.diagnostics.empty()) << Dump(back.diagnostics);
+}
+
+TEST(ToJson, RoundTripsExactDoubles) {
+  Preset preset;
+  preset.name = "exact \"quoted\" \\ name";
+  preset.scene.atmosphere.mie.g = 0.1 + 0.2;  // 0.30000000000000004
+  preset.scene.sun.elevation_deg = std::nextafter(3.0, 4.0);
+  preset.scene.atmosphere.rayleigh.scattering_per_km = {1e-300, 5e-324, 99.99999999999999};
+  const LoadResult back = ParsePreset(ToJson(preset));
+  ASSERT_TRUE(back.Ok()) << Dump(back.diagnostics);
+  EXPECT_EQ(*back.preset, preset);
+}
+
+TEST(ToJson, StableAcrossRepeatedSaves) {
+  Preset preset;
+  preset.scene.render.tonemap = core::Tonemap::kReinhard;
+  const std::string once = ToJson(preset);
+  const LoadResult back = ParsePreset(once);
+  ASSERT_TRUE(back.Ok());
+  EXPECT_EQ(ToJson(*back.preset), once);
+}
+
+}  // namespace
+}  // namespace sky::presets
