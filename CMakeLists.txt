@@ -27,6 +27,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(renderer/core)
+add_subdirectory(renderer/gl)
 add_subdirectory(presets)
 add_subdirectory(app)
 
