@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(renderer/core)
 add_subdirectory(renderer/gl)
 add_subdirectory(presets)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 include(CTest)

@@ -1,4 +1,4 @@
-# Tests by layer, labelled for ctest -L: core, presets, cli, layering (gl and gui come with their layers).
+# Tests by layer, labelled for ctest -L: core, presets, ui, cli, layering, gl (gui comes with the editor).
 include(GoogleTest)
 
 function(sky_add_gtest name label)
@@ -11,4 +11,5 @@ add_subdirectory(core)
 add_subdirectory(presets)
 add_subdirectory(cli)
 add_subdirectory(layering)
+add_subdirectory(ui)
 add_subdirectory(gl)

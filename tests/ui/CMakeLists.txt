@@ -1,0 +1,7 @@
+sky_add_gtest(ui_tests ui
+  coefficient_color_test.cpp
+  field_edit_test.cpp
+  sun_arc_test.cpp
+  undo_stack_test.cpp
+)
+target_link_libraries(ui_tests PRIVATE sky::ui)

@@ -1,0 +1,10 @@
+# sky::ui — the editor's panels and their pure logic (core + imgui; no GL calls, no file I/O).
+add_library(sky_ui
+  coefficient_color.cpp
+  field_edit.cpp
+  sun_arc.cpp
+  undo_stack.cpp
+)
+add_library(sky::ui ALIAS sky_ui)
+target_include_directories(sky_ui PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_ui PUBLIC sky::core)
