@@ -16,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+// Room left for ".NAME.tmp-XXXXXX" within NAME_MAX (255) when NAME is long.
+constexpr std::size_t kMaxTempStem = 200;
 
 // umask(2) can only be read by setting it, which races with other threads; Linux reports it here.
 mode_t CurrentUmask() {
@@ -30,24 +31,31 @@ mode_t CurrentUmask() {
 
 }  // namespace
 
+std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+
 WriteResult WriteFileAtomically(const fs::path& requested, std::string_view bytes) {
   const auto failure = [&](const std::string& what, int error) {
     return WriteResult{requested.string() + ": " + what + ": " + ErrnoText(error)};
   };
 
   // Replace what a symbolic link points to, not the link.
+  // Follow the chain by hand: the last target may not exist yet (a dangling link is created).
   fs::path path = requested;
   std::error_code ec;
-  if (fs::is_symlink(requested, ec)) {
-    path = fs::canonical(requested, ec);
+  for (int hops = 0; fs::is_symlink(path, ec); ++hops) {
+    if (hops == 40) return failure("cannot resolve the symbolic link", ELOOP);
+    const fs::path target = fs::read_symlink(path, ec);
     if (ec) return failure("cannot resolve the symbolic link", ec.value());
+    path = target.is_absolute() ? target : path.parent_path() / target;
   }
   fs::path folder = path.parent_path();
   if (folder.empty()) folder = ".";
 
   struct stat target;
   mode_t mode = 0;
+  bool target_exists = false;
   if (stat(path.c_str(), &target) == 0) {
+    target_exists = true;
     if (!S_ISREG(target.st_mode))
       return failure("not a regular file", S_ISDIR(target.st_mode) ? EISDIR : EINVAL);
     mode = target.st_mode & 07777;
@@ -58,12 +66,12 @@ WriteResult WriteFileAtomically(const fs::path& requested, std::string_view byte
   }
 
   std::string leaf = ".";  // built step by step: "." + string trips GCC 12's -Wrestrict at -O3
-  leaf += path.filename().string();
+  leaf += path.filename().string().substr(0, kMaxTempStem);
   leaf += ".tmp-XXXXXX";
   const std::string pattern = (folder / leaf).string();
   std::vector<char> temp_name(pattern.begin(), pattern.end());
   temp_name.push_back('\0');
-  int fd = mkstemp(temp_name.data());
+  int fd = mkostemp(temp_name.data(), O_CLOEXEC);
   if (fd < 0) return failure("cannot create a temporary file in " + folder.string(), errno);
 
   const auto abandon = [&](const std::string& what) {
@@ -74,6 +82,9 @@ WriteResult WriteFileAtomically(const fs::path& requested, std::string_view byte
   };
 
   if (fchmod(fd, mode) != 0) return abandon("cannot set the permissions of the temporary file");
+  // Keep the owner and group of a replaced file where allowed (best effort: only root may give a
+  // file away, and a group change needs membership).
+  if (target_exists && fchown(fd, target.st_uid, target.st_gid) != 0) errno = 0;
   const char* data = bytes.data();
   std::size_t remaining = bytes.size();
   while (remaining > 0) {

@@ -18,4 +18,7 @@ struct WriteResult {
 // temporary file is removed and the old file, if any, stays byte-identical.
 WriteResult WriteFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
+// An errno value as text ("Permission denied"), for messages that name a path and a reason.
+std::string ErrnoText(int error);
+
 }  // namespace sky::presets

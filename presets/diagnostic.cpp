@@ -1,11 +1,15 @@
 // Diagnostic formatting shared by the CLI and the editor's status line.
 #include "presets/diagnostic.h"
 
+#include "presets/json_reader.h"
+
 #include <algorithm>
 
 namespace sky::presets {
 
 std::string Diagnostic::ToString() const {
+  // Keys are user data: escape them so a key cannot forge lines (e.g. "x\nother.json: ok").
+  const std::string pointer = internal::Printable(this->pointer, 240);
   const std::string position = "line " + std::to_string(line) + ", column " + std::to_string(column);
   if (line > 0 && !pointer.empty()) return pointer + ": " + message + " (" + position + ")";
   if (line > 0) return position + ": " + message;

@@ -170,11 +170,12 @@ std::string Printable(std::string_view text, std::size_t max_length) {
   return out;
 }
 
-std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vector<Diagnostic>& diagnostics) {
-  if (text.size() > kMaxTextBytes) {
+std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vector<Diagnostic>& diagnostics,
+                                               std::size_t max_bytes) {
+  if (text.size() > max_bytes) {
     diagnostics.push_back({Severity::kError, "",
                            "the text is " + std::to_string(text.size()) + " bytes, more than the " +
-                               std::to_string(kMaxTextBytes) + " a preset may have"});
+                               std::to_string(max_bytes) + " a preset may have"});
     return std::nullopt;
   }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {

@@ -23,7 +23,8 @@ inline constexpr std::size_t kMaxTextBytes = 1u << 20;
 // The parsed document, or nullopt when the text is not JSON (empty, truncated, garbage, too deep).
 // Errors are appended to `diagnostics`; a returned document may still have errors (duplicate keys).
 // A number beyond the range of a double (1e999) is an error naming its JSON pointer.
-std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vector<Diagnostic>& diagnostics);
+std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vector<Diagnostic>& diagnostics,
+                                               std::size_t max_bytes = kMaxTextBytes);
 
 // 1-based line and column (in bytes) of a byte offset counted as nlohmann's lexer counts it.
 struct TextPosition {

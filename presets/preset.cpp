@@ -8,9 +8,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
+#include <limits>
 #include <system_error>
 
+#include "presets/atomic_file.h"
 #include "presets/json_reader.h"
 #include "renderer/core/scene_fields.h"
 
@@ -25,8 +28,6 @@ using core::SceneSections;
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
 
 bool IsSection(std::string_view key) {
   const auto sections = SceneSections();
@@ -300,10 +301,12 @@ void WritePretty(const Json& value, std::size_t indent, std::string& out) {
 
 }  // namespace
 
-LoadResult ParsePreset(std::string_view text) {
+namespace {
+
+LoadResult ParsePresetText(std::string_view text, std::size_t max_bytes) {
   LoadResult result;
   try {
-    std::optional<Json> doc = internal::ReadJson(text, result.diagnostics);
+    std::optional<Json> doc = internal::ReadJson(text, result.diagnostics, max_bytes);
     if (!doc) return result;
     Preset preset;
     DocumentReader(result.diagnostics).Read(*doc, preset);
@@ -316,18 +319,30 @@ LoadResult ParsePreset(std::string_view text) {
   return result;
 }
 
+}  // namespace
+
+LoadResult ParsePreset(std::string_view text) { return ParsePresetText(text, internal::kMaxTextBytes); }
+
 LoadResult LoadPresetFile(const std::filesystem::path& path) {
   const auto failure = [&](const std::string& what) {
     LoadResult result;
     result.diagnostics.push_back({Severity::kError, "", what});
     return result;
   };
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO without a writer must not hang; only regular files are read.
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return failure("cannot open " + path.string() + ": " + ErrnoText(errno));
-  struct stat info;
-  if (fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+  struct stat info{};
+  if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    const int error = S_ISDIR(info.st_mode) ? EISDIR : EINVAL;
     close(fd);
-    return failure("cannot read " + path.string() + ": " + ErrnoText(EISDIR));
+    return failure("cannot read " + path.string() + ": " +
+                   (error == EISDIR ? ErrnoText(EISDIR) : std::string("not a regular file")));
+  }
+  if (static_cast<std::uintmax_t>(info.st_size) > internal::kMaxTextBytes) {
+    close(fd);
+    return failure(path.string() + " is larger than " + std::to_string(internal::kMaxTextBytes) +
+                   " bytes; it is not a preset");
   }
   std::string text;
   char buffer[1 << 16];
@@ -392,12 +407,18 @@ std::string ToJson(const Preset& preset) {
 
 WriteResult SavePresetFile(const std::filesystem::path& path, const Preset& preset) {
   const std::string text = ToJson(preset);
-  // Never write a file that would not load back (a NaN or out-of-range value set through the API).
-  const LoadResult check = ParsePreset(text);
+  // Never write a file that would not load back as the same preset (a NaN or out-of-range value
+  // set through the API, malformed unknown keys, a name that is not UTF-8). The pretty text may be
+  // larger than a file the loader accepts, so the size limit does not apply to this check.
+  const LoadResult check = ParsePresetText(text, std::numeric_limits<std::size_t>::max());
   for (const Diagnostic& diagnostic : check.diagnostics) {
     if (diagnostic.severity == Severity::kError) {
       return {path.string() + ": refusing to save an invalid preset: " + diagnostic.ToString()};
     }
+  }
+  if (!check.preset || !(*check.preset == preset)) {
+    return {path.string() + ": refusing to save: the preset would not load back unchanged "
+                            "(malformed unknown keys or a name that is not UTF-8)"};
   }
   return WriteFileAtomically(path, text);
 }

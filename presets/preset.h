@@ -30,7 +30,7 @@ struct Preset {
 
 struct LoadResult {
   std::optional<Preset> preset;         // set when there is no error
-  std::vector<Diagnostic> diagnostics;  // every error and warning found, in document order
+  std::vector<Diagnostic> diagnostics;  // every error and warning found: parse errors first, then /format and /version, then the sections in file order
   bool Ok() const { return preset.has_value(); }
 };
 

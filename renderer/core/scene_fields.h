@@ -52,7 +52,7 @@ const FieldDescriptor* FindField(std::string_view pointer);
 std::string FormatNumber(double value);
 // "[-0.999, 0.999]"; empty for kBoolean and kEnum.
 std::string FormatRange(const FieldDescriptor& field);
-// The field's value in `scene` as a preset file writes it ("0.8", "[0.3, 0.3, 0.3]", "\"aces\"").
+// The field's value in `scene` as messages and docs print it ("0.8", "[0.3, 0.3, 0.3]", "\"aces\"").
 std::string FormatValue(const FieldDescriptor& field, const core::Scene& scene);
 // The Markdown table of every field (pointer, type, unit, range, default, description) that
 // docs/presets.md embeds between its "fields:begin" and "fields:end" markers.

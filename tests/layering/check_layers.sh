@@ -3,6 +3,10 @@
 set -uo pipefail
 root="$1"
 status=0
+scanned=0
+for required in renderer/core presets; do
+  [ -d "$root/$required" ] || { echo "layering: $root/$required does not exist"; exit 2; }
+done
 
 # folder : forbidden include pattern (extended regex on the header path)
 rules=(
@@ -21,6 +25,7 @@ for rule in "${rules[@]}"; do
   depth=()
   [ "$folder" = "renderer" ] && depth=(-maxdepth 1)
   while IFS= read -r file; do
+    scanned=$((scanned + 1))
     while IFS= read -r line; do
       header="$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]([^>"]+)[>"].*/\1/' <<<"${line#*:}")"
       if [[ "$header" =~ $pattern ]]; then
@@ -31,5 +36,9 @@ for rule in "${rules[@]}"; do
   done < <(find "$root/$folder" "${depth[@]}" -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' -o -name '*.glsl' \))
 done
 
-[ "$status" -eq 0 ] && echo "layering: all includes allowed"
+if [ "$scanned" -eq 0 ]; then
+  echo "layering: no source files found under $root"
+  exit 2
+fi
+[ "$status" -eq 0 ] && echo "layering: all includes allowed in $scanned files"
 exit "$status"

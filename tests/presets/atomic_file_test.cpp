@@ -27,6 +27,7 @@ using testing::ScratchDir;
 using testing::WriteFile;
 
 constexpr uid_t kNobody = 65534;
+constexpr int kCannotDropRoot = 10;  // the child could not switch to nobody (e.g. a rootless container)
 
 std::vector<std::string> Entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -140,7 +141,7 @@ TEST(SavePresetFile, ReadOnlyFolderFailsCleanlyAndKeepsTheOldFile) {
 
   const int status = InChild([&] {
     if (geteuid() == 0) {
-      if (setgroups(0, nullptr) != 0 || setgid(kNobody) != 0 || setuid(kNobody) != 0) return 10;
+      if (setgroups(0, nullptr) != 0 || setgid(kNobody) != 0 || setuid(kNobody) != 0) return kCannotDropRoot;
     }
     const WriteResult result = SavePresetFile(path, SamplePreset());
     if (result.Ok()) return 11;
@@ -149,6 +150,7 @@ TEST(SavePresetFile, ReadOnlyFolderFailsCleanlyAndKeepsTheOldFile) {
     return 0;
   });
   chmod(folder.c_str(), 0755);
+  if (status == kCannotDropRoot) GTEST_SKIP() << "cannot drop root privileges here; root ignores permission bits";
   EXPECT_EQ(status, 0)
       << "10: cannot drop privileges, 11: the save succeeded, 12/13: the error lacks the path "
          "or the reason";
@@ -213,6 +215,32 @@ TEST(SavePresetFile, SavedFileLoadsBackEqual) {
   ASSERT_TRUE(loaded.Ok()) << testing::Dump(loaded.diagnostics);
   EXPECT_EQ(*loaded.preset, preset);
   EXPECT_EQ(ReadFile(path), ToJson(preset));
+}
+
+}  // namespace
+}  // namespace sky::presets
+
+namespace sky::presets {
+namespace {
+
+TEST(WriteFileAtomically, CreatesTheTargetOfADanglingRelativeLink) {
+  ScratchDir dir;
+  fs::create_directory(dir.Path() / "sub");
+  const fs::path link = dir.Path() / "link.json";
+  fs::create_symlink("sub/new.json", link);  // relative to the link's folder, not the cwd
+  const WriteResult result = WriteFileAtomically(link, "made\n");
+  ASSERT_TRUE(result.Ok()) << result.error;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(ReadFile(dir.Path() / "sub" / "new.json"), "made\n");
+  EXPECT_EQ(Entries(dir.Path() / "sub"), std::vector<std::string>{"new.json"});  // temp was beside the target
+}
+
+TEST(WriteFileAtomically, LongestFileNameStillSaves) {
+  ScratchDir dir;
+  const fs::path path = dir.Path() / (std::string(250, 'n') + ".json");  // 255 bytes, NAME_MAX
+  const WriteResult result = WriteFileAtomically(path, "x\n");
+  ASSERT_TRUE(result.Ok()) << result.error;
+  EXPECT_EQ(ReadFile(path), "x\n");
 }
 
 }  // namespace

@@ -3,10 +3,12 @@
 #include "presets/preset.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "presets/json_reader.h"
 #include "renderer/core/scene_fields.h"
 #include "tests/presets/test_support.h"
 
@@ -288,6 +290,57 @@ TEST(ToJson, StableAcrossRepeatedSaves) {
   const LoadResult back = ParsePreset(once);
   ASSERT_TRUE(back.Ok());
   EXPECT_EQ(ToJson(*back.preset), once);
+}
+
+}  // namespace
+}  // namespace sky::presets
+
+namespace sky::presets {
+namespace {
+
+using testing::ScratchDir;
+
+TEST(Diagnostic, KeysAreEscapedSoTheyCannotForgeOutputLines) {
+  const LoadResult result = ParsePreset(PresetText(R"("x\nevil.json: ok\u0007": 1)"));
+  ASSERT_EQ(result.diagnostics.size(), 1u) << Dump(result.diagnostics);
+  const std::string line = result.diagnostics[0].ToString();
+  EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+  EXPECT_EQ(line.find('\a'), std::string::npos) << line;
+  EXPECT_NE(line.find("\\x0a"), std::string::npos) << line;
+}
+
+TEST(SavePresetFile, ALargeValidPresetThatLoadsAlsoSaves) {
+  // Unknown keys bring a compact file close to the load limit; its pretty form is larger.
+  std::string big = R"("blob": [)";
+  for (int i = 0; i < 100000; ++i) big += (i ? ",[1]" : "[1]");
+  big += "]";
+  const std::string text = PresetText(big);
+  ASSERT_LT(text.size(), internal::kMaxTextBytes);
+  const LoadResult loaded = ParsePreset(text);
+  ASSERT_TRUE(loaded.Ok()) << Dump(loaded.diagnostics);
+  ScratchDir dir;
+  const WriteResult saved = SavePresetFile(dir.Path() / "big.json", *loaded.preset);
+  EXPECT_TRUE(saved.Ok()) << saved.error;
+}
+
+TEST(SavePresetFile, RefusesMalformedUnknownKeysInsteadOfDroppingThem) {
+  Preset preset;
+  preset.unknown_json = R"({"x": [1,2)";
+  ScratchDir dir;
+  const std::filesystem::path path = dir.Path() / "p.json";
+  const WriteResult saved = SavePresetFile(path, preset);
+  EXPECT_FALSE(saved.Ok());
+  EXPECT_NE(saved.error.find(path.string()), std::string::npos) << saved.error;
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(LoadPresetFile, AFifoIsRefusedWithoutBlocking) {
+  ScratchDir dir;
+  const std::filesystem::path fifo = dir.Path() / "pipe.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const LoadResult result = LoadPresetFile(fifo);  // would block forever on a plain open()
+  EXPECT_FALSE(result.Ok());
+  EXPECT_NE(Dump(result.diagnostics).find("not a regular file"), std::string::npos) << Dump(result.diagnostics);
 }
 
 }  // namespace
