@@ -5,6 +5,7 @@ add_library(sky_core
   geometry.cpp
   reference_integrator.cpp
   scene_fields.cpp
+  terrain.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -4,5 +4,6 @@ sky_add_gtest(core_tests core
   transmittance_test.cpp
   single_scattering_test.cpp
   extreme_test.cpp
+  terrain_test.cpp
 )
 target_link_libraries(core_tests PRIVATE sky::core Boost::headers)

@@ -1,0 +1,120 @@
+// Seeded fractal gradient noise (Perlin 2002's quintic fade over a hashed lattice) and the terrain
+// grid built from it; see terrain.h.
+#include "renderer/core/terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "renderer/core/geometry.h"
+
+namespace sky::core {
+namespace {
+
+// A 32-bit integer hash of a lattice point and the seed (the PCG output permutation, O'Neill 2014).
+std::uint32_t Hash(std::int64_t ix, std::int64_t iz, std::uint32_t seed) {
+  std::uint32_t h = static_cast<std::uint32_t>(ix) * 0x8da6b343u ^ static_cast<std::uint32_t>(iz) * 0xd8163841u ^
+                    seed * 0xcb1ab31fu;
+  h = h * 747796405u + 2891336453u;
+  const std::uint32_t word = ((h >> ((h >> 28u) + 4u)) ^ h) * 277803737u;
+  return (word >> 22u) ^ word;
+}
+
+// Gradient at a lattice point: a unit vector at one of 256 angles.
+glm::dvec2 Gradient(std::int64_t ix, std::int64_t iz, std::uint32_t seed) {
+  const double angle = (Hash(ix, iz, seed) & 255u) * (2.0 * kPi / 256.0);
+  return {std::cos(angle), std::sin(angle)};
+}
+
+double Fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+
+// Gradient noise in about [-0.7, 0.7] (2D Perlin's range is ±sqrt(0.5)).
+double GradientNoise(double x, double z, std::uint32_t seed) {
+  const double fx = std::floor(x);
+  const double fz = std::floor(z);
+  const auto ix = static_cast<std::int64_t>(fx);
+  const auto iz = static_cast<std::int64_t>(fz);
+  const double tx = x - fx;
+  const double tz = z - fz;
+  const auto corner = [&](int dx, int dz) {
+    return glm::dot(Gradient(ix + dx, iz + dz, seed), glm::dvec2(tx - dx, tz - dz));
+  };
+  const double u = Fade(tx);
+  const double v = Fade(tz);
+  const double a = corner(0, 0) + u * (corner(1, 0) - corner(0, 0));
+  const double b = corner(0, 1) + u * (corner(1, 1) - corner(0, 1));
+  return a + v * (b - a);
+}
+
+constexpr int kOctaves = 6;
+constexpr double kFeatureSizeFraction = 0.35;  // the largest hills span about a third of the extent
+
+}  // namespace
+
+double TerrainHeight(const Terrain& terrain, double x_km, double z_km) {
+  const double half = 0.5 * terrain.extent_km;
+  if (!(half > 0.0) || !(terrain.max_height_km > 0.0)) return 0.0;
+  const double edge = std::max(std::abs(x_km), std::abs(z_km)) / half;
+  if (!(edge < 1.0)) return 0.0;
+  double frequency = 1.0 / (kFeatureSizeFraction * terrain.extent_km);
+  double amplitude = 1.0;
+  double sum = 0.0;
+  double norm = 0.0;
+  for (int octave = 0; octave < kOctaves; ++octave) {
+    sum += amplitude * GradientNoise(x_km * frequency, z_km * frequency, terrain.seed + 977u * octave);
+    norm += amplitude;
+    frequency *= 2.0;
+    amplitude *= 0.5;
+  }
+  const double unit = std::clamp(0.5 + sum / norm / 1.4, 0.0, 1.0);  // ~[0, 1]
+  const double s = std::clamp((edge - 0.7) / 0.3, 0.0, 1.0);
+  const double window = 1.0 - s * s * (3.0 - 2.0 * s);
+  return terrain.max_height_km * unit * window;
+}
+
+glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double x_km, double z_km) {
+  // Radial displacement of the point on the sphere below (x, z): keeps heights exact at any radius.
+  const double r = planet_radius_km;
+  const glm::dvec3 center = PlanetCenter(r);
+  const double y_on_sphere = SafeSqrt(r * r - x_km * x_km - z_km * z_km) - r;
+  const glm::dvec3 ground{x_km, y_on_sphere, z_km};
+  const glm::dvec3 up = glm::normalize(ground - center);
+  return ground + up * TerrainHeight(terrain, x_km, z_km);
+}
+
+TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, int resolution) {
+  TerrainMesh mesh;
+  mesh.resolution = std::max(resolution, 2);
+  const int n = mesh.resolution;
+  const double half = 0.5 * terrain.extent_km;
+  const double step = terrain.extent_km / (n - 1);
+  const auto coord = [&](int i) { return -half + step * i; };
+  mesh.positions.reserve(static_cast<std::size_t>(n) * n);
+  mesh.normals.reserve(static_cast<std::size_t>(n) * n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = coord(i);
+      const double z = coord(j);
+      mesh.positions.push_back(TerrainPoint(terrain, planet_radius_km, x, z));
+      // Central differences of the surface (a quarter step keeps small features in the normal).
+      const double h = 0.25 * step;
+      const glm::dvec3 dx = TerrainPoint(terrain, planet_radius_km, x + h, z) -
+                            TerrainPoint(terrain, planet_radius_km, x - h, z);
+      const glm::dvec3 dz = TerrainPoint(terrain, planet_radius_km, x, z + h) -
+                            TerrainPoint(terrain, planet_radius_km, x, z - h);
+      mesh.normals.push_back(glm::normalize(glm::cross(dz, dx)));
+    }
+  }
+  mesh.indices.reserve(static_cast<std::size_t>(n - 1) * (n - 1) * 6);
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      // Seen from above (+Y), x to the right and z toward the viewer: a-c-b and b-c-d wind CCW.
+      mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+    }
+  }
+  return mesh;
+}
+
+}  // namespace sky::core

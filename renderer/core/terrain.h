@@ -1,0 +1,32 @@
+// The terrain: a seeded fractal heightfield on the planet's surface around the origin, and the grid
+// mesh the renderer draws. GL-free; the same height function serves CPU tests and references.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "renderer/core/scene.h"
+
+namespace sky::core {
+
+// Height in km above the planet's surface at horizontal position (x, z) km: fractal gradient noise
+// (6 octaves, lacunarity 2, gain 0.5) scaled into [0, max_height_km], faded to 0 over the outer
+// 30% of the square of side extent_km so the terrain meets the ground without a step. 0 outside.
+double TerrainHeight(const Terrain& terrain, double x_km, double z_km);
+
+// The point of the terrain surface above (x, z): the planet's curvature is included, so the
+// terrain's edge lies exactly on the sphere of radius `planet_radius_km` around (0, -R, 0).
+glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double x_km, double z_km);
+
+struct TerrainMesh {
+  std::vector<glm::dvec3> positions;  // km, scene coordinates
+  std::vector<glm::dvec3> normals;    // unit
+  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from above
+  int resolution = 0;                  // vertices per side
+};
+
+// A (resolution x resolution) grid over the terrain square, resolution >= 2.
+TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, int resolution);
+
+}  // namespace sky::core
