@@ -58,7 +58,7 @@ struct Camera {
   double yaw_deg = 0.0;                    // azimuth of the view direction
   double pitch_deg = 5.0;                  // elevation of the view direction
   double fov_y_deg = 60.0;
-  double exposure_ev = 0.0;  // image = radiance * 2^exposure_ev before tone mapping
+  double exposure_ev = 4.0;  // image = radiance * 2^exposure_ev before tone mapping (sky radiance ~0.05 at irradiance 1)
   bool operator==(const Camera&) const = default;
 };
 
