@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(renderer/core)
 add_subdirectory(renderer/gl)
+add_subdirectory(renderer)
 add_subdirectory(presets)
 add_subdirectory(app)
 

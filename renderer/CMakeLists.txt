@@ -1,0 +1,9 @@
+# sky::renderer — the passes (sky raymarch, tone map) and their timers. core + gl only: no presets,
+# files, UI or GLFW.
+add_library(sky_renderer
+  sky_params.cpp
+  sky_renderer.cpp
+)
+add_library(sky::renderer ALIAS sky_renderer)
+target_include_directories(sky_renderer PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_renderer PUBLIC sky::core sky::gl)

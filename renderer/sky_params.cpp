@@ -1,0 +1,91 @@
+// SkyParams from a scene: double-precision camera geometry reduced to float, clamps on g and
+// samples, and the pixel -> direction mappings shared with the tests.
+#include "renderer/sky_params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "renderer/core/atmosphere.h"
+#include "renderer/core/geometry.h"
+
+namespace sky::render {
+namespace {
+
+struct CameraBasis {
+  glm::dvec3 forward;
+  glm::dvec3 right;  // horizontal, to the right of forward
+  glm::dvec3 up;
+};
+
+CameraBasis BasisOf(const core::Camera& camera) {
+  const glm::dvec3 forward = core::DirectionFromAngles(camera.pitch_deg, camera.yaw_deg);
+  const glm::dvec3 right = core::DirectionFromAngles(0.0, camera.yaw_deg + 90.0);
+  return {forward, right, glm::cross(right, forward)};
+}
+
+glm::vec4 Vec4(const glm::dvec3& v, double w) {
+  return glm::vec4(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
+                   static_cast<float>(w));
+}
+
+}  // namespace
+
+SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection) {
+  const core::Atmosphere& atmosphere = scene.atmosphere;
+  const double radius = atmosphere.planet.radius_km;
+  const double top = atmosphere.planet.atmosphere_height_km;
+
+  glm::dvec3 from_center = scene.camera.position_km - core::PlanetCenter(radius);
+  double r0 = glm::length(from_center);
+  if (r0 < radius) {
+    from_center = r0 > 0.0 ? from_center * (radius / r0) : glm::dvec3(0.0, radius, 0.0);
+    r0 = radius;
+  }
+  const double altitude = std::max(r0 - radius, 0.0);
+
+  const double tan_half = std::tan(core::Radians(scene.camera.fov_y_deg) * 0.5);
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  const CameraBasis basis = BasisOf(scene.camera);
+
+  const double angular_radius = core::Radians(scene.sun.angular_radius_deg);
+  const bool disk = scene.sun.show_disk && angular_radius > 0.0;
+  const double disk_factor = disk ? 1.0 / (core::kPi * angular_radius * angular_radius) : 0.0;
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  const double g = std::clamp(atmosphere.mie.g, -core::kMaxAbsG, core::kMaxAbsG);
+
+  SkyParams params{};
+  params.camera_from_center_km = Vec4(from_center, r0);
+  params.camera_forward = Vec4(basis.forward, 0.0);
+  params.camera_right = Vec4(basis.right * (tan_half * aspect), 0.0);
+  params.camera_up = Vec4(basis.up * tan_half, 0.0);
+  params.sun_direction = Vec4(sun, std::cos(angular_radius));
+  params.sun_irradiance = Vec4(scene.sun.irradiance, disk_factor);
+  params.rayleigh_scattering = Vec4(atmosphere.rayleigh.scattering_per_km, atmosphere.rayleigh.scale_height_km);
+  params.mie_scattering = Vec4(atmosphere.mie.scattering_per_km, atmosphere.mie.scale_height_km);
+  params.mie_extinction = Vec4(atmosphere.mie.scattering_per_km + atmosphere.mie.absorption_per_km, g);
+  params.ozone_absorption = Vec4(atmosphere.ozone.absorption_per_km, atmosphere.ozone.peak_altitude_km);
+  params.planet = glm::vec4(static_cast<float>(radius), static_cast<float>(top),
+                            static_cast<float>(atmosphere.ozone.half_width_km), static_cast<float>(altitude));
+  params.samples = glm::ivec4(std::max(scene.render.view_samples, 1), std::max(scene.render.light_samples, 0),
+                              projection == Projection::kEquirect ? 1 : 0, disk ? 1 : 0);
+  params.viewport = glm::vec4(static_cast<float>(width), static_cast<float>(height), 0.0f, 0.0f);
+  return params;
+}
+
+glm::dvec3 EquirectDirection(int i, int j, int width, int height) {
+  const double azimuth = -180.0 + 360.0 * (i + 0.5) / width;
+  const double elevation = 90.0 - 180.0 * (j + 0.5) / height;
+  return core::DirectionFromAngles(elevation, azimuth);
+}
+
+glm::dvec3 PerspectiveDirection(const core::Camera& camera, int i, int j, int width, int height) {
+  const CameraBasis basis = BasisOf(camera);
+  const double tan_half = std::tan(core::Radians(camera.fov_y_deg) * 0.5);
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  const double x = 2.0 * (i + 0.5) / width - 1.0;
+  const double y = 1.0 - 2.0 * (j + 0.5) / height;
+  return glm::normalize(basis.forward + x * tan_half * aspect * basis.right + y * tan_half * basis.up);
+}
+
+}  // namespace sky::render

@@ -1,0 +1,51 @@
+// The SkyParams uniform block (std140) of the sky passes, mirrored field by field from
+// resources/shaders/atmosphere_common.glsl, and the pixel -> view direction mappings they use.
+#pragma once
+
+#include <cstddef>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "renderer/core/scene.h"
+
+namespace sky::render {
+
+enum class Projection { kPerspective, kEquirect };
+
+struct alignas(16) SkyParams {
+  glm::vec4 camera_from_center_km;  // xyz: camera minus planet centre (km), clamped above ground; w: length (km)
+  glm::vec4 camera_forward;         // xyz: unit view direction at the image centre; w: unused
+  glm::vec4 camera_right;           // xyz: camera right times tan(fov_y / 2) * aspect (unitless)
+  glm::vec4 camera_up;              // xyz: camera up times tan(fov_y / 2) (unitless)
+  glm::vec4 sun_direction;          // xyz: unit vector toward the sun; w: cos of the angular radius
+  glm::vec4 sun_irradiance;         // rgb: irradiance per channel; w: disk factor 1/(pi a^2) (1/sr), 0: no disk
+  glm::vec4 rayleigh_scattering;    // rgb: scattering (1/km); w: scale height (km)
+  glm::vec4 mie_scattering;         // rgb: scattering (1/km); w: scale height (km)
+  glm::vec4 mie_extinction;         // rgb: scattering + absorption (1/km); w: g in [-0.999, 0.999]
+  glm::vec4 ozone_absorption;       // rgb: absorption at the peak (1/km); w: peak altitude (km)
+  glm::vec4 planet;                 // x: ground radius (km); y: atmosphere height (km); z: ozone half
+                                    // width (km); w: camera altitude (km, >= 0)
+  glm::ivec4 samples;               // x: view samples; y: light samples; z: projection (0 perspective,
+                                    // 1 equirect); w: sun disk shown (0 or 1)
+  glm::vec4 viewport;               // xy: target size (pixels)
+};
+static_assert(sizeof(SkyParams) == 13 * 16);
+static_assert(offsetof(SkyParams, camera_forward) == 16);
+static_assert(offsetof(SkyParams, sun_direction) == 64);
+static_assert(offsetof(SkyParams, rayleigh_scattering) == 96);
+static_assert(offsetof(SkyParams, planet) == 160);
+static_assert(offsetof(SkyParams, samples) == 176);
+static_assert(offsetof(SkyParams, viewport) == 192);
+
+// The block for `scene` drawn at width x height. The camera is moved onto the ground if below it;
+// its position relative to the planet centre and its altitude are computed in double first.
+SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection);
+
+// The view direction through the centre of pixel (column i, row j; row 0 at the top), in double,
+// exactly as the sky shader maps it.
+// Equirect: azimuth -180 + 360 (i + 0.5) / W, elevation 90 - 180 (j + 0.5) / H.
+glm::dvec3 EquirectDirection(int i, int j, int width, int height);
+// Perspective: from the camera's yaw, pitch and vertical field of view, aspect W / H.
+glm::dvec3 PerspectiveDirection(const core::Camera& camera, int i, int j, int width, int height);
+
+}  // namespace sky::render

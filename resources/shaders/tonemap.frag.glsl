@@ -1,0 +1,41 @@
+// Tone-map pass: HDR linear radiance x 2^exposure -> filmic (ACES fit), Reinhard or clamp -> sRGB,
+// with a triangular dither of +-0.5/255 before the 8-bit target quantizes it.
+uniform sampler2D hdr_image;
+uniform float exposure_scale;  // 2^exposure_ev (unitless)
+
+out vec4 frag_color;
+
+// Narkowicz 2015, "ACES Filmic Tone Mapping Curve": a fit of the ACES RRT + ODT.
+vec3 Aces(vec3 x) { return clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0); }
+
+// The sRGB transfer function (IEC 61966-2-1).
+vec3 EncodeSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, 12.92 * c, lessThanEqual(c, vec3(0.0031308)));
+}
+
+// A uniform value in [0, 1) from integer pixel coordinates (integer hash, after Jarzynski and Olano 2020, PCG).
+float Hash(uvec2 p, uint salt) {
+  uint v = p.x * 1664525u + p.y * 22695477u + salt * 2891336453u;
+  v = v * 747796405u + 2891336453u;
+  uint word = ((v >> ((v >> 28u) + 4u)) ^ v) * 277803737u;
+  word = (word >> 22u) ^ word;
+  return float(word >> 8u) * (1.0 / 16777216.0);
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec3 hdr = texelFetch(hdr_image, pixel, 0).rgb * exposure_scale;
+  hdr = mix(hdr, vec3(0.0), not(lessThan(abs(hdr), vec3(3.0e38))));  // NaN or Inf -> 0
+  hdr = max(hdr, vec3(0.0));
+#if defined(TONEMAP_ACES)
+  vec3 mapped = Aces(hdr);
+#elif defined(TONEMAP_REINHARD)
+  vec3 mapped = hdr / (1.0 + hdr);
+#else
+  vec3 mapped = clamp(hdr, 0.0, 1.0);
+#endif
+  vec3 srgb = EncodeSrgb(mapped);
+  float dither = (Hash(uvec2(pixel), 1u) + Hash(uvec2(pixel), 2u) - 1.0) * (0.5 / 255.0);
+  frag_color = vec4(clamp(srgb + dither, 0.0, 1.0), 1.0);
+}
