@@ -147,5 +147,173 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(ReferenceCas
                            return name;
                          });
 
+// Error against the reference falls as the sample counts grow (earth-sunset: the light march
+// matters at a low sun).
+TEST_F(GlTest, ErrorFallsWithSamples) {
+  core::Scene scene = Builtin("earth-sunset");
+  scene.sun.show_disk = false;
+  std::vector<double> medians;
+  for (const auto& [view, light] : {std::pair{8, 2}, std::pair{32, 8}, std::pair{128, 32}}) {
+    scene.render.view_samples = view;
+    scene.render.light_samples = light;
+    const ErrorStats stats = CompareWithReference(scene);
+    std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", view, light, 100.0 * stats.median, 100.0 * stats.p95);
+    medians.push_back(stats.median);
+  }
+  EXPECT_GT(medians[0], medians[1]);
+  EXPECT_GT(medians[1], medians[2]);
+}
+
+bool AllFinite(const std::vector<float>& pixels) {
+  return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
+}
+
+struct StiffCase {
+  std::string name;
+  core::Scene scene;
+};
+
+std::vector<StiffCase> StiffCases() {
+  std::vector<StiffCase> cases;
+  core::Scene thin;
+  thin.atmosphere.rayleigh.scale_height_km = 0.001;
+  thin.atmosphere.mie.scale_height_km = 0.001;
+  cases.push_back({"scale_height_1m", thin});
+  core::Scene dense;
+  dense.atmosphere.rayleigh.scattering_per_km = core::Rgb(10.0);
+  dense.atmosphere.mie.scattering_per_km = core::Rgb(10.0);
+  dense.atmosphere.mie.absorption_per_km = core::Rgb(10.0);
+  dense.atmosphere.ozone.absorption_per_km = core::Rgb(10.0);
+  cases.push_back({"coefficients_10_per_km", dense});
+  for (const double g : {0.999, -0.999}) {
+    for (const core::MiePhase phase : {core::MiePhase::kCornetteShanks, core::MiePhase::kHenyeyGreenstein}) {
+      core::Scene scene;
+      scene.atmosphere.mie.g = g;
+      scene.atmosphere.mie.phase = phase;
+      cases.push_back({std::string(g > 0 ? "g_plus" : "g_minus") +
+                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"),
+                       scene});
+    }
+  }
+  core::Scene on_ground;
+  on_ground.camera.position_km = {0.0, 0.0, 0.0};
+  cases.push_back({"camera_on_ground", on_ground});
+  core::Scene below_ground;
+  below_ground.camera.position_km = {0.0, -5.0, 0.0};
+  cases.push_back({"camera_below_ground", below_ground});
+  core::Scene limb;
+  limb.camera.position_km = {0.0, 10000.0, 0.0};
+  limb.camera.pitch_deg = -35.0;
+  cases.push_back({"camera_at_10000km_limb", limb});
+  core::Scene tiny;
+  tiny.atmosphere.planet.radius_km = 1.0;
+  tiny.atmosphere.planet.atmosphere_height_km = 0.1;
+  tiny.camera.position_km = {0.0, 0.01, 0.0};
+  cases.push_back({"planet_1km", tiny});
+  core::Scene huge;
+  huge.atmosphere.planet.radius_km = 1e6;
+  cases.push_back({"planet_1e6km", huge});
+  return cases;
+}
+
+class StiffTest : public GlTest, public ::testing::WithParamInterface<StiffCase> {};
+
+// No NaN or Inf reaches a pixel, in either projection, with and without the light march.
+TEST_P(StiffTest, EveryPixelIsFinite) {
+  core::Scene scene = GetParam().scene;
+  SkyRenderer renderer;
+  for (const int light_samples : {0, 8}) {
+    scene.render.light_samples = light_samples;
+    for (const Projection projection : {Projection::kEquirect, Projection::kPerspective}) {
+      renderer.Render(scene, 48, 24, projection);
+      EXPECT_TRUE(AllFinite(renderer.ReadLinearRgba()))
+          << ProjectionName(projection) << ", light samples " << light_samples;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, StiffTest, ::testing::ValuesIn(StiffCases()),
+                         [](const auto& info) { return info.param.name; });
+
+// Mirroring the sun's azimuth (a -> -a) mirrors the equirect image left to right: column i looks
+// at azimuth -(azimuth of column W - 1 - i). Float tolerance: 1e-4 relative.
+TEST_F(GlTest, MirroredSunAzimuthMirrorsTheImage) {
+  core::Scene scene;
+  scene.sun.elevation_deg = 8.0;
+  scene.sun.azimuth_deg = 40.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<float> a = renderer.ReadLinearRgba();
+  scene.sun.azimuth_deg = -40.0;
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<float> b = renderer.ReadLinearRgba();
+  int mismatches = 0;
+  for (int j = 0; j < kHeight; ++j) {
+    for (int i = 0; i < kWidth; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const float x = a[(static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4 + c];
+        const float y = b[(static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(kWidth - 1 - i)) * 4 + c];
+        if (std::abs(x - y) > 1e-4f * std::max(std::abs(x), std::abs(y)) + 1e-9f) ++mismatches;
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+// Zero coefficients, sun disk off: every pixel is exactly black.
+TEST_F(GlTest, ZeroCoefficientsGiveABlackSky) {
+  core::Scene scene;
+  scene.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
+  scene.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
+  scene.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
+  scene.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
+  scene.sun.show_disk = false;
+  SkyRenderer renderer;
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<float> pixels = renderer.ReadLinearRgba();
+  for (std::size_t p = 0; p < pixels.size(); p += 4) {
+    ASSERT_EQ(pixels[p], 0.0f);
+    ASSERT_EQ(pixels[p + 1], 0.0f);
+    ASSERT_EQ(pixels[p + 2], 0.0f);
+  }
+}
+
+// The sun disk: radiance E / (pi a^2) x transmittance where the view is inside the disk, and it
+// is hidden below the horizon.
+TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
+  core::Scene scene;
+  scene.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
+  scene.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
+  scene.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
+  scene.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
+  scene.sun.angular_radius_deg = 5.0;
+  scene.sun.elevation_deg = 45.0;
+  scene.camera.pitch_deg = 45.0;
+  scene.camera.fov_y_deg = 2.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, 8, 8, Projection::kPerspective);
+  const std::vector<float> pixels = renderer.ReadLinearRgba();
+  const double alpha = core::Radians(5.0);
+  EXPECT_NEAR(pixels[(4 * 8 + 4) * 4], 1.0 / (core::kPi * alpha * alpha), 1e-3);
+  scene.sun.elevation_deg = -45.0;
+  scene.camera.pitch_deg = -45.0;
+  renderer.Render(scene, 8, 8, Projection::kPerspective);
+  EXPECT_EQ(renderer.ReadLinearRgba()[(4 * 8 + 4) * 4], 0.0f);
+}
+
+// The display image: tone-mapped 8-bit, row 0 at the top (the sky above, the black ground below).
+TEST_F(GlTest, DisplayImageIsToneMappedTopDown) {
+  core::Scene scene;
+  scene.sun.show_disk = false;
+  SkyRenderer renderer;
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<std::uint8_t> display = renderer.ReadDisplayRgba8();
+  ASSERT_EQ(display.size(), std::size_t{kWidth * kHeight * 4});
+  const std::size_t top = (2 * kWidth + 10) * 4;
+  const std::size_t bottom = ((kHeight - 1) * kWidth + 10) * 4;
+  EXPECT_GT(display[top + 2], display[bottom + 2]);
+  EXPECT_EQ(display[top + 3], 255);
+}
+
 }  // namespace
 }  // namespace sky::render
