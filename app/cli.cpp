@@ -22,6 +22,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   const std::vector<Command> commands = {
       RegisterValidateCommand(app),
       RegisterPresetsCommand(app),
+      RegisterRenderCommand(app),
   };
 
   try {

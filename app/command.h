@@ -27,5 +27,6 @@ struct Command {
 
 Command RegisterValidateCommand(CLI::App& root);
 Command RegisterPresetsCommand(CLI::App& root);
+Command RegisterRenderCommand(CLI::App& root);
 
 }  // namespace sky::app

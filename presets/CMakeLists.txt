@@ -13,6 +13,7 @@ add_library(sky_presets
   builtin_presets.cpp
   diagnostic.cpp
   json_reader.cpp
+  overrides.cpp
   preset.cpp
   $<TARGET_OBJECTS:sky_presets_builtin>
 )

@@ -80,9 +80,13 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   // Programs first: compiling a variant is CPU work that the GPU timers should not straddle.
   const gl::Program& sky = programs_.Get(SkyProgramKey(scene));
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
+  // Clearing before the first timer starts also gives Mesa's llvmpipe a scene to date the query
+  // from: its first GL_TIME_ELAPSED query of a context otherwise counts from time 0 (boot).
+  hdr_target_.Bind();
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
   {
     const auto scope = timer_.Measure("sky");
-    hdr_target_.Bind();
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
     gl::DrawFullscreenTriangle(empty_);

@@ -1,0 +1,146 @@
+// `skyeditor render PRESET -o OUT`: renders a preset headless (EGL, no X) with the sky renderer and
+// writes a PNG (display image) or HDR/EXR (linear radiance), atomically, so no partial file is left.
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "app/image_io.h"
+#include "presets/builtin_presets.h"
+#include "presets/overrides.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/sky_renderer.h"
+
+namespace sky::app {
+namespace {
+
+struct RenderOptions {
+  std::string preset;
+  std::string output;
+  int width = 1280;
+  int height = 720;
+  std::string projection = "perspective";
+  std::vector<std::string> overrides;
+};
+
+std::string FormatMs(const gl::GpuTimer& timer, const char* pass) {
+  const std::optional<double> ms = timer.LatestMs(pass);
+  if (!ms) return std::string(pass) + " n/a";
+  std::ostringstream text;
+  text << pass << " " << std::fixed << std::setprecision(3) << *ms << " ms";
+  return text.str();
+}
+
+int Run(const RenderOptions& options, const CommandContext& context) {
+  const auto fail = [&](const std::string& message) {
+    context.err << "skyeditor render: " << message << "\n";
+    return kExitFailure;
+  };
+
+  std::vector<presets::Override> overrides;
+  for (const std::string& text : options.overrides) {
+    const std::optional<presets::Override> parsed = presets::ParseOverride(text);
+    if (!parsed) {
+      context.err << "skyeditor render: --set " << text << ": expected /json/pointer=value\n";
+      return kExitUsage;
+    }
+    overrides.push_back(*parsed);
+  }
+  const std::optional<ImageFormat> format = ImageFormatFromPath(options.output);
+  if (!format) return fail(options.output + ": unknown image extension (use .png, .hdr or .exr)");
+
+  presets::LoadResult loaded = presets::LoadPreset(options.preset);
+  if (loaded.Ok() && !overrides.empty()) loaded = presets::ApplyOverrides(*loaded.preset, overrides);
+  for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
+    context.err << options.preset << ": " << presets::SeverityName(diagnostic.severity) << ": "
+                << diagnostic.ToString() << "\n";
+  }
+  if (!loaded.Ok()) return kExitFailure;
+  const core::Scene& scene = loaded.preset->scene;
+  const render::Projection projection =
+      options.projection == "equirect" ? render::Projection::kEquirect : render::Projection::kPerspective;
+
+  std::optional<gl::HeadlessContext> gl_context;
+  try {
+    gl_context.emplace();
+  } catch (const gl::ContextError& error) {
+    return fail(std::string("no OpenGL context: ") + error.what());
+  }
+
+  EncodedImage image;
+  std::map<std::string, double> timings;
+  std::string sky_ms;
+  std::string tonemap_ms;
+  try {
+    render::SkyRenderer renderer;
+    renderer.Render(scene, options.width, options.height, projection);
+    renderer.timer().Wait();
+    sky_ms = FormatMs(renderer.timer(), "sky");
+    tonemap_ms = FormatMs(renderer.timer(), "tonemap");
+    if (IsLinear(*format)) {
+      const std::vector<float> pixels = renderer.ReadLinearRgba();
+      image = *format == ImageFormat::kHdr ? EncodeHdr(pixels, options.width, options.height)
+                                           : EncodeExr(pixels, options.width, options.height);
+    } else {
+      image = EncodePng(renderer.ReadDisplayRgba8(), options.width, options.height);
+    }
+  } catch (const std::exception& error) {
+    return fail(std::string("rendering failed: ") + error.what());
+  }
+  if (!image.Ok()) return fail(options.output + ": " + image.error);
+  const presets::WriteResult written = presets::WriteFileAtomically(options.output, image.bytes);
+  if (!written.Ok()) return fail(written.error);
+
+  const int light_samples = scene.render.light_samples;
+  context.out << "rendered " << options.preset << ": " << options.width << "x" << options.height << " "
+              << render::ProjectionName(projection) << ", method raymarch (single scattering), "
+              << scene.render.view_samples << " view samples, " << light_samples << " light samples"
+              << (light_samples == 0 ? " (light march off: sun path treated as unattenuated)" : "") << "\n";
+  if (scene.render.method == core::Method::kLut) {
+    context.out << "note: render.method \"lut\" is not implemented yet; rendered with the raymarch\n";
+  }
+  if (scene.terrain.enabled) {
+    context.out << "note: terrain is not rendered yet; terrain.enabled is ignored\n";
+  }
+  context.out << "GPU: " << sky_ms << ", " << tonemap_ms << "\n";
+  context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
+  context.out << "wrote " << options.output << " (" << ImageFormatName(*format)
+              << (IsLinear(*format) ? ", linear radiance" : ", tone-mapped sRGB") << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command RegisterRenderCommand(CLI::App& root) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* command = root.add_subcommand("render", "Render a preset headless to an image file");
+  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")->type_name("PRESET")->required();
+  command->add_option("-o,--output", options->output,
+                      "Output image: .png (tone-mapped display image), .hdr or .exr (linear radiance)")
+      ->type_name("OUT")
+      ->required();
+  command->add_option("--width", options->width, "Image width in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
+  command->add_option("--height", options->height, "Image height in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
+  command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
+      ->check(CLI::IsMember({"perspective", "equirect"}))
+      ->capture_default_str();
+  command->add_option("--set", options->overrides,
+                      "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
+                      "repeatable")
+      ->type_name("POINTER=VALUE")
+      ->take_all();
+  command->footer(
+      "Terrain is not rendered yet (terrain.enabled is ignored). Exit codes: 0 written, 1 the render or the "
+      "write failed (nothing is written), 2 bad command line.");
+  return {command, [options](const CommandContext& context) { return Run(*options, context); }};
+}
+
+}  // namespace sky::app
