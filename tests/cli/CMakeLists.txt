@@ -65,3 +65,40 @@ foreach(file IN LISTS SKY_PRESET_FILES)
   sky_cli_test(validate_builtin_${stem} 0 "^builtin:${stem}: ok$" "!error|warning"
     -- ${SKY_BIN} validate builtin:${stem})
 endforeach()
+
+# render: files of each format (GL tests: skipped when no OpenGL context can be made), and failures
+# that leave no file.
+set(SKY_RENDER_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/render_check.sh")
+function(sky_render_test name)
+  add_test(NAME cli.render_${name} COMMAND bash "${SKY_RENDER_CHECK}" ${SKY_BIN} ${ARGN})
+  set_tests_properties(cli.render_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+endfunction()
+sky_render_test(png png 64 36 0 builtin:earth-clear)
+sky_render_test(hdr hdr 48 24 0 builtin:earth-clear --projection equirect)
+sky_render_test(exr exr 48 24 0 builtin:earth-clear --projection equirect)
+sky_render_test(set_sun_elevation png 32 16 0 builtin:earth-sunset --set /sun/elevation_deg=5 --set /render/tonemap=reinhard)
+sky_render_test(bad_g_leaves_no_file png 32 16 1 builtin:earth-clear --set /mie/g=2)
+sky_render_test(bad_preset_leaves_no_file png 32 16 1 ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(render_help 0 "^Usage: skyeditor render" "--projection" "--set" -- ${SKY_BIN} render --help)
+sky_cli_test(render_bad_preset 1 "broken\\.json: error: /mie/g: must be in \\[-0\\.999, 0\\.999\\], got 1\\.2$"
+  -- ${SKY_BIN} render ${SKY_CLI_DATA}/broken.json -o x.png)
+sky_cli_test(render_unknown_option 2 "--frobnicate" -- ${SKY_BIN} render builtin:earth-clear -o x.png --frobnicate)
+sky_cli_test(render_missing_output 2 "output" -- ${SKY_BIN} render builtin:earth-clear)
+sky_cli_test(render_bad_projection 2 "projection" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection fisheye)
+sky_cli_test(render_bad_width 2 "width" -- ${SKY_BIN} render builtin:earth-clear -o x.png --width 0)
+sky_cli_test(render_set_without_equals 2 "--set /mie/g: expected /json/pointer=value"
+  -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /mie/g)
+sky_cli_test(render_set_out_of_range 1 "error: /mie/g: must be in \\[-0\\.999, 0\\.999\\], got 2$"
+  -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /mie/g=2)
+sky_cli_test(render_set_unknown_field 1 "error: /mie/gg: no such preset field"
+  -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /mie/gg=0.5)
+sky_cli_test(render_set_bare_word 1 "error: /sun/elevation_deg: must be a number, got \"high\""
+  -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /sun/elevation_deg=high)
+sky_cli_test(render_unknown_extension 1 "x\\.jpg: unknown image extension" -- ${SKY_BIN} render builtin:earth-clear -o x.jpg)
+sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such file"
+  -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
+set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
+  "render.method \"lut\" is not implemented yet" "terrain is not rendered yet" "^GPU: sky .*tonemap" "^GL_RENDERER: "
+  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
+set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
