@@ -6,3 +6,6 @@ add_executable(sky_renderer_tests
 )
 target_link_libraries(sky_renderer_tests PRIVATE sky::renderer sky::presets GTest::gmock GTest::gtest)
 gtest_discover_tests(sky_renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+# Again with Mesa capped at GL 3.3 (prefix gl33.), the version the renderer targets.
+gtest_discover_tests(sky_renderer_tests TEST_PREFIX gl33. EXTRA_ARGS --emulate-gl33 DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS gl SKIP_RETURN_CODE 77)

@@ -315,5 +315,36 @@ TEST_F(GlTest, DisplayImageIsToneMappedTopDown) {
   EXPECT_EQ(display[top + 3], 255);
 }
 
+// The perspective mapping: the shader's pixel directions are PerspectiveDirection's (checked
+// through the reference at every 4th pixel of a 64 x 36 view with yaw, pitch and a wide field).
+TEST_F(GlTest, PerspectiveMatchesCpuReference) {
+  core::Scene scene = HighSamples(core::Scene{});
+  scene.camera.yaw_deg = 120.0;
+  scene.camera.pitch_deg = 20.0;
+  scene.camera.fov_y_deg = 90.0;
+  scene.sun.azimuth_deg = -60.0;
+  constexpr int kW = 64;
+  constexpr int kH = 36;
+  SkyRenderer renderer;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  const std::vector<float> image = renderer.ReadLinearRgba();
+  const core::ReferenceIntegrator reference(scene.atmosphere);
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  std::vector<double> errors;
+  for (int j = 2; j < kH; j += 4) {
+    for (int i = 2; i < kW; i += 4) {
+      const glm::dvec3 ref = reference.SingleScattering(
+          scene.camera.position_km, PerspectiveDirection(scene.camera, i, j, kW, kH), sun, scene.sun.irradiance);
+      const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
+      ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or lit air in front of the ground
+      errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) / glm::length(ref));
+    }
+  }
+  std::printf("perspective: %zu probes, median %.4f%%, p95 %.4f%%\n", errors.size(),
+              100.0 * Percentile(errors, 0.5), 100.0 * Percentile(errors, 0.95));
+  EXPECT_LE(Percentile(errors, 0.5), 0.01);
+  EXPECT_LE(Percentile(errors, 0.95), 0.03);
+}
+
 }  // namespace
 }  // namespace sky::render
