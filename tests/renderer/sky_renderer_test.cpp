@@ -301,18 +301,40 @@ TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
   EXPECT_EQ(renderer.ReadLinearRgba()[(4 * 8 + 4) * 4], 0.0f);
 }
 
-// The display image: tone-mapped 8-bit, row 0 at the top (the sky above, the black ground below).
+// The display image, for each tone map: 8-bit, row 0 at the top (bright sky above, the ground and
+// its thin air below), opaque.
 TEST_F(GlTest, DisplayImageIsToneMappedTopDown) {
   core::Scene scene;
   scene.sun.show_disk = false;
+  scene.camera.exposure_ev = 3.0;
+  SkyRenderer renderer;
+  for (const core::Tonemap tonemap : {core::Tonemap::kAces, core::Tonemap::kReinhard, core::Tonemap::kNone}) {
+    scene.render.tonemap = tonemap;
+    renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+    const std::vector<std::uint8_t> display = renderer.ReadDisplayRgba8();
+    ASSERT_EQ(display.size(), std::size_t{kWidth * kHeight * 4});
+    const std::size_t top = (2 * kWidth + 10) * 4;
+    const std::size_t bottom = ((kHeight - 1) * kWidth + 10) * 4;
+    EXPECT_GT(display[top + 2], display[bottom + 2] + 20) << static_cast<int>(tonemap);
+    EXPECT_EQ(display[top + 3], 255);
+  }
+}
+
+// Radiance is linear in the sun's irradiance, per channel.
+TEST_F(GlTest, BrighterSunScalesRadianceLinearly) {
+  core::Scene scene;
   SkyRenderer renderer;
   renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
-  const std::vector<std::uint8_t> display = renderer.ReadDisplayRgba8();
-  ASSERT_EQ(display.size(), std::size_t{kWidth * kHeight * 4});
-  const std::size_t top = (2 * kWidth + 10) * 4;
-  const std::size_t bottom = ((kHeight - 1) * kWidth + 10) * 4;
-  EXPECT_GT(display[top + 2], display[bottom + 2]);
-  EXPECT_EQ(display[top + 3], 255);
+  const std::vector<float> base = renderer.ReadLinearRgba();
+  scene.sun.irradiance = {2.0, 3.0, 0.5};
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<float> bright = renderer.ReadLinearRgba();
+  for (std::size_t p = 0; p < base.size(); p += 4) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double expected = base[p + c] * scene.sun.irradiance[static_cast<int>(c)];
+      ASSERT_NEAR(bright[p + c], expected, 1e-6 * expected + 1e-12) << p / 4 << " " << c;
+    }
+  }
 }
 
 // The perspective mapping: the shader's pixel directions are PerspectiveDirection's (checked
