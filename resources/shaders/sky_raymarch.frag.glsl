@@ -27,13 +27,18 @@ vec3 SunTransmittance(float h, float r, float b) {
   float top_t0;
   float top_t1;
   SolveSphere(b, (h - planet.y) * (r + planet.x + planet.y), top_t0, top_t1);
-  float step_km = max(top_t1, 0.0) / float(samples.y);
+  // Segment boundaries L (k / M)^2: the densest air is at the start, by the sample point.
+  float length_km = max(top_t1, 0.0);
+  float m = float(samples.y);
+  float previous = 0.0;
   vec3 depth = vec3(0.0);
   for (int i = 0; i < samples.y; ++i) {
-    float u = (float(i) + 0.5) * step_km;
-    depth += Extinction(Densities(AltitudeAlong(h, r, b, u)));
+    float v = float(i + 1) / m;
+    float next = length_km * v * v;
+    depth += Extinction(Densities(AltitudeAlong(h, r, b, 0.5 * (previous + next)))) * (next - previous);
+    previous = next;
   }
-  return exp(-depth * step_km);
+  return exp(-depth);
 #else
   // LIGHT_MARCH off (light_samples = 0): the sun path is treated as unattenuated. A cheap
   // approximation that is wrong at sunset; only the planet's shadow is kept.
@@ -84,9 +89,18 @@ void main() {
       t_end = min(t_end, max(ground_t0, 0.0));
     }
     if (t_end > t_begin) {
-      float dt = (t_end - t_begin) / float(samples.x);
+      // Segment boundaries t_begin + L (k / N)^2 from a camera inside the atmosphere, where the
+      // densest air is near the camera; uniform from a camera in space.
+      float length_km = t_end - t_begin;
+      float n = float(samples.x);
+      bool quadratic = top_t0 <= 0.0;
+      float previous = 0.0;
       for (int i = 0; i < samples.x; ++i) {
-        float t = t_begin + (float(i) + 0.5) * dt;
+        float u = float(i + 1) / n;
+        float next = length_km * (quadratic ? u * u : u);
+        float dt = next - previous;
+        float t = t_begin + 0.5 * (previous + next);
+        previous = next;
         float w = t * (t + 2.0 * b);
         float r = sqrt(max(r0 * r0 + w, 0.0));
         float h = max(h0 + w / max(r + r0, 1e-30), 0.0);
