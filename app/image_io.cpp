@@ -25,7 +25,8 @@ void AppendBytes(void* context, void* data, int size) {
 }
 
 bool SizeMatches(std::size_t count, int width, int height) {
-  return width > 0 && height > 0 && count == static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+  return width > 0 && height > 0 &&
+         count == static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
 }
 
 }  // namespace
@@ -68,7 +69,8 @@ EncodedImage EncodeHdr(std::span<const float> rgba, int width, int height) {
   if (!SizeMatches(rgba.size(), width, height)) return {{}, "HDR: pixel count does not match the size"};
   std::vector<float> rgb;
   rgb.reserve(rgba.size() / 4 * 3);
-  for (std::size_t p = 0; p < rgba.size(); p += 4) rgb.insert(rgb.end(), rgba.begin() + p, rgba.begin() + p + 3);
+  for (std::size_t p = 0; p < rgba.size(); p += 4)
+    rgb.insert(rgb.end(), rgba.begin() + p, rgba.begin() + p + 3);
   if (stbi_write_hdr_to_func(AppendBytes, &image.bytes, width, height, 3, rgb.data()) == 0) {
     return {{}, "HDR: encoding failed"};
   }

@@ -118,9 +118,12 @@ int Run(const RenderOptions& options, const CommandContext& context) {
 Command RegisterRenderCommand(CLI::App& root) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = root.add_subcommand("render", "Render a preset headless to an image file");
-  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")->type_name("PRESET")->required();
-  command->add_option("-o,--output", options->output,
-                      "Output image: .png (tone-mapped display image), .hdr or .exr (linear radiance)")
+  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")
+      ->type_name("PRESET")
+      ->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Output image: .png (tone-mapped display image), .hdr or .exr (linear radiance)")
       ->type_name("OUT")
       ->required();
   command->add_option("--width", options->width, "Image width in pixels")
@@ -132,9 +135,10 @@ Command RegisterRenderCommand(CLI::App& root) {
   command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
       ->check(CLI::IsMember({"perspective", "equirect"}))
       ->capture_default_str();
-  command->add_option("--set", options->overrides,
-                      "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
-                      "repeatable")
+  command
+      ->add_option("--set", options->overrides,
+                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
+                   "repeatable")
       ->type_name("POINTER=VALUE")
       ->take_all();
   command->footer(

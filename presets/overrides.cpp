@@ -38,7 +38,8 @@ LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overri
   Json doc = Json::parse(ToJson(preset));
   for (const Override& item : overrides) {
     if (!IsKnownPointer(item.pointer)) {
-      result.diagnostics.push_back({Severity::kError, item.pointer, "no such preset field (docs/presets.md)"});
+      result.diagnostics.push_back(
+          {Severity::kError, item.pointer, "no such preset field (docs/presets.md)"});
       continue;
     }
     Json value = Json::parse(item.value, nullptr, false);

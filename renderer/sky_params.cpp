@@ -61,7 +61,8 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   params.camera_up = Vec4(basis.up * tan_half, 0.0);
   params.sun_direction = Vec4(sun, std::cos(angular_radius));
   params.sun_irradiance = Vec4(scene.sun.irradiance, disk_factor);
-  params.rayleigh_scattering = Vec4(atmosphere.rayleigh.scattering_per_km, atmosphere.rayleigh.scale_height_km);
+  params.rayleigh_scattering =
+      Vec4(atmosphere.rayleigh.scattering_per_km, atmosphere.rayleigh.scale_height_km);
   params.mie_scattering = Vec4(atmosphere.mie.scattering_per_km, atmosphere.mie.scale_height_km);
   params.mie_extinction = Vec4(atmosphere.mie.scattering_per_km + atmosphere.mie.absorption_per_km, g);
   params.ozone_absorption = Vec4(atmosphere.ozone.absorption_per_km, atmosphere.ozone.peak_altitude_km);

@@ -13,12 +13,12 @@ namespace sky::render {
 enum class Projection { kPerspective, kEquirect };
 
 struct alignas(16) SkyParams {
-  glm::vec4 camera_from_center_km;  // xyz: camera minus planet centre (km), clamped above ground; w: length (km)
+  glm::vec4 camera_from_center_km;  // xyz: camera - planet centre (km), above ground; w: length (km)
   glm::vec4 camera_forward;         // xyz: unit view direction at the image centre; w: unused
   glm::vec4 camera_right;           // xyz: camera right times tan(fov_y / 2) * aspect (unitless)
   glm::vec4 camera_up;              // xyz: camera up times tan(fov_y / 2) (unitless)
   glm::vec4 sun_direction;          // xyz: unit vector toward the sun; w: cos of the angular radius
-  glm::vec4 sun_irradiance;         // rgb: irradiance per channel; w: disk factor 1/(pi a^2) (1/sr), 0: no disk
+  glm::vec4 sun_irradiance;         // rgb: irradiance; w: disk factor 1/(pi a^2) (1/sr), 0: no disk
   glm::vec4 rayleigh_scattering;    // rgb: scattering (1/km); w: scale height (km)
   glm::vec4 mie_scattering;         // rgb: scattering (1/km); w: scale height (km)
   glm::vec4 mie_extinction;         // rgb: scattering + absorption (1/km); w: g in [-0.999, 0.999]

@@ -69,7 +69,8 @@ ErrorStats CompareWithReference(const core::Scene& scene) {
       if (glm::dot(direction, sun) > cos_skip) continue;
       const std::size_t p = (static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4;
       gpu.emplace_back(image[p], image[p + 1], image[p + 2]);
-      ref.push_back(reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance));
+      ref.push_back(
+          reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance));
     }
   }
   std::vector<double> norms;
@@ -140,12 +141,11 @@ TEST_P(ReferenceTest, MatchesCpuReference) {
   EXPECT_LE(stats.p95, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(ReferenceCases()),
-                         [](const auto& info) {
-                           std::string name = info.param.name;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(ReferenceCases()), [](const auto& info) {
+  std::string name = info.param.name;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+});
 
 // Error against the reference falls as the sample counts grow (earth-sunset: the light march
 // matters at a low sun).
@@ -157,7 +157,8 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
     scene.render.view_samples = view;
     scene.render.light_samples = light;
     const ErrorStats stats = CompareWithReference(scene);
-    std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", view, light, 100.0 * stats.median, 100.0 * stats.p95);
+    std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", view, light, 100.0 * stats.median,
+                100.0 * stats.p95);
     medians.push_back(stats.median);
   }
   EXPECT_GT(medians[0], medians[1]);
@@ -252,7 +253,8 @@ TEST_F(GlTest, MirroredSunAzimuthMirrorsTheImage) {
     for (int i = 0; i < kWidth; ++i) {
       for (int c = 0; c < 3; ++c) {
         const float x = a[(static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4 + c];
-        const float y = b[(static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(kWidth - 1 - i)) * 4 + c];
+        const float y =
+            b[(static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(kWidth - 1 - i)) * 4 + c];
         if (std::abs(x - y) > 1e-4f * std::max(std::abs(x), std::abs(y)) + 1e-9f) ++mismatches;
       }
     }
@@ -355,11 +357,13 @@ TEST_F(GlTest, PerspectiveMatchesCpuReference) {
   std::vector<double> errors;
   for (int j = 2; j < kH; j += 4) {
     for (int i = 2; i < kW; i += 4) {
-      const glm::dvec3 ref = reference.SingleScattering(
-          scene.camera.position_km, PerspectiveDirection(scene.camera, i, j, kW, kH), sun, scene.sun.irradiance);
+      const glm::dvec3 ref = reference.SingleScattering(scene.camera.position_km,
+                                                        PerspectiveDirection(scene.camera, i, j, kW, kH), sun,
+                                                        scene.sun.irradiance);
       const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
       ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or lit air in front of the ground
-      errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) / glm::length(ref));
+      errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /
+                       glm::length(ref));
     }
   }
   std::printf("perspective: %zu probes, median %.4f%%, p95 %.4f%%\n", errors.size(),
