@@ -1,7 +1,12 @@
+# Image encoders (PNG, HDR, EXR into memory), a library so the tests and later the editor use them.
+find_package(tinyexr REQUIRED)
+add_library(sky_image_io image_io.cpp)
+target_include_directories(sky_image_io PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_image_io PRIVATE tinyexr::tinyexr)
+
 # skyeditor — the executable: command-line subcommands now; the GLFW editor loop comes later.
 add_executable(skyeditor
   cli.cpp
-  image_io.cpp
   main.cpp
   presets_command.cpp
   render_command.cpp
@@ -9,7 +14,6 @@ add_executable(skyeditor
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-find_package(tinyexr REQUIRED)
-target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer CLI11::CLI11 tinyexr::tinyexr)
+target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky_image_io CLI11::CLI11)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
