@@ -1,7 +1,6 @@
 // `skyeditor render PRESET -o OUT`: renders a preset headless (EGL, no X) with the sky renderer and
 // writes a PNG (display image) or HDR/EXR (linear radiance), atomically, so no partial file is left.
 #include <iomanip>
-#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -72,7 +71,6 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   }
 
   EncodedImage image;
-  std::map<std::string, double> timings;
   std::string sky_ms;
   std::string tonemap_ms;
   try {
@@ -140,7 +138,9 @@ Command RegisterRenderCommand(CLI::App& root) {
                    "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
                    "repeatable")
       ->type_name("POINTER=VALUE")
-      ->take_all();
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
   command->footer(
       "Terrain is not rendered yet (terrain.enabled is ignored). Exit codes: 0 written, 1 the render or the "
       "write failed (nothing is written), 2 bad command line.");

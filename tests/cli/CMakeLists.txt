@@ -102,3 +102,7 @@ sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8
   "render.method \"lut\" is not implemented yet" "terrain is not rendered yet" "^GPU: sky .*tonemap" "^GL_RENDERER: "
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
 set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+# --set takes one value per use, anywhere on the line, and every use applies.
+sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:earth-clear --set /mie/g=0.7)
+sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
+  -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /sun/elevation_deg=5 --set /mie/g=2)
