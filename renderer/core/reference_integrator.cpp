@@ -51,10 +51,10 @@ using Gk = boost::math::quadrature::gauss_kronrod<double, 31>;
 
 // Adaptive bisection around Boost's 31-point Gauss–Kronrod rule, with an absolute error budget
 // shared across the pieces of one integral. Boost's own adaptive driver holds every piece to a
-// tolerance relative to itself, which never terminates on rounding noise (altitudes carry ~1e-12 km
-// of it at planet scale, i.e. 1e-9 relative density noise in a 0.001 km layer, and the ozone
-// tent's corners sit within that of a break point); a budget relative to the whole integral does,
-// and it is what the accuracy of the total needs.
+// tolerance relative to itself, which never terminates on rounding noise: a kink of the ozone tent
+// lies within rounding distance of its break point, and a degenerate integrand (see Refine) never
+// settles. A budget relative to the whole integral terminates, and it is what the accuracy of the
+// total needs.
 template <class K>
 struct Estimate {
   K value;
