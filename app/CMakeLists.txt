@@ -6,6 +6,7 @@ target_link_libraries(sky_image_io PRIVATE tinyexr::tinyexr)
 
 # skyeditor — the executable: command-line subcommands now; the GLFW editor loop comes later.
 add_executable(skyeditor
+  bench_command.cpp
   cli.cpp
   main.cpp
   presets_command.cpp
@@ -14,6 +15,7 @@ add_executable(skyeditor
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky_image_io CLI11::CLI11)
+target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky_image_io CLI11::CLI11
+                                        nlohmann_json::nlohmann_json)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

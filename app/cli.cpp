@@ -23,6 +23,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       RegisterValidateCommand(app),
       RegisterPresetsCommand(app),
       RegisterRenderCommand(app),
+      RegisterBenchCommand(app),
   };
 
   try {

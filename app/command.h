@@ -28,5 +28,6 @@ struct Command {
 Command RegisterValidateCommand(CLI::App& root);
 Command RegisterPresetsCommand(CLI::App& root);
 Command RegisterRenderCommand(CLI::App& root);
+Command RegisterBenchCommand(CLI::App& root);
 
 }  // namespace sky::app

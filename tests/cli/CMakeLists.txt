@@ -106,3 +106,34 @@ set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;
 sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:earth-clear --set /mie/g=0.7)
 sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
   -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /sun/elevation_deg=5 --set /mie/g=2)
+
+# bench: the JSON report (GL tests: skipped when no OpenGL context can be made), and its usage errors.
+set(SKY_BENCH_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/bench_check.sh")
+function(sky_bench_test name)
+  add_test(NAME cli.bench_${name} COMMAND bash "${SKY_BENCH_CHECK}" ${SKY_BIN} ${ARGN})
+  set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+endfunction()
+sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames 3 --warmup 1)
+sky_bench_test(json_light_off raymarch builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0
+  --set /render/light_samples=0)
+sky_bench_test(floor floor --floor --width 32 --height 16 --frames 3)
+sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"
+  -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --json
+  --set /render/view_samples=16 --set /render/light_samples=4)
+set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+sky_cli_test(bench_text 0 "^bench builtin:earth-clear: 16x8 perspective, method raymarch" "^frame \\(GPU, median\\): "
+  "^passes \\(GPU, median\\): sky .*tonemap" "^GL_RENDERER: "
+  -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 2)
+set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+sky_cli_test(bench_help 0 "^Usage: skyeditor bench" "--frames" "--floor" "--json" -- ${SKY_BIN} bench --help)
+sky_cli_test(bench_zero_frames 2 "frames" -- ${SKY_BIN} bench builtin:earth-clear --frames 0)
+sky_cli_test(bench_negative_warmup 2 "warmup" -- ${SKY_BIN} bench builtin:earth-clear --warmup -1)
+sky_cli_test(bench_without_preset 2 "a PRESET is required \\(or --floor\\)" -- ${SKY_BIN} bench)
+sky_cli_test(bench_bad_preset 1 "broken\\.json: error: /mie/g: must be in \\[-0\\.999, 0\\.999\\], got 1\\.2$"
+  -- ${SKY_BIN} bench ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(bench_unknown_builtin 1 "builtin:venus: error: " -- ${SKY_BIN} bench builtin:venus --json)
+sky_cli_test(bench_set_out_of_range 1 "error: /mie/g: must be in \\[-0\\.999, 0\\.999\\], got 2$"
+  -- ${SKY_BIN} bench builtin:earth-clear --set /mie/g=2)
+sky_cli_test(bench_set_without_equals 2 "--set /mie/g: expected /json/pointer=value"
+  -- ${SKY_BIN} bench builtin:earth-clear --set /mie/g)
+sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:earth-clear --frobnicate)

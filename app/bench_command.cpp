@@ -1,0 +1,270 @@
+// `skyeditor bench PRESET`: renders warm-up frames then N timed frames headless and prints the median GPU
+// time of each pass and of the frame, and the wall time per frame; --floor times a bare full-screen pass.
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/command.h"
+#include "presets/builtin_presets.h"
+#include "presets/overrides.h"
+#include "renderer/gl/framebuffer.h"
+#include "renderer/gl/gl.h"
+#include "renderer/gl/gpu_timer.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/gl/program_cache.h"
+#include "renderer/gl/query.h"
+#include "renderer/gl/texture.h"
+#include "renderer/gl/vertex_array.h"
+#include "renderer/sky_renderer.h"
+
+namespace sky::app {
+namespace {
+
+struct BenchOptions {
+  std::string preset;
+  int width = 1280;
+  int height = 720;
+  int frames = 20;
+  int warmup = 3;
+  std::string projection = "perspective";
+  std::vector<std::string> overrides;
+  bool json = false;
+  bool floor = false;
+};
+
+// Medians of every timed frame: GPU time of the frame and of each pass, wall time of the frame.
+struct BenchResult {
+  double frame_ms = 0.0;
+  double wall_ms = 0.0;
+  std::map<std::string, double> passes_ms;
+};
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+// Runs `draw` warmup + frames times. Each frame: a GL_TIMESTAMP, the draw, glFinish, a GL_TIMESTAMP, so
+// the frame's GPU time includes whatever rasterization the driver deferred (llvmpipe defers it to glFinish);
+// the wall clock brackets the same span. The per-pass GL_TIME_ELAPSED queries of `pass_timer` are waited
+// for every frame, so each frame's values are exact. (A TIME_ELAPSED query cannot enclose the per-pass ones:
+// GL allows one active query per target, hence the timestamps.)
+BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void()>& draw) {
+  const gl::Query frame_begin = gl::Query::Create("bench frame begin", GL_TIMESTAMP);
+  const gl::Query frame_end = gl::Query::Create("bench frame end", GL_TIMESTAMP);
+  std::vector<double> frame_ms;
+  std::vector<double> wall_ms;
+  std::map<std::string, std::vector<double>> passes_ms;
+  for (int frame = 0; frame < warmup + frames; ++frame) {
+    glFinish();
+    const auto wall_begin = std::chrono::steady_clock::now();
+    glQueryCounter(frame_begin.id(), GL_TIMESTAMP);
+    draw();
+    glFinish();
+    glQueryCounter(frame_end.id(), GL_TIMESTAMP);
+    const auto wall_end = std::chrono::steady_clock::now();
+    pass_timer.Wait();
+    const std::uint64_t begin_ns = frame_begin.Result();
+    const std::uint64_t end_ns = frame_end.Result();
+    gl::CheckErrors("skyeditor bench");
+    if (frame < warmup) continue;
+    constexpr double kMsPerNs = 1e-6;
+    frame_ms.push_back(end_ns > begin_ns ? static_cast<double>(end_ns - begin_ns) * kMsPerNs : 0.0);
+    wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_begin).count());
+    for (const auto& [pass, ms] : pass_timer.LatestMsByPass()) passes_ms[pass].push_back(ms);
+  }
+  BenchResult result{Median(frame_ms), Median(wall_ms), {}};
+  for (const auto& [pass, values] : passes_ms) result.passes_ms[pass] = Median(values);
+  return result;
+}
+
+// The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
+// of the bench's size (solid_color.frag.glsl), timed as the pass "floor".
+BenchResult RunFloor(const BenchOptions& options) {
+  gl::ProgramCache programs;
+  const gl::Program& program = programs.Get({{"fullscreen.vert.glsl"}, {"solid_color.frag.glsl"}, {}});
+  const gl::VertexArray empty = gl::VertexArray::Create("bench floor fullscreen");
+  const gl::Texture target_texture =
+      gl::Texture::Create2D("bench floor hdr", options.width, options.height, gl::TextureFormat::kRGBA32F);
+  gl::Framebuffer target = gl::Framebuffer::Create("bench floor target");
+  target.AttachColor(0, target_texture);
+  target.CheckComplete();
+  gl::GpuTimer timer;
+  return RunFrames(options.warmup, options.frames, timer, [&] {
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glViewport(0, 0, options.width, options.height);
+    target.Bind();
+    program.Use();
+    {
+      const auto scope = timer.Measure("floor");
+      program.SetVec4("color", 0.25f, 0.5f, 1.0f, 1.0f);
+      gl::DrawFullscreenTriangle(empty);
+    }
+    gl::Framebuffer::BindDefault();
+  });
+}
+
+std::string Ms(double ms) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(3) << ms << " ms";
+  return text.str();
+}
+
+int Run(const BenchOptions& options, const CommandContext& context) {
+  const auto fail = [&](const std::string& message) {
+    context.err << "skyeditor bench: " << message << "\n";
+    return kExitFailure;
+  };
+  if (options.preset.empty() && !options.floor) {
+    context.err << "skyeditor bench: a PRESET is required (or --floor)\n";
+    return kExitUsage;
+  }
+
+  std::vector<presets::Override> overrides;
+  for (const std::string& text : options.overrides) {
+    const std::optional<presets::Override> parsed = presets::ParseOverride(text);
+    if (!parsed) {
+      context.err << "skyeditor bench: --set " << text << ": expected /json/pointer=value\n";
+      return kExitUsage;
+    }
+    overrides.push_back(*parsed);
+  }
+
+  // With --floor a preset is optional; one that is given must still load.
+  std::optional<core::Scene> scene;
+  if (!options.preset.empty()) {
+    presets::LoadResult loaded = presets::LoadPreset(options.preset);
+    if (loaded.Ok() && !overrides.empty()) loaded = presets::ApplyOverrides(*loaded.preset, overrides);
+    for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
+      context.err << options.preset << ": " << presets::SeverityName(diagnostic.severity) << ": "
+                  << diagnostic.ToString() << "\n";
+    }
+    if (!loaded.Ok()) return kExitFailure;
+    scene = loaded.preset->scene;
+  }
+  const render::Projection projection =
+      options.projection == "equirect" ? render::Projection::kEquirect : render::Projection::kPerspective;
+
+  std::optional<gl::HeadlessContext> gl_context;
+  try {
+    gl_context.emplace();
+  } catch (const gl::ContextError& error) {
+    return fail(std::string("no OpenGL context: ") + error.what());
+  }
+
+  BenchResult result;
+  int view_samples = 0;
+  int light_samples = 0;
+  try {
+    if (options.floor) {
+      result = RunFloor(options);
+    } else {
+      render::SkyRenderer renderer;
+      result = RunFrames(options.warmup, options.frames, renderer.timer(),
+                         [&] { renderer.Render(*scene, options.width, options.height, projection); });
+      view_samples = renderer.info().view_samples;
+      light_samples = renderer.info().light_samples;
+    }
+  } catch (const std::exception& error) {
+    return fail(std::string("benchmark failed: ") + error.what());
+  }
+
+  const std::string method = options.floor ? "floor" : "raymarch";
+  const char* const timing =
+      "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: GL_TIME_ELAPSED per pass; "
+      "wall_ms: steady clock over the same span; medians";
+  if (options.json) {
+    nlohmann::json report = {
+        {"preset", options.preset},
+        {"width", options.width},
+        {"height", options.height},
+        {"projection", options.floor ? "none" : render::ProjectionName(projection)},
+        {"frames", options.frames},
+        {"warmup", options.warmup},
+        {"method", method},
+        {"view_samples", view_samples},
+        {"light_samples", light_samples},
+        {"renderer", gl_context->renderer()},
+        {"frame_ms", result.frame_ms},
+        {"wall_ms", result.wall_ms},
+        {"passes", result.passes_ms},
+        {"timing", timing},
+    };
+    context.out << report.dump(2) << "\n";
+    return kExitOk;
+  }
+
+  if (options.floor) {
+    context.out << "bench floor: " << options.width << "x" << options.height
+                << " full-screen pass writing one colour into RGBA32F";
+  } else {
+    context.out << "bench " << options.preset << ": " << options.width << "x" << options.height << " "
+                << render::ProjectionName(projection) << ", method raymarch, " << view_samples
+                << " view samples, " << light_samples << " light samples";
+  }
+  context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
+  context.out << "frame (GPU, median): " << Ms(result.frame_ms)
+              << "; wall per frame (median): " << Ms(result.wall_ms) << "\n";
+  context.out << "passes (GPU, median):";
+  for (const auto& [pass, ms] : result.passes_ms) context.out << " " << pass << " " << Ms(ms);
+  context.out << "\n";
+  if (scene && scene->terrain.enabled && !options.floor) {
+    context.out << "note: terrain is not rendered yet; terrain.enabled is ignored\n";
+  }
+  context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command RegisterBenchCommand(CLI::App& root) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* command =
+      root.add_subcommand("bench", "Time a preset's frames headless: median GPU time per pass and per frame");
+  command->add_option("preset", options->preset, "Preset file, or builtin:NAME (optional with --floor)")
+      ->type_name("PRESET");
+  command->add_option("--width", options->width, "Image width in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
+  command->add_option("--height", options->height, "Image height in pixels")
+      ->check(CLI::Range(1, 16384))
+      ->capture_default_str();
+  command->add_option("--frames", options->frames, "Timed frames")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--warmup", options->warmup, "Untimed frames first (shader compiles, caches)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
+      ->check(CLI::IsMember({"perspective", "equirect"}))
+      ->capture_default_str();
+  command
+      ->add_option("--set", options->overrides,
+                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
+                   "repeatable")
+      ->type_name("POINTER=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
+  command->add_flag("--json", options->json, "Print one JSON object instead of text");
+  command->add_flag("--floor", options->floor,
+                    "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
+  command->footer(
+      "Frame time: GL_TIMESTAMP queries around each frame ending in glFinish; wall time over the same span. "
+      "Exit codes: 0 measured, 1 the preset or the benchmark failed, 2 bad command line.");
+  return {command, [options](const CommandContext& context) { return Run(*options, context); }};
+}
+
+}  // namespace sky::app

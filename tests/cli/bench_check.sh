@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs `skyeditor bench ARGS... --json` and checks the JSON: the keys, positive times, the sizes asked for.
+#   bench_check.sh SKYEDITOR EXPECTED_METHOD [BENCH ARGS...]
+# The command's stderr is printed, so ctest can skip on "no OpenGL context".
+set -u
+bin=$1 method=$2
+shift 2
+json=$("$bin" bench "$@" --json)
+code=$?
+if [ "$code" -ne 0 ]; then
+  echo "FAIL: exit code $code, expected 0"
+  exit 1
+fi
+printf '%s\n' "$json"
+BENCH_METHOD="$method" python3 -c '
+import json, os, sys
+d = json.load(sys.stdin)
+for key in ("frame_ms", "wall_ms", "passes", "width", "height", "frames", "renderer", "method",
+            "view_samples", "light_samples"):
+    assert key in d, "missing key " + key
+for key in ("frame_ms", "wall_ms", "width", "height", "frames"):
+    assert isinstance(d[key], (int, float)) and d[key] > 0, key + " is not a positive number: " + repr(d[key])
+assert d["passes"], "no passes"
+for name, ms in d["passes"].items():
+    assert isinstance(ms, (int, float)) and ms > 0, "pass " + name + " is not positive: " + repr(ms)
+assert d["method"] == os.environ["BENCH_METHOD"], "method " + d["method"]
+assert isinstance(d["renderer"], str) and d["renderer"], "empty renderer"
+print("ok")
+' <<<"$json" || { echo "FAIL: bad JSON report"; exit 1; }
