@@ -55,11 +55,13 @@ double Median(std::vector<double> values) {
   return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
-// Runs `draw` warmup + frames times. Each frame: a GL_TIMESTAMP, the draw, glFinish, a GL_TIMESTAMP, so
-// the frame's GPU time includes whatever rasterization the driver deferred (llvmpipe defers it to glFinish);
-// the wall clock brackets the same span. The per-pass GL_TIME_ELAPSED queries of `pass_timer` are waited
-// for every frame, so each frame's values are exact. (A TIME_ELAPSED query cannot enclose the per-pass ones:
-// GL allows one active query per target, hence the timestamps.)
+// Runs `draw` warmup + frames times. Each frame: a GL_TIMESTAMP and a flush, the draw, glFinish, a
+// GL_TIMESTAMP, so the frame's GPU time includes whatever rasterization the driver deferred (llvmpipe defers
+// it to glFinish); the wall clock brackets the same span. Without the flush llvmpipe stamps the first
+// timestamp when its threads reach it among the frame's tiles, late (docs/performance.md). The per-pass
+// GL_TIME_ELAPSED queries of `pass_timer` are waited for every frame, so each frame's values are exact. (A
+// TIME_ELAPSED query cannot enclose the per-pass ones: GL allows one active query per target, hence the
+// timestamps.)
 BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void()>& draw) {
   const gl::Query frame_begin = gl::Query::Create("bench frame begin", GL_TIMESTAMP);
   const gl::Query frame_end = gl::Query::Create("bench frame end", GL_TIMESTAMP);
@@ -70,6 +72,7 @@ BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const st
     glFinish();
     const auto wall_begin = std::chrono::steady_clock::now();
     glQueryCounter(frame_begin.id(), GL_TIMESTAMP);
+    glFlush();  // llvmpipe: runs the timestamp now, not when the frame's first scene is rasterized
     draw();
     glFinish();
     glQueryCounter(frame_end.id(), GL_TIMESTAMP);
