@@ -73,12 +73,16 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   EncodedImage image;
   std::string sky_ms;
   std::string tonemap_ms;
+  std::string terrain_ms;
+  render::RenderInfo renderer_info;
   try {
     render::SkyRenderer renderer;
     renderer.Render(scene, options.width, options.height, projection);
     renderer.timer().Wait();
     sky_ms = FormatMs(renderer.timer(), "sky");
     tonemap_ms = FormatMs(renderer.timer(), "tonemap");
+    terrain_ms = FormatMs(renderer.timer(), "terrain");
+    renderer_info = renderer.info();
     if (IsLinear(*format)) {
       const std::vector<float> pixels = renderer.ReadLinearRgba();
       image = *format == ImageFormat::kHdr ? EncodeHdr(pixels, options.width, options.height)
@@ -101,10 +105,12 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   if (scene.render.method == core::Method::kLut) {
     context.out << "note: render.method \"lut\" is not implemented yet; rendered with the raymarch\n";
   }
-  if (scene.terrain.enabled) {
-    context.out << "note: terrain is not rendered yet; terrain.enabled is ignored\n";
+  if (scene.terrain.enabled && !renderer_info.terrain) {
+    context.out
+        << "note: equirect images draw no terrain (only the planet's ground); terrain.enabled is ignored\n";
   }
-  context.out << "GPU: " << sky_ms << ", " << tonemap_ms << "\n";
+  context.out << "GPU: " << (renderer_info.terrain ? terrain_ms + ", " : std::string()) << sky_ms << ", "
+              << tonemap_ms << "\n";
   context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
   context.out << "wrote " << options.output << " (" << ImageFormatName(*format)
               << (IsLinear(*format) ? ", linear radiance" : ", tone-mapped sRGB") << ")\n";
@@ -142,7 +148,7 @@ Command RegisterRenderCommand(CLI::App& root) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->allow_extra_args(false);
   command->footer(
-      "Terrain is not rendered yet (terrain.enabled is ignored). Exit codes: 0 written, 1 the render or the "
+      "Terrain is drawn in perspective images only. Exit codes: 0 written, 1 the render or the "
       "write failed (nothing is written), 2 bad command line.");
   return {command, [options](const CommandContext& context) { return Run(*options, context); }};
 }

@@ -71,6 +71,9 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   params.samples = glm::ivec4(std::max(scene.render.view_samples, 1), std::max(scene.render.light_samples, 0),
                               projection == Projection::kEquirect ? 1 : 0, disk ? 1 : 0);
   params.viewport = glm::vec4(static_cast<float>(width), static_cast<float>(height), 0.0f, 0.0f);
+  params.camera_position_km = Vec4(from_center + core::PlanetCenter(radius), 0.0);
+  params.ground_albedo = Vec4(atmosphere.planet.ground_albedo, kAmbientFraction);
+  params.terrain_albedo = Vec4(scene.terrain.albedo, 0.0);
   return params;
 }
 

@@ -28,14 +28,25 @@ struct alignas(16) SkyParams {
   glm::ivec4 samples;               // x: view samples; y: light samples; z: projection (0 perspective,
                                     // 1 equirect); w: sun disk shown (0 or 1)
   glm::vec4 viewport;               // xy: target size (pixels)
+  glm::vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km)
+  glm::vec4 ground_albedo;          // rgb: planet ground albedo; w: ambient fraction kAmbientFraction
+  glm::vec4 terrain_albedo;         // rgb: terrain albedo; w: unused
 };
-static_assert(sizeof(SkyParams) == 13 * 16);
+static_assert(sizeof(SkyParams) == 16 * 16);
 static_assert(offsetof(SkyParams, camera_forward) == 16);
 static_assert(offsetof(SkyParams, sun_direction) == 64);
 static_assert(offsetof(SkyParams, rayleigh_scattering) == 96);
 static_assert(offsetof(SkyParams, planet) == 160);
 static_assert(offsetof(SkyParams, samples) == 176);
 static_assert(offsetof(SkyParams, viewport) == 192);
+static_assert(offsetof(SkyParams, camera_position_km) == 208);
+static_assert(offsetof(SkyParams, terrain_albedo) == 240);
+
+// The ambient term of the ground and terrain shading: the sky's irradiance on a horizontal surface
+// taken as this fraction of the sun's irradiance times the sun's transmittance to the point (a crude
+// stand-in for the sky dome's integral; a clear sky gives roughly 0.1–0.2 of the direct beam at
+// mid elevations). A tilted surface gets (1 + N.up) / 2 of it (docs/conventions.md).
+inline constexpr double kAmbientFraction = 0.1;
 
 // The block for `scene` drawn at width x height. The camera is moved onto the ground if below it;
 // its position relative to the planet centre and its altitude are computed in double first.

@@ -19,6 +19,15 @@ gl::ProgramKey SkyProgramKey(const core::Scene& scene) {
   return key;
 }
 
+gl::ProgramKey TerrainProgramKey(const core::Scene& scene) {
+  gl::ProgramKey key{{"atmosphere_common.glsl", "terrain.vert.glsl"},
+                     {"atmosphere_common.glsl", "terrain.frag.glsl"},
+                     {{"TERRAIN", ""}}};
+  if (scene.atmosphere.mie.phase == core::MiePhase::kHenyeyGreenstein) key.defines["MIE_PHASE_HG"] = "";
+  if (scene.render.light_samples > 0) key.defines["LIGHT_MARCH"] = "";
+  return key;
+}
+
 gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap) {
   gl::ProgramKey key{{"fullscreen.vert.glsl"}, {"tonemap.frag.glsl"}, {}};
   switch (tonemap) {
@@ -58,8 +67,10 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   if (hdr_ && hdr_.width() == width && hdr_.height() == height) return;
   hdr_ = gl::Texture::Create2D("sky hdr", width, height, gl::TextureFormat::kRGBA32F);
   hdr_.SetFilter(GL_NEAREST);
+  depth_stencil_ = gl::Renderbuffer::Create("sky depth stencil", GL_DEPTH24_STENCIL8, width, height);
   hdr_target_ = gl::Framebuffer::Create("sky hdr target");
   hdr_target_.AttachColor(0, hdr_);
+  hdr_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   hdr_target_.CheckComplete();
   display_ = gl::Texture::Create2D("sky display", width, height, gl::TextureFormat::kRGBA8);
   display_target_ = gl::Framebuffer::Create("sky display target");
@@ -72,25 +83,57 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   EnsureTargets(width, height);
   const SkyParams params = MakeSkyParams(scene, width, height, projection);
   params_.Update(params);
-  info_ = {width, height, projection, params.samples.x, params.samples.y};
+  const bool terrain = scene.terrain.enabled && projection == Projection::kPerspective;
+  info_ = {width, height, projection, params.samples.x, params.samples.y, terrain};
 
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
   glViewport(0, 0, width, height);
-  // Programs first: compiling a variant is CPU work that the GPU timers should not straddle.
+  // Programs and the mesh first: compiling a variant and building the mesh are CPU work that the GPU
+  // timers should not straddle.
   const gl::Program& sky = programs_.Get(SkyProgramKey(scene));
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
+  const gl::Program* terrain_program = nullptr;
+  if (terrain) {
+    terrain_program = &programs_.Get(TerrainProgramKey(scene));
+    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
+  }
   // Clearing before the first timer starts also gives Mesa's llvmpipe a scene to date the query
   // from: its first GL_TIME_ELAPSED query of a context otherwise counts from time 0 (boot).
   hdr_target_.Bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  if (terrain) {
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    const auto scope = timer_.Measure("terrain");
+    // Nearest surface wins (depth test on the fragment's log distance); every covered pixel gets stencil 1.
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    terrain_program->Use();
+    gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
+    terrain_mesh_.Draw();
+    glDisable(GL_DEPTH_TEST);
+    // The sky pass then draws only where stencil is still 0: it never overwrites terrain.
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   {
     const auto scope = timer_.Measure("sky");
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
     gl::DrawFullscreenTriangle(empty_);
   }
+  glDisable(GL_STENCIL_TEST);
   {
     const auto scope = timer_.Measure("tonemap");
     display_target_.Bind();

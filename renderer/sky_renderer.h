@@ -1,5 +1,6 @@
-// SkyRenderer: draws a scene's sky by raymarched single scattering into an RGBA32F HDR target (linear
-// radiance), then tone-maps it into an RGBA8 display target. Needs a current GL 3.3 core context.
+// SkyRenderer: draws a scene's terrain (lit, with aerial perspective) and its sky by raymarched single
+// scattering (with the shaded planet ground) into an RGBA32F HDR target (linear radiance), then tone-maps
+// it into an RGBA8 display target. Needs a current GL 3.3 core context.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include "renderer/gl/uniform_buffer.h"
 #include "renderer/gl/vertex_array.h"
 #include "renderer/sky_params.h"
+#include "renderer/terrain_mesh_buffers.h"
 
 namespace sky::render {
 
@@ -24,6 +26,7 @@ struct RenderInfo {
   Projection projection = Projection::kPerspective;
   int view_samples = 0;
   int light_samples = 0;  // 0: light march off (sun path treated as unattenuated)
+  bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
 };
 
 const char* ProjectionName(Projection projection);
@@ -33,8 +36,11 @@ class SkyRenderer {
   // Builds nothing yet: programs are compiled on first use, targets sized on the first Render.
   SkyRenderer();
 
-  // Sky pass ("sky") then tone-map pass ("tonemap"), each timed. The targets are re-created only
-  // when the size changes. Terrain is not drawn yet; render.method "lut" draws the raymarch.
+  // Terrain pass ("terrain", when terrain.enabled and the projection is perspective), sky pass ("sky")
+  // on the pixels the terrain left uncovered (stencil), then tone-map pass ("tonemap"), each timed. The
+  // targets are re-created only when the size changes, the terrain mesh only when the terrain or the
+  // planet radius change. render.method "lut" draws the raymarch. Equirect images draw no terrain (its
+  // triangles would need splitting at the seam and poles), only the planet's ground.
   // Throws std::invalid_argument for a non-positive size.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
 
@@ -45,6 +51,7 @@ class SkyRenderer {
 
   const RenderInfo& info() const noexcept { return info_; }
   const gl::GpuTimer& timer() const noexcept { return timer_; }
+  const TerrainMeshBuffers& terrain_mesh() const noexcept { return terrain_mesh_; }
   gl::GpuTimer& timer() noexcept { return timer_; }
 
  private:
@@ -54,7 +61,9 @@ class SkyRenderer {
   gl::VertexArray empty_;
   gl::UniformBuffer<SkyParams> params_;
   gl::Texture hdr_;
+  gl::Renderbuffer depth_stencil_;  // terrain depth test; stencil 1 where terrain covers the pixel
   gl::Framebuffer hdr_target_;
+  TerrainMeshBuffers terrain_mesh_;
   gl::Texture display_;
   gl::Framebuffer display_target_;
   gl::GpuTimer timer_;

@@ -1,5 +1,6 @@
 // Atmosphere parameters (the SkyParams block, mirrored by sky::render::SkyParams in
-// renderer/sky_params.h), densities, phase functions and stable ray–sphere roots for the sky passes.
+// renderer/sky_params.h), densities, phase functions, stable ray–sphere roots, and the view-ray
+// integrator and ground shading that the sky and terrain passes share.
 layout(std140) uniform SkyParams {
   vec4 camera_from_center_km;  // xyz: camera minus planet centre (km), clamped above ground; w: its length (km)
   vec4 camera_forward;         // xyz: unit view direction at the image centre; w: unused
@@ -16,6 +17,9 @@ layout(std140) uniform SkyParams {
   ivec4 samples;               // x: view samples; y: light samples; z: projection (0 perspective,
                                // 1 equirect); w: sun disk shown (0 or 1)
   vec4 viewport;               // xy: target size (pixels); zw: unused
+  vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km); w: unused
+  vec4 ground_albedo;          // rgb: the planet's ground albedo (unitless); w: ambient fraction (unitless)
+  vec4 terrain_albedo;         // rgb: the terrain's albedo (unitless); w: unused
 };
 
 const float kPi = 3.14159265358979;
@@ -71,4 +75,141 @@ float MiePhase(float c, float g) {
 #else
   return 3.0 / (8.0 * kPi) * (1.0 - g * g) * (1.0 + c * c) / ((2.0 + g * g) * k32);
 #endif
+}
+
+// Transmittance from a point at altitude h and radius r toward the sun, b = dot(point - centre, sun);
+// 0 in the planet's shadow.
+vec3 SunTransmittance(float h, float r, float b) {
+  float ground_t0;
+  float ground_t1;
+  if (b < 0.0 && SolveSphere(b, h * (r + planet.x), ground_t0, ground_t1)) return vec3(0.0);
+#ifdef LIGHT_MARCH
+  float top_t0;
+  float top_t1;
+  SolveSphere(b, (h - planet.y) * (r + planet.x + planet.y), top_t0, top_t1);
+  // Segment boundaries L (k / M)^2: the densest air is at the start, by the sample point.
+  float length_km = max(top_t1, 0.0);
+  float m = float(samples.y);
+  float previous = 0.0;
+  vec3 depth = vec3(0.0);
+  for (int i = 0; i < samples.y; ++i) {
+    float v = float(i + 1) / m;
+    float next = length_km * v * v;
+    depth += Extinction(Densities(AltitudeAlong(h, r, b, 0.5 * (previous + next)))) * (next - previous);
+    previous = next;
+  }
+  return exp(-depth);
+#else
+  // LIGHT_MARCH off (light_samples = 0): the sun path is treated as unattenuated. A cheap
+  // approximation that is wrong at sunset; only the planet's shadow is kept.
+  return vec3(1.0);
+#endif
+}
+
+// (1 - exp(-sigma dt)) / sigma: the analytic integral of a segment with constant extinction
+// (Hillaire 2015, "Physically based and unified volumetric rendering"), bounded for any optical
+// depth; a series where sigma dt is small, since 1 - exp(-x) cancels in float there.
+vec3 SegmentIntegral(vec3 sigma, float dt) {
+  vec3 x = sigma * dt;
+  vec3 series = dt * (1.0 - x * (0.5 - x / 6.0));
+  vec3 exact = (1.0 - exp(-x)) / max(sigma, vec3(1e-30));
+  return mix(exact, series, lessThan(x, vec3(1e-2)));
+}
+
+// What the view march returns: in-scattered radiance per unit of sun irradiance, the transmittance
+// from the camera to the segment's end, whether the ray ends on the planet's sphere, and where the
+// segment ends (km along the ray; 0 when the ray misses the atmosphere).
+struct ViewMarch {
+  vec3 inscatter;
+  vec3 transmittance;
+  bool hits_ground;
+  float t_end;
+};
+
+// Single scattering along the unit view direction d from the camera, up to t_limit km (the terrain's
+// distance, or a huge value for the open sky), stopped by the top of the atmosphere and the ground.
+// Segment boundaries t_begin + L (k / N)^2 from a camera inside the atmosphere, where the densest air
+// is near the camera; uniform from a camera in space. Each segment is integrated analytically at its
+// midpoint (SegmentIntegral), with the planet's shadow and the light march toward the sun there.
+ViewMarch MarchView(vec3 d, float t_limit) {
+  vec3 s = sun_direction.xyz;
+  vec3 oc = camera_from_center_km.xyz;
+  float r0 = camera_from_center_km.w;
+  float h0 = planet.w;
+  float ground_radius = planet.x;
+  float top_height = planet.y;
+  float b = dot(oc, d);
+  float b_sun0 = dot(oc, s);
+  float d_dot_s = dot(d, s);
+  float cos_theta = clamp(d_dot_s, -1.0, 1.0);
+  float g = mie_extinction.w;
+  vec3 rayleigh = rayleigh_scattering.rgb * RayleighPhase(cos_theta);
+  vec3 mie = mie_scattering.rgb * MiePhase(cos_theta, g);
+
+  ViewMarch march;
+  march.inscatter = vec3(0.0);
+  march.transmittance = vec3(1.0);
+  march.hits_ground = false;
+  march.t_end = 0.0;
+  vec3 depth = vec3(0.0);  // optical depth from the camera (or the atmosphere's entry) so far
+  float top_t0;
+  float top_t1;
+  if (SolveSphere(b, (h0 - top_height) * (r0 + ground_radius + top_height), top_t0, top_t1) && top_t1 > 0.0) {
+    float t_begin = max(top_t0, 0.0);
+    float t_end = top_t1;
+    float ground_t0;
+    float ground_t1;
+    if (b < 0.0 && SolveSphere(b, h0 * (r0 + ground_radius), ground_t0, ground_t1)) {
+      march.hits_ground = true;
+      t_end = min(t_end, max(ground_t0, 0.0));
+    }
+    t_end = min(t_end, t_limit);
+    march.t_end = max(t_end, 0.0);
+    if (t_end > t_begin) {
+      float length_km = t_end - t_begin;
+      float n = float(samples.x);
+      bool quadratic = top_t0 <= 0.0;
+      float previous = 0.0;
+      for (int i = 0; i < samples.x; ++i) {
+        float u = float(i + 1) / n;
+        float next = length_km * (quadratic ? u * u : u);
+        float dt = next - previous;
+        float t = t_begin + 0.5 * (previous + next);
+        previous = next;
+        float w = t * (t + 2.0 * b);
+        float r = sqrt(max(r0 * r0 + w, 0.0));
+        float h = max(h0 + w / max(r + r0, 1e-30), 0.0);
+        vec3 densities = Densities(h);
+        vec3 sigma = Extinction(densities);
+        vec3 sun = SunTransmittance(h, max(r, ground_radius), b_sun0 + t * d_dot_s);
+        vec3 source = (rayleigh * densities.x + mie * densities.y) * sun;
+        march.inscatter += exp(-depth) * source * SegmentIntegral(sigma, dt);
+        depth += sigma * dt;
+      }
+    }
+  }
+  march.transmittance = exp(-depth);
+  return march;
+}
+
+// Radiance leaving a Lambertian surface point (per unit of sun irradiance times sun_irradiance):
+// albedo / pi x E x T_sun x (max(0, N.L) + ambient), T_sun the transmittance to the sun from the point
+// (0 in the planet's shadow). The ambient term stands in for the sky's irradiance: a fixed fraction
+// (ground_albedo.w) of the sun's irradiance times the same T_sun, weighted by the visible fraction
+// (1 + N.up) / 2 of the sky hemisphere. No self-shadowing of the terrain. h, r: the point's altitude
+// and radius (km); b_sun = dot(point - centre, sun); n: unit normal; up: unit radial direction.
+vec3 SurfaceRadiance(vec3 albedo, float h, float r, float b_sun, vec3 n, vec3 up) {
+  vec3 sun = SunTransmittance(max(h, 0.0), max(r, planet.x), b_sun);
+  float direct = max(dot(n, sun_direction.xyz), 0.0);
+  float ambient = ground_albedo.w * 0.5 * (1.0 + clamp(dot(n, up), -1.0, 1.0));
+  return albedo / kPi * sun_irradiance.rgb * sun * (direct + ambient);
+}
+
+// Radiance above this is clamped; non-finite and negative values become 0, so every pixel is finite.
+const float kMaxRadiance = 1e30;
+
+float Sanitize(float v) { return v >= 0.0 && v <= kMaxRadiance ? v : (v > kMaxRadiance ? kMaxRadiance : 0.0); }
+
+vec4 SanitizedColor(vec3 radiance) {
+  return vec4(Sanitize(radiance.r), Sanitize(radiance.g), Sanitize(radiance.b), 1.0);
 }

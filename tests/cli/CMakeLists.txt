@@ -99,9 +99,16 @@ sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such 
   -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
 set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
-  "render.method \"lut\" is not implemented yet" "terrain is not rendered yet" "^GPU: sky .*tonemap" "^GL_RENDERER: "
+  "render.method \"lut\" is not implemented yet" "^GPU: terrain .*, sky .*, tonemap" "^GL_RENDERER: "
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
 set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+# Equirect images draw no terrain, and say so; with terrain off there is no terrain timing.
+sky_cli_test(render_equirect_notes_no_terrain 0 "note: equirect images draw no terrain" "^GPU: sky .*, tonemap"
+  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --projection equirect)
+set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+sky_cli_test(render_terrain_off_has_no_terrain_pass 0 "^GPU: sky .*, tonemap" "!terrain"
+  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /terrain/enabled=false)
+set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 # --set takes one value per use, anywhere on the line, and every use applies.
 sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:earth-clear --set /mie/g=0.7)
 sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"

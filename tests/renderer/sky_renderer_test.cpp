@@ -1,5 +1,6 @@
-// The GPU raymarch (SkyRenderer) against the double-precision CPU reference at probe directions,
-// its convergence in the sample counts, finiteness on stiff and extreme scenes, and image properties.
+// The GPU raymarch (SkyRenderer) against the double-precision CPU reference at probe directions (sky,
+// and ground pixels with the ground term added on the CPU), its convergence in the sample counts,
+// finiteness on stiff and extreme scenes, and image properties. Terrain is off here except where said.
 #include "renderer/sky_renderer.h"
 
 #include <gtest/gtest.h>
@@ -22,10 +23,43 @@ namespace {
 
 using gl::test::GlTest;
 
+// A built-in preset with its terrain turned off: the reference has no terrain (tests/renderer/
+// terrain_test.cpp covers it).
 core::Scene Builtin(const std::string& name) {
   const presets::LoadResult result = presets::LoadBuiltinPreset(name);
   EXPECT_TRUE(result.Ok()) << name;
-  return result.Ok() ? result.preset->scene : core::Scene{};
+  core::Scene scene = result.Ok() ? result.preset->scene : core::Scene{};
+  scene.terrain.enabled = false;
+  return scene;
+}
+
+// The default scene without terrain.
+core::Scene SkyOnly() {
+  core::Scene scene;
+  scene.terrain.enabled = false;
+  return scene;
+}
+
+// What the renderer should show in a direction, in double: the reference's single scattering plus,
+// where the ray ends on the ground, the shaded ground seen through the air —
+// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction) x T(camera -> p), the model of
+// SurfaceRadiance in atmosphere_common.glsl (on the sphere N = up, so the sky-view weight is 1).
+glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                            const glm::dvec3& direction, const glm::dvec3& sun) {
+  glm::dvec3 radiance =
+      reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance);
+  core::ReferenceIntegrator::Segment segment{};
+  if (!reference.ViewSegment(scene.camera.position_km, direction, &segment) || !segment.hits_ground) {
+    return radiance;
+  }
+  const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
+  const glm::dvec3 ground = segment.origin + segment.t_end * direction;
+  const glm::dvec3 up = glm::normalize(ground - core::PlanetCenter(scene.atmosphere.planet.radius_km));
+  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(ground, sun);
+  const double lit = std::max(glm::dot(up, sun), 0.0) + kAmbientFraction;
+  radiance += scene.atmosphere.planet.ground_albedo / core::kPi * scene.sun.irradiance * sun_transmittance *
+              lit * reference.Transmittance(begin, ground);
+  return radiance;
 }
 
 // 64 x 32 equirect: every probe pixel below is one the shader draws; a small image keeps the
@@ -49,10 +83,10 @@ double Percentile(std::vector<double> values, double fraction) {
 }
 
 // Renders `scene` as a linear equirect image and compares it at the probe pixels with the
-// reference. Relative error per probe: |gpu - ref| / |ref| over the RGB vector. Skipped: probes
-// within 5 degrees of the sun (the disk and the Mie peak, where the phase function is steep) and
-// probes whose reference is below 1e-3 of the median reference over the probes (black ground,
-// night side: a relative error there means nothing).
+// reference (ExpectedRadiance: ground pixels include the ground term). Relative error per probe: |gpu - ref|
+// / |ref| over the RGB vector. Skipped: probes within 5 degrees of the sun (the disk and the Mie peak, where
+// the phase function is steep) and probes whose reference is below 1e-3 of the median reference over the
+// probes (the night side, ground in the planet's shadow: a relative error there means nothing).
 ErrorStats CompareWithReference(const core::Scene& scene) {
   SkyRenderer renderer;
   renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
@@ -69,8 +103,7 @@ ErrorStats CompareWithReference(const core::Scene& scene) {
       if (glm::dot(direction, sun) > cos_skip) continue;
       const std::size_t p = (static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4;
       gpu.emplace_back(image[p], image[p + 1], image[p + 2]);
-      ref.push_back(
-          reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance));
+      ref.push_back(ExpectedRadiance(reference, scene, direction, sun));
     }
   }
   std::vector<double> norms;
@@ -101,23 +134,23 @@ std::vector<ReferenceCase> ReferenceCases() {
   for (const char* name : {"earth-clear", "earth-sunset", "earth-hazy", "mars"}) {
     cases.push_back({name, Builtin(name)});
   }
-  core::Scene sun_1;
+  core::Scene sun_1 = SkyOnly();
   sun_1.sun.elevation_deg = 1.0;
   cases.push_back({"sun_at_1deg", sun_1});
-  core::Scene sun_minus_2;
+  core::Scene sun_minus_2 = SkyOnly();
   sun_minus_2.sun.elevation_deg = -2.0;
   cases.push_back({"sun_at_minus_2deg", sun_minus_2});
-  core::Scene at_80km;
+  core::Scene at_80km = SkyOnly();
   at_80km.camera.position_km = {0.0, 80.0, 0.0};
   cases.push_back({"camera_at_80km", at_80km});
-  core::Scene at_1000km;
+  core::Scene at_1000km = SkyOnly();
   at_1000km.camera.position_km = {0.0, 1000.0, 0.0};
   cases.push_back({"camera_at_1000km", at_1000km});
-  core::Scene mie_only;
+  core::Scene mie_only = SkyOnly();
   mie_only.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
   mie_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
   cases.push_back({"mie_only", mie_only});
-  core::Scene rayleigh_only;
+  core::Scene rayleigh_only = SkyOnly();
   rayleigh_only.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
@@ -219,7 +252,8 @@ std::vector<StiffCase> StiffCases() {
 
 class StiffTest : public GlTest, public ::testing::WithParamInterface<StiffCase> {};
 
-// No NaN or Inf reaches a pixel, in either projection, with and without the light march.
+// No NaN or Inf reaches a pixel, in either projection, with and without the light march. These scenes
+// keep the default terrain on, so the perspective renders draw it too.
 TEST_P(StiffTest, EveryPixelIsFinite) {
   core::Scene scene = GetParam().scene;
   SkyRenderer renderer;
@@ -239,7 +273,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, StiffTest, ::testing::ValuesIn(StiffCases()),
 // Mirroring the sun's azimuth (a -> -a) mirrors the equirect image left to right: column i looks
 // at azimuth -(azimuth of column W - 1 - i). Float tolerance: 1e-4 relative.
 TEST_F(GlTest, MirroredSunAzimuthMirrorsTheImage) {
-  core::Scene scene;
+  core::Scene scene = SkyOnly();
   scene.sun.elevation_deg = 8.0;
   scene.sun.azimuth_deg = 40.0;
   SkyRenderer renderer;
@@ -262,9 +296,10 @@ TEST_F(GlTest, MirroredSunAzimuthMirrorsTheImage) {
   EXPECT_EQ(mismatches, 0);
 }
 
-// Zero coefficients, sun disk off: every pixel is exactly black.
+// Zero coefficients, sun disk off, black ground: every pixel is exactly black.
 TEST_F(GlTest, ZeroCoefficientsGiveABlackSky) {
-  core::Scene scene;
+  core::Scene scene = SkyOnly();
+  scene.atmosphere.planet.ground_albedo = core::Rgb(0.0);
   scene.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
   scene.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
   scene.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
@@ -283,7 +318,7 @@ TEST_F(GlTest, ZeroCoefficientsGiveABlackSky) {
 // The sun disk: radiance E / (pi a^2) x transmittance where the view is inside the disk, and it
 // is hidden below the horizon.
 TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
-  core::Scene scene;
+  core::Scene scene = SkyOnly();
   scene.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
   scene.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
   scene.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
@@ -303,10 +338,11 @@ TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
   EXPECT_EQ(renderer.ReadLinearRgba()[(4 * 8 + 4) * 4], 0.0f);
 }
 
-// The display image, for each tone map: 8-bit, row 0 at the top (bright sky above, the ground and
-// its thin air below), opaque.
+// The display image, for each tone map: 8-bit, row 0 at the top (bright sky above, a black ground
+// and its thin air below: a lit ground's blue is too close to the zenith's to tell them apart), opaque.
 TEST_F(GlTest, DisplayImageIsToneMappedTopDown) {
-  core::Scene scene;
+  core::Scene scene = SkyOnly();
+  scene.atmosphere.planet.ground_albedo = core::Rgb(0.0);
   scene.sun.show_disk = false;
   scene.camera.exposure_ev = 3.0;
   SkyRenderer renderer;
@@ -342,7 +378,7 @@ TEST_F(GlTest, BrighterSunScalesRadianceLinearly) {
 // The perspective mapping: the shader's pixel directions are PerspectiveDirection's (checked
 // through the reference at every 4th pixel of a 64 x 36 view with yaw, pitch and a wide field).
 TEST_F(GlTest, PerspectiveMatchesCpuReference) {
-  core::Scene scene = HighSamples(core::Scene{});
+  core::Scene scene = HighSamples(SkyOnly());
   scene.camera.yaw_deg = 120.0;
   scene.camera.pitch_deg = 20.0;
   scene.camera.fov_y_deg = 90.0;
@@ -357,11 +393,10 @@ TEST_F(GlTest, PerspectiveMatchesCpuReference) {
   std::vector<double> errors;
   for (int j = 2; j < kH; j += 4) {
     for (int i = 2; i < kW; i += 4) {
-      const glm::dvec3 ref = reference.SingleScattering(scene.camera.position_km,
-                                                        PerspectiveDirection(scene.camera, i, j, kW, kH), sun,
-                                                        scene.sun.irradiance);
+      const glm::dvec3 ref =
+          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH), sun);
       const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
-      ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or lit air in front of the ground
+      ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or the lit ground
       errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /
                        glm::length(ref));
     }
