@@ -1,7 +1,9 @@
-# Renderer tests (label gl): the GPU raymarch against the CPU reference, convergence, robustness and
-# image properties, on the headless context of tests/gl (exit 77, skipped, when none can be made).
+# Renderer tests (label gl): the GPU raymarch against the CPU reference, convergence, robustness,
+# image properties, the terrain pass and the shaded ground, on the headless context of tests/gl (exit 77,
+# skipped, when none can be made).
 add_executable(sky_renderer_tests
   sky_renderer_test.cpp
+  terrain_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gl/gl_test_main.cpp
 )
 target_link_libraries(sky_renderer_tests PRIVATE sky::renderer sky::presets GTest::gmock GTest::gtest)

@@ -1,0 +1,238 @@
+// The terrain pass and the shaded ground: coverage and the untouched sky above, aerial perspective
+// (far hills fade toward the horizon sky), finiteness (also from inside a hill), mesh rebuilds only
+// on change, and the lit planet ground from 10 km and from orbit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/core/geometry.h"
+#include "renderer/core/reference_integrator.h"
+#include "renderer/core/terrain.h"
+#include "renderer/sky_renderer.h"
+#include "tests/gl/gl_test_context.h"
+
+namespace sky::render {
+namespace {
+
+using gl::test::GlTest;
+
+glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j) {
+  const std::size_t p =
+      (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
+  return {image[p], image[p + 1], image[p + 2]};
+}
+
+bool AllFinite(const std::vector<float>& pixels) {
+  return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
+}
+
+// The default scene (camera 1.5 km up, terrain of 40 km up to 1.2 km high) without the sun disk.
+core::Scene DefaultScene() {
+  core::Scene scene;
+  scene.sun.show_disk = false;
+  return scene;
+}
+
+// Every terrain point lies below the camera's height (1.2 km hills, camera at 1.5 km, and the planet
+// curves away), so every pixel looking above the horizontal must be the sky alone, bit for bit; the
+// pixels looking down more than 6 degrees land on the terrain square and must change.
+TEST_F(GlTest, TerrainCoversThePixelsBelowAndLeavesTheSkyAbove) {
+  constexpr int kW = 96;
+  constexpr int kH = 54;
+  core::Scene scene = DefaultScene();
+  SkyRenderer renderer;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  EXPECT_TRUE(renderer.info().terrain);
+  const std::vector<float> with_terrain = renderer.ReadLinearRgba();
+  scene.terrain.enabled = false;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  EXPECT_FALSE(renderer.info().terrain);
+  const std::vector<float> without = renderer.ReadLinearRgba();
+  int sky = 0;
+  int sky_changed = 0;
+  int below = 0;
+  int below_changed = 0;
+  for (int j = 0; j < kH; ++j) {
+    for (int i = 0; i < kW; ++i) {
+      const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
+      const bool changed = Pixel(with_terrain, kW, i, j) != Pixel(without, kW, i, j);
+      if (direction.y > 0.0) {
+        ++sky;
+        sky_changed += changed ? 1 : 0;
+      } else if (direction.y < -0.1) {
+        ++below;
+        below_changed += changed ? 1 : 0;
+      }
+    }
+  }
+  std::printf("sky pixels %d (changed %d), terrain pixels %d (changed %d)\n", sky, sky_changed, below,
+              below_changed);
+  EXPECT_GT(sky, kW * kH / 4);
+  EXPECT_EQ(sky_changed, 0);
+  EXPECT_GT(below, kW * 4);
+  EXPECT_EQ(below_changed, below);
+  EXPECT_TRUE(AllFinite(with_terrain));
+}
+
+double Distance(const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b); }
+
+// Aerial perspective: a wide, low terrain (400 km, 0.3 km high) seen from 1 km. The near terrain at
+// the bottom of the image (~3 km away) is much farther in colour from the sky just above the horizon
+// than the far terrain ~150 km away, which the air in front has turned toward the horizon's colour.
+TEST_F(GlTest, FarTerrainFadesTowardTheHorizonSky) {
+  constexpr int kW = 64;
+  constexpr int kH = 96;
+  core::Scene scene = DefaultScene();
+  scene.terrain.extent_km = 400.0;
+  scene.terrain.max_height_km = 0.3;
+  scene.camera.position_km = {0.0, 1.0, 0.0};
+  scene.camera.pitch_deg = -8.0;
+  scene.camera.fov_y_deg = 30.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  const std::vector<float> image = renderer.ReadLinearRgba();
+  ASSERT_TRUE(AllFinite(image));
+
+  // Distances to the sphere along the centre column, from the reference geometry (the terrain is at
+  // most 0.3 km above it, which moves the far hits by a few km only).
+  const core::ReferenceIntegrator reference(scene.atmosphere);
+  const int i = kW / 2;
+  int near_row = kH - 1;
+  int far_row = -1;
+  int sky_row = -1;
+  for (int j = kH - 1; j >= 0; --j) {
+    const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
+    core::ReferenceIntegrator::Segment segment{};
+    const bool hits =
+        reference.ViewSegment(scene.camera.position_km, direction, &segment) && segment.hits_ground;
+    if (hits && segment.t_end <= 150.0) far_row = j;
+    const double elevation_deg = std::asin(direction.y) * 180.0 / core::kPi;
+    if (!hits && elevation_deg >= 1.0 && sky_row < 0) sky_row = j;
+  }
+  ASSERT_GE(far_row, 0);
+  ASSERT_GE(sky_row, 0);
+  ASSERT_LT(far_row, near_row);
+  const glm::dvec3 sky = Pixel(image, kW, i, sky_row);
+  const glm::dvec3 near = Pixel(image, kW, i, near_row);
+  const glm::dvec3 far = Pixel(image, kW, i, far_row);
+  const double near_distance = Distance(near, sky) / glm::length(sky);
+  const double far_distance = Distance(far, sky) / glm::length(sky);
+  std::printf("rows near %d far %d sky %d; |C - sky| / |sky|: near %.3f, far %.3f\n", near_row, far_row,
+              sky_row, near_distance, far_distance);
+  EXPECT_LT(far_distance, 0.5 * near_distance);
+  // Both rows are terrain: they differ from the same view without it.
+  scene.terrain.enabled = false;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  const std::vector<float> bare = renderer.ReadLinearRgba();
+  EXPECT_NE(Pixel(bare, kW, i, near_row), near);
+  EXPECT_NE(Pixel(bare, kW, i, far_row), far);
+}
+
+// With terrain, every pixel is finite and >= 0 over day, sunset and night suns, with and without the
+// light march, and from a camera inside a hill (below the heightfield, above the sphere).
+TEST_F(GlTest, TerrainPixelsAreFinite) {
+  core::Scene scene = DefaultScene();
+  SkyRenderer renderer;
+  for (const double sun_deg : {30.0, 2.0, -3.0}) {
+    for (const int light_samples : {0, 8}) {
+      scene.sun.elevation_deg = sun_deg;
+      scene.render.light_samples = light_samples;
+      renderer.Render(scene, 48, 27, Projection::kPerspective);
+      EXPECT_TRUE(AllFinite(renderer.ReadLinearRgba())) << "sun " << sun_deg << ", light " << light_samples;
+    }
+  }
+  // A point of the terrain at least 0.5 km high; the camera halfway up inside it.
+  glm::dvec3 inside{0.0};
+  double best = 0.0;
+  for (double x = -15.0; x <= 15.0; x += 0.5) {
+    for (double z = -15.0; z <= 15.0; z += 0.5) {
+      const double height = core::TerrainHeight(scene.terrain, x, z);
+      if (height > best) {
+        best = height;
+        const glm::dvec3 top = core::TerrainPoint(scene.terrain, scene.atmosphere.planet.radius_km, x, z);
+        inside = top - glm::dvec3(0.0, 0.5 * height, 0.0);
+      }
+    }
+  }
+  ASSERT_GT(best, 0.5);
+  scene.camera.position_km = inside;
+  scene.sun.elevation_deg = 30.0;
+  for (const double pitch : {-60.0, 0.0, 60.0}) {
+    scene.camera.pitch_deg = pitch;
+    renderer.Render(scene, 48, 27, Projection::kPerspective);
+    EXPECT_TRUE(AllFinite(renderer.ReadLinearRgba())) << "inside a hill, pitch " << pitch;
+  }
+}
+
+// The mesh is built once per terrain and planet radius: sun or camera changes reuse it; terrain off
+// builds nothing.
+TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
+  core::Scene scene = DefaultScene();
+  SkyRenderer renderer;
+  scene.terrain.enabled = false;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 0);
+  scene.terrain.enabled = true;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 1);
+  EXPECT_EQ(renderer.terrain_mesh().index_count(),
+            std::size_t{6} * (TerrainMeshBuffers::kResolution - 1) * (TerrainMeshBuffers::kResolution - 1));
+  scene.sun.elevation_deg = 10.0;
+  scene.camera.yaw_deg = 45.0;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 1);
+  scene.terrain.seed = 7;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 2);
+  scene.atmosphere.planet.radius_km = 3390.0;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 3);
+  renderer.timer().Wait();
+  EXPECT_TRUE(renderer.timer().LatestMs("terrain").has_value());
+}
+
+// Looking straight down from 10 km (terrain off): the ground is lit by day and dark with the sun
+// 10 degrees below the horizon (the ground and the air below 10 km are then in the planet's shadow).
+TEST_F(GlTest, GroundIsLitByDayAndDarkAtNight) {
+  core::Scene scene = DefaultScene();
+  scene.terrain.enabled = false;
+  scene.camera.position_km = {0.0, 10.0, 0.0};
+  scene.camera.pitch_deg = -90.0;
+  scene.camera.fov_y_deg = 20.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, 16, 16, Projection::kPerspective);
+  const glm::dvec3 day = Pixel(renderer.ReadLinearRgba(), 16, 8, 8);
+  scene.sun.elevation_deg = -10.0;
+  renderer.Render(scene, 16, 16, Projection::kPerspective);
+  const glm::dvec3 night = Pixel(renderer.ReadLinearRgba(), 16, 8, 8);
+  std::printf("ground from 10 km: day (%.4g, %.4g, %.4g), night (%.4g, %.4g, %.4g)\n", day.r, day.g, day.b,
+              night.r, night.g, night.b);
+  // albedo 0.3 / pi x (sin 30 + 0.1) x T ~ 0.04 in each channel, plus the air's in-scattering.
+  EXPECT_GT(std::min({day.r, day.g, day.b}), 0.01);
+  EXPECT_LT(glm::length(night), 0.01 * glm::length(day));
+}
+
+// From orbit (400 km, looking straight down, sun at 30 degrees) every pixel sees the lit planet.
+TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
+  core::Scene scene = DefaultScene();
+  scene.camera.position_km = {0.0, 400.0, 0.0};
+  scene.camera.pitch_deg = -90.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, 32, 32, Projection::kPerspective);
+  const std::vector<float> image = renderer.ReadLinearRgba();
+  ASSERT_TRUE(AllFinite(image));
+  double darkest = 1e30;
+  for (int j = 0; j < 32; ++j) {
+    for (int i = 0; i < 32; ++i) darkest = std::min(darkest, glm::length(Pixel(image, 32, i, j)));
+  }
+  std::printf("darkest pixel from orbit: %.4g\n", darkest);
+  EXPECT_GT(darkest, 0.01);
+}
+
+}  // namespace
+}  // namespace sky::render
