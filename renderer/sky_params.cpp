@@ -8,6 +8,7 @@
 
 #include "renderer/core/atmosphere.h"
 #include "renderer/core/geometry.h"
+#include "renderer/core/terrain.h"
 
 namespace sky::render {
 namespace {
@@ -38,9 +39,17 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
 
   glm::dvec3 from_center = scene.camera.position_km - core::PlanetCenter(radius);
   double r0 = glm::length(from_center);
-  if (r0 < radius) {
-    from_center = r0 > 0.0 ? from_center * (radius / r0) : glm::dvec3(0.0, radius, 0.0);
-    r0 = radius;
+  // The lowest radius the camera may have: the ground, or with terrain a margin above the terrain's
+  // surface below the camera (the mesh between vertices differs from the exact height by metres).
+  double floor_radius = radius;
+  if (scene.terrain.enabled) {
+    const double height =
+        core::TerrainHeight(scene.terrain, scene.camera.position_km.x, scene.camera.position_km.z);
+    if (height > 0.0) floor_radius = radius + height + kCameraAboveTerrainKm;
+  }
+  if (r0 < floor_radius) {
+    from_center = r0 > 0.0 ? from_center * (floor_radius / r0) : glm::dvec3(0.0, floor_radius, 0.0);
+    r0 = floor_radius;
   }
   const double altitude = std::max(r0 - radius, 0.0);
 

@@ -48,8 +48,14 @@ static_assert(offsetof(SkyParams, terrain_albedo) == 240);
 // mid elevations). A tilted surface gets (1 + N.up) / 2 of it (docs/conventions.md).
 inline constexpr double kAmbientFraction = 0.1;
 
-// The block for `scene` drawn at width x height. The camera is moved onto the ground if below it;
-// its position relative to the planet centre and its altitude are computed in double first.
+// With terrain enabled, a camera below the terrain's surface (or less than this above it) is lifted
+// along its radius to this height above the surface (km): a camera inside a hill would see only the
+// hill's inside.
+inline constexpr double kCameraAboveTerrainKm = 0.01;
+
+// The block for `scene` drawn at width x height. The camera is moved onto the ground if below it, and
+// with terrain enabled to kCameraAboveTerrainKm above the terrain if below that; its position relative
+// to the planet centre and its altitude are computed in double first.
 SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection);
 
 // The view direction through the centre of pixel (column i, row j; row 0 at the top), in double,

@@ -134,7 +134,8 @@ TEST_F(GlTest, FarTerrainFadesTowardTheHorizonSky) {
 }
 
 // With terrain, every pixel is finite and >= 0 over day, sunset and night suns, with and without the
-// light march, and from a camera inside a hill (below the heightfield, above the sphere).
+// light march, and from a camera placed inside a hill (below the heightfield, above the sphere), which
+// the renderer lifts just above the surface.
 TEST_F(GlTest, TerrainPixelsAreFinite) {
   core::Scene scene = DefaultScene();
   SkyRenderer renderer;
@@ -162,10 +163,21 @@ TEST_F(GlTest, TerrainPixelsAreFinite) {
   ASSERT_GT(best, 0.5);
   scene.camera.position_km = inside;
   scene.sun.elevation_deg = 30.0;
+  // The camera is lifted along its radius to kCameraAboveTerrainKm above the surface (its x and z are
+  // those of the radially displaced top, a few metres from the grid point, hence the 1 m tolerance).
+  const SkyParams params = MakeSkyParams(scene, 48, 27, Projection::kPerspective);
+  EXPECT_NEAR(params.planet.w, best + kCameraAboveTerrainKm, 1e-3);
+  EXPECT_GT(params.planet.w, 0.5 * best + kCameraAboveTerrainKm);
   for (const double pitch : {-60.0, 0.0, 60.0}) {
     scene.camera.pitch_deg = pitch;
     renderer.Render(scene, 48, 27, Projection::kPerspective);
-    EXPECT_TRUE(AllFinite(renderer.ReadLinearRgba())) << "inside a hill, pitch " << pitch;
+    const std::vector<float> image = renderer.ReadLinearRgba();
+    EXPECT_TRUE(AllFinite(image)) << "inside a hill, pitch " << pitch;
+    if (pitch > 0.0) {
+      // Looking up from the hilltop: the top row is the blue sky, not the hill's inside.
+      const glm::dvec3 top = Pixel(image, 48, 24, 0);
+      EXPECT_GT(top.b, top.r) << "pitch " << pitch;
+    }
   }
 }
 
