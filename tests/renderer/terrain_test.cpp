@@ -182,7 +182,7 @@ TEST_F(GlTest, TerrainPixelsAreFinite) {
 }
 
 // The mesh is built once per terrain and planet radius: sun or camera changes reuse it; terrain off
-// builds nothing.
+// and equirect images build nothing. The terrain pass is timed.
 TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   core::Scene scene = DefaultScene();
   SkyRenderer renderer;
@@ -190,7 +190,11 @@ TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 0);
   scene.terrain.enabled = true;
+  renderer.Render(scene, 16, 8, Projection::kEquirect);  // equirect images draw no terrain
+  EXPECT_FALSE(renderer.info().terrain);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 0);
   renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_TRUE(renderer.info().terrain);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 1);
   EXPECT_EQ(renderer.terrain_mesh().index_count(),
             std::size_t{6} * (TerrainMeshBuffers::kResolution - 1) * (TerrainMeshBuffers::kResolution - 1));
