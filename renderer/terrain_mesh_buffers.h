@@ -17,7 +17,7 @@ class TerrainMeshBuffers {
 
   // Rebuilds the mesh when `terrain` or `planet_radius_km` differ from the last build; true when it did.
   // Positions are stored as float km relative to the scene origin (the terrain spans at most 1000 km, so
-  // float keeps about 0.06 m there); the vertex stage makes them camera-relative.
+  // float keeps about 0.03 m at 500 km); the vertex stage makes them camera-relative.
   bool Update(const core::Terrain& terrain, double planet_radius_km);
   // Draws the triangles with the caller's program and targets bound.
   void Draw() const;

@@ -6,7 +6,7 @@ in vec3 surface_normal;
 
 out vec4 frag_color;
 
-// Log depth over [kNearKm, kFarKm]: monotonic in the distance along each pixel's ray.
+// Log depth over [kNearDepthKm, kFarDepthKm]: monotonic in the distance along each pixel's ray.
 const float kNearDepthKm = 1e-3;
 const float kFarDepthKm = 1e5;
 

@@ -1,5 +1,5 @@
 // Terrain pass vertex stage: positions (km, relative to the scene origin, in float: the terrain
-// spans at most 1000 km, so float keeps ~0.1 m there) made camera-relative and projected with the
+// spans at most 1000 km, so float keeps ~0.03 m there) made camera-relative and projected with the
 // perspective camera of the SkyParams block. Depth comes from the fragment stage (gl_FragDepth).
 layout(location = 0) in vec3 position_km;
 layout(location = 1) in vec3 normal;
