@@ -11,6 +11,7 @@ add_executable(skyeditor
   main.cpp
   presets_command.cpp
   render_command.cpp
+  scene_options.cpp
   validate_command.cpp
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -14,8 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
-#include "presets/builtin_presets.h"
-#include "presets/overrides.h"
+#include "app/scene_options.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/gl.h"
 #include "renderer/gl/gpu_timer.h"
@@ -29,14 +28,10 @@
 namespace sky::app {
 namespace {
 
-struct BenchOptions {
+struct BenchOptions : SceneOptions {
   std::string preset;
-  int width = 1280;
-  int height = 720;
   int frames = 20;
   int warmup = 3;
-  std::string projection = "perspective";
-  std::vector<std::string> overrides;
   bool json = false;
   bool floor = false;
 };
@@ -135,37 +130,16 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     return kExitUsage;
   }
 
-  std::vector<presets::Override> overrides;
-  for (const std::string& text : options.overrides) {
-    const std::optional<presets::Override> parsed = presets::ParseOverride(text);
-    if (!parsed) {
-      context.err << "skyeditor bench: --set " << text << ": expected /json/pointer=value\n";
-      return kExitUsage;
-    }
-    overrides.push_back(*parsed);
-  }
-
   // With --floor a preset is optional; one that is given must still load.
   std::optional<core::Scene> scene;
   if (!options.preset.empty()) {
-    presets::LoadResult loaded = presets::LoadPreset(options.preset);
-    if (loaded.Ok() && !overrides.empty()) loaded = presets::ApplyOverrides(*loaded.preset, overrides);
-    for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
-      context.err << options.preset << ": " << presets::SeverityName(diagnostic.severity) << ": "
-                  << diagnostic.ToString() << "\n";
-    }
-    if (!loaded.Ok()) return kExitFailure;
-    scene = loaded.preset->scene;
+    int exit_code = kExitOk;
+    scene = LoadScene("bench", options.preset, options, context, &exit_code);
+    if (!scene) return exit_code;
   }
-  const render::Projection projection =
-      options.projection == "equirect" ? render::Projection::kEquirect : render::Projection::kPerspective;
-
+  const render::Projection projection = ProjectionOf(options);
   std::optional<gl::HeadlessContext> gl_context;
-  try {
-    gl_context.emplace();
-  } catch (const gl::ContextError& error) {
-    return fail(std::string("no OpenGL context: ") + error.what());
-  }
+  if (!MakeContext("bench", context, &gl_context)) return kExitFailure;
 
   BenchResult result;
   int view_samples = 0;
@@ -238,29 +212,13 @@ Command RegisterBenchCommand(CLI::App& root) {
       root.add_subcommand("bench", "Time a preset's frames headless: median GPU time per pass and per frame");
   command->add_option("preset", options->preset, "Preset file, or builtin:NAME (optional with --floor)")
       ->type_name("PRESET");
-  command->add_option("--width", options->width, "Image width in pixels")
-      ->check(CLI::Range(1, 16384))
-      ->capture_default_str();
-  command->add_option("--height", options->height, "Image height in pixels")
-      ->check(CLI::Range(1, 16384))
-      ->capture_default_str();
+  AddSceneOptions(command, options.get());
   command->add_option("--frames", options->frames, "Timed frames")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_option("--warmup", options->warmup, "Untimed frames first (shader compiles, caches)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
-      ->check(CLI::IsMember({"perspective", "equirect"}))
-      ->capture_default_str();
-  command
-      ->add_option("--set", options->overrides,
-                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
-                   "repeatable")
-      ->type_name("POINTER=VALUE")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->allow_extra_args(false);
   command->add_flag("--json", options->json, "Print one JSON object instead of text");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");

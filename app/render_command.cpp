@@ -9,21 +9,17 @@
 
 #include "app/command.h"
 #include "app/image_io.h"
-#include "presets/builtin_presets.h"
-#include "presets/overrides.h"
+#include "app/scene_options.h"
+#include "presets/atomic_file.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {
 namespace {
 
-struct RenderOptions {
+struct RenderOptions : SceneOptions {
   std::string preset;
   std::string output;
-  int width = 1280;
-  int height = 720;
-  std::string projection = "perspective";
-  std::vector<std::string> overrides;
 };
 
 std::string FormatMs(const gl::GpuTimer& timer, const char* pass) {
@@ -40,35 +36,16 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     return kExitFailure;
   };
 
-  std::vector<presets::Override> overrides;
-  for (const std::string& text : options.overrides) {
-    const std::optional<presets::Override> parsed = presets::ParseOverride(text);
-    if (!parsed) {
-      context.err << "skyeditor render: --set " << text << ": expected /json/pointer=value\n";
-      return kExitUsage;
-    }
-    overrides.push_back(*parsed);
-  }
   const std::optional<ImageFormat> format = ImageFormatFromPath(options.output);
   if (!format) return fail(options.output + ": unknown image extension (use .png, .hdr or .exr)");
 
-  presets::LoadResult loaded = presets::LoadPreset(options.preset);
-  if (loaded.Ok() && !overrides.empty()) loaded = presets::ApplyOverrides(*loaded.preset, overrides);
-  for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
-    context.err << options.preset << ": " << presets::SeverityName(diagnostic.severity) << ": "
-                << diagnostic.ToString() << "\n";
-  }
-  if (!loaded.Ok()) return kExitFailure;
-  const core::Scene& scene = loaded.preset->scene;
-  const render::Projection projection =
-      options.projection == "equirect" ? render::Projection::kEquirect : render::Projection::kPerspective;
-
+  int exit_code = kExitOk;
+  const std::optional<core::Scene> loaded = LoadScene("render", options.preset, options, context, &exit_code);
+  if (!loaded) return exit_code;
+  const core::Scene& scene = *loaded;
+  const render::Projection projection = ProjectionOf(options);
   std::optional<gl::HeadlessContext> gl_context;
-  try {
-    gl_context.emplace();
-  } catch (const gl::ContextError& error) {
-    return fail(std::string("no OpenGL context: ") + error.what());
-  }
+  if (!MakeContext("render", context, &gl_context)) return kExitFailure;
 
   EncodedImage image;
   std::string sky_ms;
@@ -130,23 +107,7 @@ Command RegisterRenderCommand(CLI::App& root) {
                    "Output image: .png (tone-mapped display image), .hdr or .exr (linear radiance)")
       ->type_name("OUT")
       ->required();
-  command->add_option("--width", options->width, "Image width in pixels")
-      ->check(CLI::Range(1, 16384))
-      ->capture_default_str();
-  command->add_option("--height", options->height, "Image height in pixels")
-      ->check(CLI::Range(1, 16384))
-      ->capture_default_str();
-  command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
-      ->check(CLI::IsMember({"perspective", "equirect"}))
-      ->capture_default_str();
-  command
-      ->add_option("--set", options->overrides,
-                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); "
-                   "repeatable")
-      ->type_name("POINTER=VALUE")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->allow_extra_args(false);
+  AddSceneOptions(command, options.get());
   command->footer(
       "Terrain is drawn in perspective images only. Exit codes: 0 written, 1 the render or the "
       "write failed (nothing is written), 2 bad command line.");
