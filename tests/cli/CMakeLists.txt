@@ -144,3 +144,14 @@ sky_cli_test(bench_set_out_of_range 1 "error: /mie/g: must be in \\[-0\\.999, 0\
 sky_cli_test(bench_set_without_equals 2 "--set /mie/g: expected /json/pointer=value"
   -- ${SKY_BIN} bench builtin:earth-clear --set /mie/g)
 sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:earth-clear --frobnicate)
+
+# The GL commands leave llvmpipe's worker threads running at exit (the EGL display is shared and not
+# terminated); LeakSanitizer's exit-time stop-the-world can crash on them ("Tracer caught signal 11"),
+# seen once in a sanitizer run. Leaks in our GL code are still checked in-process by the gl gtests.
+get_property(sky_cli_tests DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS sky_cli_tests)
+  get_test_property(${test} LABELS labels)
+  if("gl" IN_LIST labels)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+endforeach()
