@@ -55,10 +55,10 @@ struct Sun {
 
 struct Camera {
   glm::dvec3 position_km{0.0, 1.5, 0.0};  // relative to the origin at sea level on top of the planet
-  double yaw_deg = 0.0;                    // azimuth of the view direction
+  double yaw_deg = 40.0;                   // azimuth of the view direction (the default sun is 40 deg to the left)
   double pitch_deg = 5.0;                  // elevation of the view direction
   double fov_y_deg = 60.0;
-  double exposure_ev = 4.0;  // image = radiance * 2^exposure_ev before tone mapping (sky radiance ~0.05 at irradiance 1)
+  double exposure_ev = 3.5;  // image = radiance * 2^exposure_ev before tone mapping (sky radiance ~0.05 at irradiance 1)
   bool operator==(const Camera&) const = default;
 };
 
@@ -67,7 +67,7 @@ struct Terrain {
   std::uint32_t seed = 1;
   double extent_km = 40.0;  // side of the square heightfield centred on the origin
   double max_height_km = 1.2;
-  Rgb albedo{0.12, 0.11, 0.09};
+  Rgb albedo{0.07, 0.09, 0.05};  // grass and scrub
   bool operator==(const Terrain&) const = default;
 };
 

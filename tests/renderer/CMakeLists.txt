@@ -1,12 +1,16 @@
 # Renderer tests (label gl): the GPU raymarch against the CPU reference, convergence, robustness,
-# image properties, the terrain pass and the shaded ground, on the headless context of tests/gl (exit 77,
-# skipped, when none can be made).
+# image properties, the terrain pass and the shaded ground, golden images of the built-ins, on the
+# headless context of tests/gl (exit 77, skipped, when none can be made).
 add_executable(sky_renderer_tests
   sky_renderer_test.cpp
   terrain_test.cpp
+  golden_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gl/gl_test_main.cpp
 )
-target_link_libraries(sky_renderer_tests PRIVATE sky::renderer sky::presets GTest::gmock GTest::gtest)
+target_link_libraries(sky_renderer_tests PRIVATE sky::renderer sky::presets sky_test_support GTest::gmock GTest::gtest)
+target_compile_definitions(sky_renderer_tests PRIVATE
+  SKY_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SKY_GOLDEN_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-diff")
 gtest_discover_tests(sky_renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
 # Again with Mesa capped at GL 3.3 (prefix gl33.), the version the renderer targets.
 gtest_discover_tests(sky_renderer_tests TEST_PREFIX gl33. EXTRA_ARGS --emulate-gl33 DISCOVERY_TIMEOUT 60

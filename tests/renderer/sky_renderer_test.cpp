@@ -325,6 +325,7 @@ TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
   scene.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
   scene.sun.angular_radius_deg = 5.0;
   scene.sun.elevation_deg = 45.0;
+  scene.camera.yaw_deg = scene.sun.azimuth_deg;  // looking straight at the sun
   scene.camera.pitch_deg = 45.0;
   scene.camera.fov_y_deg = 2.0;
   SkyRenderer renderer;
