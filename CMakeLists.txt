@@ -25,6 +25,10 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's libimgui.a holds the core, imgui_stdlib and the GLFW and OpenGL 3 backends.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_subdirectory(renderer/core)
 add_subdirectory(renderer/gl)

@@ -1,9 +1,13 @@
 // Root of the command line: global options, the list of subcommands, CLI11 errors -> exit codes.
 #include "app/cli.h"
 
+#include <filesystem>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "app/editor/editor.h"
 
 #ifndef SKY_VERSION
 #error "SKY_VERSION must be defined by the build (app/CMakeLists.txt)"
@@ -16,8 +20,22 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   app.set_version_flag("--version", "skyeditor " SKY_VERSION);
   app.require_subcommand(0, 1);
   app.footer(
+      "Without a command, opens the editor on PRESET (default builtin:earth-clear); it needs a display.\n"
       "Run 'skyeditor COMMAND --help' for the options of a command.\n"
       "Exit codes: 0 success, 1 the command failed, 2 bad command line.");
+
+  EditorOptions editor;
+  app.add_option("preset", editor.preset, "Preset file or builtin:NAME to open in the editor")->type_name("PRESET");
+  std::string size;
+  app.add_option("--size", size, "Editor window size, WIDTHxHEIGHT (default 1280x720)")->type_name("WxH");
+  app.add_option("--frames", editor.frames, "Render this many frames, then exit (tests)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--screenshot", editor.screenshot,
+                 "After --frames or --script: save the viewport (no UI) as PNG at the window's size")
+      ->type_name("PATH");
+  app.add_option("--script", editor.script, "Run editor commands from a file, one per frame, then exit (docs/cli.md)")
+      ->type_name("FILE");
 
   const std::vector<Command> commands = {
       RegisterValidateCommand(app),
@@ -38,9 +56,31 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   for (const Command& command : commands) {
     if (command.app->parsed()) return command.run(context);
   }
-  // No subcommand: the editor will open here; until then, explain what there is.
-  out << app.help();
-  return kExitOk;
+  if (!editor.screenshot.empty() && editor.frames == 0 && editor.script.empty()) {
+    err << "skyeditor: --screenshot needs --frames N or --script FILE\n";
+    return kExitUsage;
+  }
+  if (!size.empty()) {
+    int width = 0;
+    int height = 0;
+    char x = 0;
+    std::istringstream text(size);
+    if (!(text >> width >> x >> height) || x != 'x' || !text.eof() || width < 64 || height < 64 || width > 16384 ||
+        height > 16384) {
+      err << "skyeditor: --size: expected WIDTHxHEIGHT between 64x64 and 16384x16384, got \"" << size << "\"\n";
+      return kExitUsage;
+    }
+    editor.width = width;
+    editor.height = height;
+  }
+  // A bare word that is no file is more likely a mistyped command than a preset.
+  if (!editor.preset.empty() && !editor.preset.starts_with("builtin:") &&
+      editor.preset.find_first_of("./") == std::string::npos && !std::filesystem::exists(editor.preset)) {
+    err << "skyeditor: \"" << editor.preset
+        << "\" is not a command and no preset file (commands: validate, presets, render, bench; see --help)\n";
+    return kExitUsage;
+  }
+  return RunEditor(editor, context);
 }
 
 }  // namespace sky::app

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/capture.h"
 #include "app/image_io.h"
 #include "app/scene_options.h"
-#include "presets/atomic_file.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_renderer.h"
 
@@ -47,11 +47,11 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   std::optional<gl::HeadlessContext> gl_context;
   if (!MakeContext("render", context, &gl_context)) return kExitFailure;
 
-  EncodedImage image;
   std::string sky_ms;
   std::string tonemap_ms;
   std::string terrain_ms;
   render::RenderInfo renderer_info;
+  std::string error;
   try {
     render::SkyRenderer renderer;
     renderer.Render(scene, options.width, options.height, projection);
@@ -60,19 +60,11 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     tonemap_ms = FormatMs(renderer.timer(), "tonemap");
     terrain_ms = FormatMs(renderer.timer(), "terrain");
     renderer_info = renderer.info();
-    if (IsLinear(*format)) {
-      const std::vector<float> pixels = renderer.ReadLinearRgba();
-      image = *format == ImageFormat::kHdr ? EncodeHdr(pixels, options.width, options.height)
-                                           : EncodeExr(pixels, options.width, options.height);
-    } else {
-      image = EncodePng(renderer.ReadDisplayRgba8(), options.width, options.height);
-    }
-  } catch (const std::exception& error) {
-    return fail(std::string("rendering failed: ") + error.what());
+    error = WriteRenderedImage(renderer, *format, options.output);
+  } catch (const std::exception& exception) {
+    return fail(std::string("rendering failed: ") + exception.what());
   }
-  if (!image.Ok()) return fail(options.output + ": " + image.error);
-  const presets::WriteResult written = presets::WriteFileAtomically(options.output, image.bytes);
-  if (!written.Ok()) return fail(written.error);
+  if (!error.empty()) return fail(error);
 
   const int light_samples = scene.render.light_samples;
   context.out << "rendered " << options.preset << ": " << options.width << "x" << options.height << " "

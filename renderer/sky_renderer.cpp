@@ -148,6 +148,17 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   gl::CheckErrors("SkyRenderer::Render");
 }
 
+void SkyRenderer::BlitDisplayToDefault(int width, int height) const {
+  if (!display_) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, display_target_.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBlitFramebuffer(0, 0, display_.width(), display_.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                    GL_LINEAR);
+  gl::Framebuffer::BindDefault();
+  gl::CheckErrors("SkyRenderer::BlitDisplayToDefault");
+}
+
 std::vector<float> SkyRenderer::ReadLinearRgba() const {
   if (!hdr_) return {};
   std::vector<float> pixels = gl::ReadPixelsRgba(hdr_target_, 0, 0, 0, hdr_.width(), hdr_.height());

@@ -49,6 +49,10 @@ class SkyRenderer {
   // Exposed, tone-mapped, sRGB-encoded, dithered RGBA8, row 0 at the top.
   std::vector<std::uint8_t> ReadDisplayRgba8() const;
 
+  // Draws the display image over the default framebuffer's rectangle (0, 0, width, height), scaled
+  // with linear filtering (the editor's viewport; the image may be rendered at a lower resolution).
+  void BlitDisplayToDefault(int width, int height) const;
+
   const RenderInfo& info() const noexcept { return info_; }
   const gl::GpuTimer& timer() const noexcept { return timer_; }
   const TerrainMeshBuffers& terrain_mesh() const noexcept { return terrain_mesh_; }

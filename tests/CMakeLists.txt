@@ -1,4 +1,4 @@
-# Tests by layer, labelled for ctest -L: core, presets, ui, cli, layering, gl (gui comes with the editor).
+# Tests by layer, labelled for ctest -L: core, presets, ui, cli, layering, gl, gui (the editor under xvfb-run).
 include(GoogleTest)
 
 function(sky_add_gtest name label)
@@ -16,3 +16,4 @@ add_subdirectory(ui)
 add_subdirectory(support)
 add_subdirectory(gl)
 add_subdirectory(renderer)
+add_subdirectory(gui)

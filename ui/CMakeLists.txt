@@ -1,10 +1,14 @@
 # sky::ui — the editor's panels and their pure logic (core + imgui; no GL calls, no file I/O).
 add_library(sky_ui
+  camera_control.cpp
   coefficient_color.cpp
+  document.cpp
+  editor_panels.cpp
   field_edit.cpp
+  inspector.cpp
   sun_arc.cpp
   undo_stack.cpp
 )
 add_library(sky::ui ALIAS sky_ui)
 target_include_directories(sky_ui PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_ui PUBLIC sky::core)
+target_link_libraries(sky_ui PUBLIC sky::core PkgConfig::IMGUI)

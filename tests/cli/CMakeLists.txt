@@ -19,11 +19,17 @@ set_tests_properties(cli.expect_detects_wrong_exit_code cli.expect_detects_missi
                      cli.expect_detects_forbidden_output PROPERTIES WILL_FAIL TRUE)
 
 # Global behaviour.
-sky_cli_test(no_arguments_prints_help 0 "^Usage: skyeditor" "^ +validate " "^ +presets " -- ${SKY_BIN})
+# Without a command the editor opens; without a display it says how to get one and exits 1.
+sky_cli_test(no_arguments_opens_editor_needs_display 1 "cannot open a window" "xvfb-run" -- env -u DISPLAY -u WAYLAND_DISPLAY ${SKY_BIN})
+sky_cli_test(help_lists_commands 0 "^Usage: skyeditor" "^ +validate " "^ +presets " "^ +render " "^ +bench " -- ${SKY_BIN} --help)
 sky_cli_test(help 0 "^Usage: skyeditor" "validate" "presets" -- ${SKY_BIN} --help)
 sky_cli_test(version 0 "^skyeditor ${SKY_VERSION_REGEX}$" -- ${SKY_BIN} --version)
 sky_cli_test(unknown_option 2 "--frobnicate" -- ${SKY_BIN} --frobnicate)
-sky_cli_test(unknown_subcommand 2 "frobnicate" -- ${SKY_BIN} frobnicate)
+sky_cli_test(unknown_subcommand 2 "frobnicate.*not a command" -- ${SKY_BIN} frobnicate)
+sky_cli_test(editor_missing_preset 1 "missing.json" -- env -u DISPLAY ${SKY_BIN} missing.json)
+sky_cli_test(editor_invalid_preset 1 "/mie/g" -- env -u DISPLAY ${SKY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_g.json)
+sky_cli_test(editor_screenshot_needs_frames 2 "--screenshot needs --frames" -- ${SKY_BIN} --screenshot x.png)
+sky_cli_test(editor_bad_size 2 "--size" -- ${SKY_BIN} --size 10x10)
 
 # validate
 sky_cli_test(validate_help 0 "^Usage: skyeditor validate" "FILE" -- ${SKY_BIN} validate --help)

@@ -1,7 +1,10 @@
 sky_add_gtest(ui_tests ui
+  camera_control_test.cpp
   coefficient_color_test.cpp
+  document_test.cpp
   field_edit_test.cpp
+  inspector_test.cpp
   sun_arc_test.cpp
   undo_stack_test.cpp
 )
-target_link_libraries(ui_tests PRIVATE sky::ui)
+target_link_libraries(ui_tests PRIVATE sky::ui sky::presets)

@@ -1,0 +1,32 @@
+// The editor's settings folder ($XDG_CONFIG_HOME/skyeditor, else ~/.config/skyeditor): the list of
+// recently used preset files and ImGui's layout file live there, never in the working directory.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sky::app {
+
+inline constexpr std::size_t kMaxRecentFiles = 10;
+
+// $XDG_CONFIG_HOME/skyeditor when XDG_CONFIG_HOME is an absolute path, else $HOME/.config/skyeditor;
+// empty when neither is set (the editor then keeps no settings).
+std::filesystem::path ConfigDirectory();
+
+class RecentFiles {
+ public:
+  // Reads `file` (a JSON array of paths); a missing or malformed file gives an empty list.
+  explicit RecentFiles(std::filesystem::path file);
+
+  const std::vector<std::string>& paths() const { return paths_; }
+  // Moves `path` (made absolute) to the front, keeps at most kMaxRecentFiles, and writes the file
+  // atomically. Returns an error message when the file cannot be written (the list still changes).
+  std::string Add(const std::string& path);
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::string> paths_;
+};
+
+}  // namespace sky::app

@@ -1,0 +1,793 @@
+// The editor's main loop and wiring (app/editor/editor.h): window, input, panels, document, captures.
+#include "app/editor/editor.h"
+
+#include <epoxy/gl.h>
+// GLFW after epoxy, without its own GL header.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/capture.h"
+#include "app/editor/config_store.h"
+#include "app/editor/editor_script.h"
+#include "app/image_io.h"
+#include "presets/atomic_file.h"
+#include "presets/builtin_presets.h"
+#include "presets/overrides.h"
+#include "presets/preset.h"
+#include "renderer/core/scene_fields.h"
+#include "renderer/gl/query.h"
+#include "renderer/sky_renderer.h"
+#include "ui/camera_control.h"
+#include "ui/document.h"
+#include "ui/editor_panels.h"
+#include "ui/inspector.h"
+
+namespace sky::app {
+namespace {
+
+constexpr float kInspectorWidth = 430.0f;
+constexpr float kStatusHeight = 28.0f;
+
+// GPU time of each rendered scene frame from a GL_TIMESTAMP pair (the same bracket as `bench`, which
+// also counts llvmpipe's deferred rasterization), read a few frames later without stalling.
+class FrameTimestamps {
+ public:
+  void Begin() {
+    Slot& slot = slots_[next_];
+    if (slot.pending) Read(slot, true);
+    if (!slot.begin) {
+      slot.begin = gl::Query::Create("editor frame begin", GL_TIMESTAMP);
+      slot.end = gl::Query::Create("editor frame end", GL_TIMESTAMP);
+    }
+    glQueryCounter(slot.begin.id(), GL_TIMESTAMP);
+    glFlush();  // llvmpipe stamps it now, not when its threads reach the frame (docs/performance.md)
+  }
+  void End() {
+    Slot& slot = slots_[next_];
+    glQueryCounter(slot.end.id(), GL_TIMESTAMP);
+    glFlush();
+    slot.pending = true;
+    next_ = (next_ + 1) % slots_.size();
+  }
+  void Poll() {
+    for (Slot& slot : slots_) {
+      if (slot.pending) Read(slot, false);
+    }
+  }
+  double latest_ms() const { return latest_ms_; }
+
+ private:
+  struct Slot {
+    gl::Query begin;
+    gl::Query end;
+    bool pending = false;
+  };
+  void Read(Slot& slot, bool wait) {
+    if (!wait && !slot.end.ResultAvailable()) return;
+    const std::uint64_t begin = slot.begin.Result();
+    const std::uint64_t end = slot.end.Result();
+    latest_ms_ = end > begin ? static_cast<double>(end - begin) * 1e-6 : 0.0;
+    slot.pending = false;
+  }
+  std::array<Slot, 4> slots_;
+  std::size_t next_ = 0;
+  double latest_ms_ = 0.0;
+};
+
+std::string Timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y%m%d-%H%M%S", &local);
+  return text;
+}
+
+std::string JoinDiagnostics(const std::vector<presets::Diagnostic>& diagnostics, presets::Severity severity) {
+  std::string text;
+  for (const presets::Diagnostic& diagnostic : diagnostics) {
+    if (diagnostic.severity != severity) continue;
+    if (!text.empty()) text += "; ";
+    text += diagnostic.ToString();
+  }
+  return text;
+}
+
+class Editor final : public EditorActions {
+ public:
+  Editor(const EditorOptions& options, const CommandContext& context) : options_(options), context_(context) {}
+  ~Editor() override { Shutdown(); }
+  Editor(const Editor&) = delete;
+  Editor& operator=(const Editor&) = delete;
+
+  int Run();
+
+  // EditorActions: what the menu, the shortcuts and scripts do.
+  std::string Open(const std::string& preset) override;
+  std::string Save(const std::string& path) override;
+  std::string Set(const std::string& pointer, const std::string& value, const std::string& merge_key) override;
+  void EndEdit() override { document_.EndEdit(); }
+  void Undo() override;
+  void Redo() override;
+  void New() override;
+  std::string Screenshot(const std::string& path) override;
+  std::string ExportEnvironment(const std::string& path, int width, int height) override;
+  const ui::Document& document() const override { return document_; }
+  void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
+  void WindowScreenshot(const std::string& path) override { window_shot_ = path; }
+
+ private:
+  void Start();
+  void Shutdown();
+  void Frame();
+  void HandleViewportInput(int fb_width, int fb_height);
+  void HandleShortcuts();
+  void Handle(const std::vector<ui::Intent>& intents);
+  void RunGuarded(ui::GuardedAction action, const std::string& argument);
+  void Status(const std::string& message, bool error = false);
+  void RenderScene(int fb_width, int fb_height);
+  void WriteWindowShot(const std::string& path, int width, int height);
+  void Commit(const core::Scene& scene, const std::string& merge_key);
+  presets::Preset CurrentPreset() const;
+  std::string DefaultSaveDirectory() const;
+
+  EditorOptions options_;
+  const CommandContext& context_;
+  GLFWwindow* window_ = nullptr;
+  bool imgui_ready_ = false;
+  std::string ini_path_;
+  std::unique_ptr<RecentFiles> recent_;
+  std::unique_ptr<render::SkyRenderer> renderer_;
+  std::unique_ptr<render::SkyRenderer> capture_renderer_;
+  FrameTimestamps frame_time_;
+
+  ui::Document document_;
+  presets::Preset meta_;  // name, description and unknown keys of the open preset; its scene is unused
+  core::Camera preset_camera_;
+  ui::InspectorState inspector_state_;
+  ui::FileDialogState dialog_;
+  ui::UnsavedChangesGuard guard_;
+  std::string status_ = "ready";
+  bool status_error_ = false;
+  std::vector<std::string> load_errors_;
+  std::string load_errors_title_;
+  bool quit_ = false;
+  bool save_then_continue_ = false;
+
+  bool show_overlay_ = true;
+  bool show_inspector_ = true;
+  float render_scale_ = 0.5f;
+  double fly_speed_scale_ = 1.0;
+  bool looking_ = false;
+  bool dragging_sun_ = false;
+  bool flying_ = false;
+
+  std::optional<core::Scene> rendered_scene_;
+  int rendered_width_ = 0;
+  int rendered_height_ = 0;
+  bool full_size_pending_ = false;
+  bool idle_ = false;
+  std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
+  double cpu_frame_ms_ = 0.0;
+  std::string title_;
+
+  std::string window_shot_;  // the next frame, UI included, goes to this PNG
+  std::unique_ptr<EditorScript> script_;
+  int pending_frames_ = 0;
+  int frames_done_ = 0;
+  int exit_code_ = kExitOk;
+};
+
+void Editor::Start() {
+  glfwSetErrorCallback(nullptr);
+  if (glfwInit() != GLFW_TRUE) {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    throw std::runtime_error(std::string("cannot open a window: ") + (description ? description : "glfwInit failed") +
+                             " (no display? run under xvfb-run, or use the headless commands: skyeditor --help)");
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  window_ = glfwCreateWindow(options_.width, options_.height, "skyeditor", nullptr, nullptr);
+  if (window_ == nullptr) {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    throw std::runtime_error(std::string("cannot create an OpenGL 3.3 core window: ") +
+                             (description ? description : "unknown GLFW error"));
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  const std::filesystem::path config = ConfigDirectory();
+  if (!config.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(config, error);
+    ini_path_ = (config / "imgui.ini").string();
+    ImGui::GetIO().IniFilename = ini_path_.c_str();
+  } else {
+    ImGui::GetIO().IniFilename = nullptr;
+  }
+  recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imgui_ready_ = true;
+  renderer_ = std::make_unique<render::SkyRenderer>();
+}
+
+void Editor::Shutdown() {
+  if (imgui_ready_) {
+    renderer_.reset();
+    capture_renderer_.reset();
+    frame_time_ = FrameTimestamps();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    imgui_ready_ = false;
+  }
+  if (window_ != nullptr) {
+    glfwDestroyWindow(window_);
+    window_ = nullptr;
+    glfwTerminate();
+  }
+}
+
+void Editor::Status(const std::string& message, bool error) {
+  status_ = message;
+  status_error_ = error;
+  if (window_ != nullptr && (options_.frames > 0 || script_)) (error ? context_.err : context_.out) << message << "\n";
+}
+
+presets::Preset Editor::CurrentPreset() const {
+  presets::Preset preset = meta_;
+  preset.scene = document_.scene();
+  preset.name = document_.name();
+  return preset;
+}
+
+std::string Editor::DefaultSaveDirectory() const {
+  std::error_code error;
+  if (!document_.path().empty()) {
+    return std::filesystem::absolute(document_.path(), error).parent_path().string();
+  }
+  return std::filesystem::current_path(error).string();
+}
+
+void Editor::Commit(const core::Scene& scene, const std::string& merge_key) { document_.Edit(scene, merge_key); }
+
+std::string Editor::Open(const std::string& preset) {
+  const presets::LoadResult loaded = presets::LoadPreset(preset);
+  if (!loaded.Ok()) {
+    load_errors_.clear();
+    for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
+      load_errors_.push_back(std::string(presets::SeverityName(diagnostic.severity)) + ": " + diagnostic.ToString());
+    }
+    load_errors_title_ = preset;
+    const std::string message =
+        preset + ": not loaded, the current scene is kept: " + JoinDiagnostics(loaded.diagnostics, presets::Severity::kError);
+    Status(message, true);
+    return message;
+  }
+  const bool builtin = preset.starts_with(presets::kBuiltinPrefix);
+  meta_ = *loaded.preset;
+  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset);
+  preset_camera_ = meta_.scene.camera;
+  std::string message = "opened " + preset;
+  const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
+  if (!warnings.empty()) message += " (warnings: " + warnings + ")";
+  if (!builtin && recent_) {
+    const std::string error = recent_->Add(preset);
+    if (!error.empty()) message += " (recent files not saved: " + error + ")";
+  }
+  Status(message);
+  return {};
+}
+
+std::string Editor::Save(const std::string& path) {
+  const std::string target = path.empty() ? document_.path() : path;
+  if (target.empty()) {
+    dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+    return "no file to save to yet";
+  }
+  const presets::WriteResult written = presets::SavePresetFile(target, CurrentPreset());
+  if (!written.Ok()) {
+    const std::string message = "not saved, the changes are kept: " + written.error;
+    Status(message, true);
+    return message;
+  }
+  document_.Saved(target);
+  if (recent_) recent_->Add(target);
+  Status("saved " + target);
+  return {};
+}
+
+std::string Editor::Set(const std::string& pointer, const std::string& value, const std::string& merge_key) {
+  const presets::Override override_value{pointer, value};
+  const presets::LoadResult result = presets::ApplyOverrides(CurrentPreset(), std::span(&override_value, 1));
+  if (!result.Ok()) {
+    const std::string message = "not set: " + JoinDiagnostics(result.diagnostics, presets::Severity::kError);
+    Status(message, true);
+    return message;
+  }
+  if (pointer == "/name") document_.Rename(result.preset->name);
+  if (pointer == "/description") meta_.description = result.preset->description;
+  Commit(result.preset->scene, merge_key);
+  return {};
+}
+
+void Editor::Undo() {
+  if (!document_.CanUndo()) return Status("nothing to undo");
+  document_.Undo();
+  Status("undone");
+}
+
+void Editor::Redo() {
+  if (!document_.CanRedo()) return Status("nothing to redo");
+  document_.Redo();
+  Status("redone");
+}
+
+void Editor::New() {
+  meta_ = presets::Preset{};
+  meta_.name = "Untitled";
+  document_.Opened(core::Scene{}, "Untitled", {});
+  preset_camera_ = core::Scene{}.camera;
+  Status("new preset (the defaults: Earth, clear sky)");
+}
+
+std::string Editor::Screenshot(const std::string& path) {
+  int width = 0;
+  int height = 0;
+  glfwGetFramebufferSize(window_, &width, &height);
+  if (width <= 0 || height <= 0) return "the window has no size";
+  std::string target = path;
+  std::string preset_copy;
+  if (target.empty()) {
+    const std::string stem = DefaultSaveDirectory() + "/skyeditor-" + Timestamp();
+    target = stem + ".png";
+    preset_copy = stem + ".json";
+  }
+  if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
+  const std::string error =
+      RenderImageFile(*capture_renderer_, document_.scene(), width, height, render::Projection::kPerspective, target);
+  if (!error.empty()) {
+    Status("screenshot failed: " + error, true);
+    return error;
+  }
+  std::string message = "screenshot " + target + " (" + std::to_string(width) + "x" + std::to_string(height) + ")";
+  if (!preset_copy.empty()) {
+    const presets::WriteResult written = presets::SavePresetFile(preset_copy, CurrentPreset());
+    message += written.Ok() ? ", preset " + preset_copy : ", preset copy failed: " + written.error;
+  }
+  Status(message);
+  return {};
+}
+
+std::string Editor::ExportEnvironment(const std::string& path, int width, int height) {
+  if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
+  const std::string error =
+      RenderImageFile(*capture_renderer_, document_.scene(), width, height, render::Projection::kEquirect, path);
+  if (!error.empty()) {
+    Status("export failed: " + error, true);
+    return error;
+  }
+  Status("environment map " + path + " (" + std::to_string(width) + "x" + std::to_string(height) +
+         " equirect, sky and planet ground, no terrain)");
+  return {};
+}
+
+void Editor::RunGuarded(ui::GuardedAction action, const std::string& argument) {
+  switch (action) {
+    case ui::GuardedAction::kNew:
+      New();
+      break;
+    case ui::GuardedAction::kOpen:
+    case ui::GuardedAction::kOpenBuiltin:
+      Open(argument);
+      break;
+    case ui::GuardedAction::kQuit:
+      quit_ = true;
+      break;
+    case ui::GuardedAction::kNone:
+      break;
+  }
+}
+
+void Editor::Handle(const std::vector<ui::Intent>& intents) {
+  for (const ui::Intent& intent : intents) {
+    switch (intent.type) {
+      case ui::IntentType::kNew:
+        RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
+        break;
+      case ui::IntentType::kOpen:
+        if (intent.path.empty()) {
+          dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
+        } else {
+          RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
+        }
+        break;
+      case ui::IntentType::kOpenBuiltin:
+        RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
+                                  document_.Dirty()),
+                   guard_.argument());
+        break;
+      case ui::IntentType::kSave:
+        Save({});
+        break;
+      case ui::IntentType::kSaveAs:
+        if (intent.path.empty()) {
+          const std::string name = document_.path().empty()
+                                       ? DefaultSaveDirectory() + "/untitled.json"
+                                       : document_.path();
+          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
+        } else if (Save(intent.path).empty() && save_then_continue_) {
+          save_then_continue_ = false;
+          RunGuarded(guard_.Discard(), guard_.argument());
+        }
+        break;
+      case ui::IntentType::kUndo:
+        Undo();
+        break;
+      case ui::IntentType::kRedo:
+        Redo();
+        break;
+      case ui::IntentType::kScreenshot:
+        Screenshot({});
+        break;
+      case ui::IntentType::kExportEnvironment:
+        ExportEnvironment(intent.path, intent.width, intent.height);
+        break;
+      case ui::IntentType::kResetCamera: {
+        core::Scene scene = document_.scene();
+        scene.camera = preset_camera_;
+        Commit(scene, {});
+        Status("camera of the preset restored");
+        break;
+      }
+      case ui::IntentType::kQuit:
+        RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
+        break;
+      case ui::IntentType::kUnsavedSave:
+        if (document_.path().empty()) {
+          save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
+          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+        } else if (Save({}).empty()) {
+          RunGuarded(guard_.Discard(), guard_.argument());
+        }
+        break;
+      case ui::IntentType::kUnsavedDiscard:
+        RunGuarded(guard_.Discard(), guard_.argument());
+        break;
+      case ui::IntentType::kUnsavedCancel:
+        guard_.Cancel();
+        save_then_continue_ = false;
+        Status("cancelled");
+        break;
+    }
+  }
+}
+
+void Editor::HandleShortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;  // a text field keeps its own Ctrl+Z and friends
+  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  std::vector<ui::Intent> intents;
+  if (io.KeyCtrl) {
+    if (pressed(GLFW_KEY_N)) intents.push_back({ui::IntentType::kNew, {}});
+    if (pressed(GLFW_KEY_O)) intents.push_back({ui::IntentType::kOpen, {}});
+    if (pressed(GLFW_KEY_S)) intents.push_back({io.KeyShift ? ui::IntentType::kSaveAs : ui::IntentType::kSave, {}});
+    if (ImGui::IsKeyPressed(GLFW_KEY_Z, true)) intents.push_back({io.KeyShift ? ui::IntentType::kRedo : ui::IntentType::kUndo, {}});
+    if (ImGui::IsKeyPressed(GLFW_KEY_Y, true)) intents.push_back({ui::IntentType::kRedo, {}});
+    if (pressed(GLFW_KEY_Q)) intents.push_back({ui::IntentType::kQuit, {}});
+  } else if (!io.WantCaptureKeyboard) {
+    if (pressed(GLFW_KEY_F12)) intents.push_back({ui::IntentType::kScreenshot, {}});
+    if (pressed(GLFW_KEY_HOME)) intents.push_back({ui::IntentType::kResetCamera, {}});
+    if (pressed(GLFW_KEY_F1)) show_overlay_ = !show_overlay_;
+    if (pressed(GLFW_KEY_TAB)) show_inspector_ = !show_inspector_;
+  }
+  Handle(intents);
+}
+
+void Editor::HandleViewportInput(int fb_width, int fb_height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const auto now = std::chrono::steady_clock::now();
+  const double dt = std::chrono::duration<double>(now - last_frame_).count();
+  cpu_frame_ms_ = dt * 1000.0;
+  last_frame_ = now;
+
+  // Mouse: right-drag looks, Ctrl + left-drag moves the sun, the wheel scales the flying speed.
+  const bool mouse_free = !io.WantCaptureMouse;
+  if (mouse_free && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) looking_ = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) looking_ = false;
+  if (mouse_free && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) dragging_sun_ = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (dragging_sun_) document_.EndEdit();
+    dragging_sun_ = false;
+  }
+  if (mouse_free && io.MouseWheel != 0.0f) {
+    fly_speed_scale_ = std::clamp(fly_speed_scale_ * std::pow(1.25, io.MouseWheel), 1e-3, 1e3);
+    Status("flying speed x" + std::to_string(fly_speed_scale_).substr(0, 6));
+  }
+
+  core::Scene scene = document_.scene();
+  if (dragging_sun_) {
+    int window_width = 0;
+    int window_height = 0;
+    glfwGetWindowSize(window_, &window_width, &window_height);
+    scene.sun = ui::SunThroughPixel(scene.sun, scene.camera, io.MousePos.x, io.MousePos.y, window_width,
+                                    window_height);
+    Commit(scene, "/sun/drag");
+  }
+
+  ui::FlyInput fly;
+  if (!io.WantCaptureKeyboard && !io.KeyCtrl) {
+    const auto down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS ? 1.0 : 0.0; };
+    fly.forward = down(GLFW_KEY_W) - down(GLFW_KEY_S);
+    fly.right = down(GLFW_KEY_D) - down(GLFW_KEY_A);
+    fly.up = down(GLFW_KEY_E) - down(GLFW_KEY_Q);
+  }
+  if (looking_) {
+    fly.look_dx_px = io.MouseDelta.x;
+    fly.look_dy_px = io.MouseDelta.y;
+  }
+  fly.dt_s = dt;
+  fly.speed_scale = fly_speed_scale_;
+  const bool moving = fly.forward != 0.0 || fly.right != 0.0 || fly.up != 0.0 ||
+                      (looking_ && (fly.look_dx_px != 0.0 || fly.look_dy_px != 0.0));
+  if (moving) {
+    scene.camera = ui::FlyCamera(scene.camera, fly, scene.atmosphere.planet.radius_km);
+    Commit(scene, "/camera/fly");
+    flying_ = true;
+  } else if (flying_ && !looking_) {
+    document_.EndEdit();
+    flying_ = false;
+  }
+  (void)fb_width;
+  (void)fb_height;
+}
+
+void Editor::RenderScene(int fb_width, int fb_height) {
+  const core::Scene& scene = document_.scene();
+  const bool changed = !rendered_scene_ || *rendered_scene_ != scene || fb_width != rendered_width_ ||
+                       fb_height != rendered_height_;
+  const bool interactive = options_.frames == 0 && !script_;
+  float scale = 1.0f;
+  if (changed) {
+    scale = interactive ? render_scale_ : 1.0f;
+  } else if (!full_size_pending_) {
+    idle_ = true;
+    renderer_->BlitDisplayToDefault(fb_width, fb_height);
+    return;
+  }
+  idle_ = false;
+  const int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
+  const int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
+  frame_time_.Begin();
+  renderer_->Render(scene, width, height, render::Projection::kPerspective);
+  frame_time_.End();
+  rendered_scene_ = scene;
+  rendered_width_ = fb_width;
+  rendered_height_ = fb_height;
+  full_size_pending_ = scale < 1.0f;
+  renderer_->BlitDisplayToDefault(fb_width, fb_height);
+}
+
+void Editor::WriteWindowShot(const std::string& path, int width, int height) {
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
+    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(top * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((top + 1) * row),
+                     pixels.begin() + static_cast<std::ptrdiff_t>(bottom * row));
+  }
+  for (std::size_t i = 3; i < pixels.size(); i += 4) pixels[i] = 255;
+  const EncodedImage image = EncodePng(pixels, width, height);
+  const presets::WriteResult written =
+      image.Ok() ? presets::WriteFileAtomically(path, image.bytes) : presets::WriteResult{path + ": " + image.error};
+  if (written.Ok()) {
+    Status("window screenshot " + path);
+  } else {
+    Status("window screenshot failed: " + written.error, true);
+  }
+}
+
+void Editor::Frame() {
+  glfwPollEvents();
+  if (glfwWindowShouldClose(window_)) {
+    glfwSetWindowShouldClose(window_, GLFW_FALSE);
+    if (options_.frames > 0 || script_) {
+      quit_ = true;
+    } else {
+      Handle({{ui::IntentType::kQuit, {}}});
+    }
+  }
+  int fb_width = 0;
+  int fb_height = 0;
+  glfwGetFramebufferSize(window_, &fb_width, &fb_height);
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+
+  HandleShortcuts();
+  HandleViewportInput(fb_width, fb_height);
+
+  std::vector<ui::Intent> intents;
+  ui::MenuState menu;
+  menu.can_undo = document_.CanUndo();
+  menu.can_redo = document_.CanRedo();
+  menu.has_path = !document_.path().empty();
+  for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) menu.builtins.push_back(info.name);
+  if (recent_) menu.recent = recent_->paths();
+  menu.show_overlay = &show_overlay_;
+  menu.show_inspector = &show_inspector_;
+  menu.render_scale = &render_scale_;
+  const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
+  intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
+
+  if (show_inspector_) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(viewport->WorkPos);
+    ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight));
+    if (ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                               ImGuiWindowFlags_NoCollapse)) {
+      ImGui::TextWrapped("%s", document_.name().c_str());
+      if (!meta_.description.empty()) ImGui::TextDisabled("%s", meta_.description.c_str());
+      ImGui::PushItemWidth(-150.0f);
+      core::Scene edited = document_.scene();
+      const ui::InspectorResult result = ui::DrawInspector(edited, core::Scene{}, inspector_state_);
+      ImGui::PopItemWidth();
+      if (result.changed) Commit(edited, result.merge_key);
+      if (result.edit_finished) document_.EndEdit();
+      if (!result.messages.empty()) Status(result.messages.back());
+      if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
+    }
+    ImGui::End();
+  }
+
+  if (dialog_.needs_listing) {
+    dialog_.needs_listing = false;
+    dialog_.entries.clear();
+    dialog_.listing_error.clear();
+    std::error_code error;
+    for (std::filesystem::directory_iterator it(dialog_.directory, error), end; !error && it != end; it.increment(error)) {
+      std::error_code type_error;
+      dialog_.entries.push_back({it->path().filename().string(), it->is_directory(type_error)});
+    }
+    if (error) dialog_.listing_error = dialog_.directory + ": " + error.message();
+    std::sort(dialog_.entries.begin(), dialog_.entries.end(), [](const auto& a, const auto& b) {
+      return a.is_directory != b.is_directory ? a.is_directory : a.name < b.name;
+    });
+  }
+  const std::vector<ui::Intent> dialog_intents = ui::DrawFileDialog(dialog_);
+  intents.insert(intents.end(), dialog_intents.begin(), dialog_intents.end());
+  const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(guard_.Waiting(), document_.name());
+  intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
+
+  if (!load_errors_.empty()) {
+    bool open = true;
+    ImGui::SetNextWindowSize(ImVec2(560.0f, 220.0f), ImGuiCond_Appearing);
+    if (ImGui::Begin(("Not loaded: " + load_errors_title_ + "###load errors").c_str(), &open)) {
+      ImGui::TextUnformatted("The preset has errors; the current scene is unchanged.");
+      for (const std::string& line : load_errors_) ImGui::BulletText("%s", line.c_str());
+    }
+    ImGui::End();
+    if (!open) load_errors_.clear();
+  }
+
+  frame_time_.Poll();
+  if (show_overlay_) {
+    ui::OverlayInfo overlay;
+    overlay.frame_ms = frame_time_.latest_ms();
+    overlay.cpu_frame_ms = cpu_frame_ms_;
+    for (const auto& [pass, ms] : renderer_->timer().LatestMsByPass()) overlay.passes.emplace_back(pass, ms);
+    overlay.width = renderer_->info().width;
+    overlay.height = renderer_->info().height;
+    overlay.method = document_.scene().render.method == core::Method::kLut ? "lut" : "raymarch";
+    overlay.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    overlay.rendering_idle = idle_;
+    ui::DrawOverlay(overlay);
+  }
+  ui::DrawStatusLine(status_, status_error_, kStatusHeight);
+
+  Handle(intents);
+
+  if (const std::string title = document_.Title(); title != title_) {
+    title_ = title;
+    glfwSetWindowTitle(window_, title_.c_str());
+  }
+
+  ImGui::Render();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb_width, fb_height);
+  if (fb_width > 0 && fb_height > 0) RenderScene(fb_width, fb_height);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!window_shot_.empty()) {
+    WriteWindowShot(window_shot_, fb_width, fb_height);
+    window_shot_.clear();
+  }
+  glfwSwapBuffers(window_);
+  ++frames_done_;
+  renderer_->timer().Poll();
+}
+
+int Editor::Run() {
+  // The preset and the script first: a bad one is reported without opening a window.
+  if (!options_.script.empty()) {
+    std::string error;
+    script_ = LoadEditorScript(options_.script, &error);
+    if (!script_) {
+      context_.err << "skyeditor: " << error << "\n";
+      return kExitFailure;
+    }
+  }
+  const std::string preset =
+      options_.preset.empty() ? std::string(presets::kBuiltinPrefix) + std::string(presets::kDefaultBuiltinPreset)
+                              : options_.preset;
+  if (const std::string error = Open(preset); !error.empty()) {
+    context_.err << "skyeditor: " << error << "\n";
+    return kExitFailure;
+  }
+  try {
+    Start();
+  } catch (const std::exception& error) {
+    context_.err << "skyeditor: " << error.what() << "\n";
+    return kExitFailure;
+  }
+  if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) recent_->Add(preset);
+  while (!quit_) {
+    Frame();
+    if (script_ && pending_frames_ == 0) {
+      if (script_->Done()) break;
+      const std::string error = script_->Step(*this);
+      if (!error.empty()) {
+        context_.err << "skyeditor: " << error << "\n";
+        exit_code_ = kExitFailure;
+        break;
+      }
+    } else if (pending_frames_ > 0) {
+      --pending_frames_;
+    }
+    if (options_.frames > 0 && frames_done_ >= options_.frames && (!script_ || script_->Done())) break;
+  }
+  if (exit_code_ == kExitOk && !options_.screenshot.empty()) {
+    const std::string error = Screenshot(options_.screenshot);
+    if (!error.empty()) {
+      context_.err << "skyeditor: screenshot: " << error << "\n";
+      exit_code_ = kExitFailure;
+    }
+  }
+  return exit_code_;
+}
+
+}  // namespace
+
+int RunEditor(const EditorOptions& options, const CommandContext& context) {
+  Editor editor(options, context);
+  return editor.Run();
+}
+
+}  // namespace sky::app

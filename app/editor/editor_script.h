@@ -1,0 +1,60 @@
+// Editor scripts (--script FILE): one command per line, run one per frame through the same actions
+// as the menu and the inspector, so a test can drive a whole session — open, edit, undo, redo, save,
+// reopen, compare — and the editor exits by itself. Commands: docs/cli.md.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ui/document.h"
+
+namespace sky::app {
+
+// What the editor does for the menu, the shortcuts and scripts. Each returns an error message,
+// empty on success.
+class EditorActions {
+ public:
+  virtual ~EditorActions() = default;
+  virtual std::string Open(const std::string& preset) = 0;
+  virtual std::string Save(const std::string& path) = 0;  // empty path: the document's own file
+  // Sets one field (JSON pointer, JSON value) as an inspector edit: validated like a preset file;
+  // consecutive edits with the same non-empty merge key are one undo step.
+  virtual std::string Set(const std::string& pointer, const std::string& value, const std::string& merge_key) = 0;
+  virtual void EndEdit() = 0;
+  virtual void Undo() = 0;
+  virtual void Redo() = 0;
+  virtual void New() = 0;
+  virtual std::string Screenshot(const std::string& path) = 0;
+  virtual std::string ExportEnvironment(const std::string& path, int width, int height) = 0;
+  virtual const ui::Document& document() const = 0;
+  virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command
+  virtual void WindowScreenshot(const std::string& path) = 0;  // the next frame with its UI, as PNG
+};
+
+class EditorScript {
+ public:
+  struct Line {
+    int number;
+    std::vector<std::string> words;
+  };
+  explicit EditorScript(std::string name, std::vector<Line> lines) : name_(std::move(name)), lines_(std::move(lines)) {}
+
+  bool Done() const { return next_ >= lines_.size(); }
+  // Runs the next command; returns "FILE:LINE: message" when it fails (the script stops there).
+  std::string Step(EditorActions& editor);
+
+ private:
+  std::string Run(const Line& line, EditorActions& editor);
+
+  std::string name_;
+  std::vector<Line> lines_;
+  std::size_t next_ = 0;
+  std::string marked_;  // the scene as preset JSON at the last `mark`
+};
+
+// Reads and tokenizes a script (words split at blanks; '#' starts a comment). nullptr and `*error` set
+// when the file cannot be read or a command is unknown.
+std::unique_ptr<EditorScript> LoadEditorScript(const std::string& path, std::string* error);
+
+}  // namespace sky::app

@@ -1,0 +1,14 @@
+# Editor tests (label gui): the GLFW editor under xvfb-run — it starts, renders frames, saves a
+# screenshot and exits by itself; a scripted session edits, undoes, saves and reopens a preset.
+# One at a time: concurrent `xvfb-run -a` can pick the same display number.
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE sky_test_support)
+
+foreach(case screenshot session)
+  add_test(NAME gui.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui.sh" $<TARGET_FILE:skyeditor> $<TARGET_FILE:png_check>
+                   "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/presets" ${case})
+  # Mesa's and X's libraries leave allocations at exit that are not ours; the gtests check our leaks.
+  set_tests_properties(gui.${case} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb TIMEOUT 300
+                                              ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endforeach()

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
+#   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
+# Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt).
+# Exit 77 (skipped) only when xvfb-run is missing.
+set -u
+skyeditor=$1 png_check=$2 data=$3 presets=$4 case=$5
+if ! command -v xvfb-run >/dev/null; then
+  echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
+  exit 77
+fi
+work=$(mktemp -d /tmp/skyeditor-gui.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+export XDG_CONFIG_HOME="$work/config"
+xvfb=(xvfb-run -a -s "-screen 0 1280x800x24")
+fail() { echo "FAIL: $*"; exit 1; }
+
+case $case in
+  screenshot)
+    cp "$presets/earth-sunset.json" .
+    "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 320x180 --frames 4 --screenshot shot.png ||
+      fail "editor exit code $?"
+    "$png_check" shot.png 320 180 || fail "screenshot"
+    [ -f config/skyeditor/imgui.ini ] || fail "no imgui.ini under \$XDG_CONFIG_HOME/skyeditor"
+    [ ! -e imgui.ini ] || fail "imgui.ini written to the working directory"
+    grep -q "earth-sunset.json" config/skyeditor/recent.json || fail "the opened file is not in recent.json"
+    ;;
+  session)
+    cp "$data/session.txt" "$data/bad_preset.json" .
+    "${xvfb[@]}" "$skyeditor" builtin:earth-clear --size 400x240 --script session.txt || fail "editor exit code $?"
+    "$png_check" viewport.png 400 240 || fail "viewport screenshot"
+    "$png_check" window.png 400 240 || fail "window screenshot"
+    "$png_check" env.hdr 64 32 2>/dev/null && fail "an HDR is not a PNG"
+    [ -s env.hdr ] || fail "no environment map"
+    head -c 10 env.hdr | grep -q "#?RADIANCE" || fail "env.hdr is not Radiance RGBE"
+    [ -s session.json ] || fail "no saved preset"
+    grep -q '"g": 0.7' session.json || fail "the saved preset does not hold the edit"
+    ls skyeditor-*.png >/dev/null 2>&1 && fail "a named screenshot was written without F12"
+    ;;
+  *) fail "unknown case $case" ;;
+esac
+echo "ok: $case"

@@ -1,0 +1,55 @@
+// The open document and the unsaved-changes guard (ui/document.h).
+#include "ui/document.h"
+
+#include <utility>
+
+namespace sky::ui {
+
+Document::Document(const core::Scene& scene, std::string name)
+    : undo_(scene), saved_(scene), name_(std::move(name)) {}
+
+bool Document::Edit(const core::Scene& scene, const std::string& merge_key) { return undo_.Commit(scene, merge_key); }
+
+void Document::Opened(const core::Scene& scene, std::string name, std::string path) {
+  undo_.Reset(scene);
+  saved_ = scene;
+  name_ = std::move(name);
+  path_ = std::move(path);
+}
+
+void Document::Saved(std::string path) {
+  saved_ = scene();
+  path_ = std::move(path);
+  undo_.EndMerge();
+}
+
+std::string Document::Title() const {
+  std::string title = name_.empty() ? "Untitled" : name_;
+  if (Dirty()) title += "*";
+  if (!path_.empty()) title += " \xE2\x80\x94 " + path_;
+  return title + " \xE2\x80\x94 skyeditor";
+}
+
+GuardedAction UnsavedChangesGuard::Request(GuardedAction action, std::string argument, bool dirty) {
+  if (!dirty) {
+    argument_ = std::move(argument);
+    pending_ = GuardedAction::kNone;
+    return action;
+  }
+  pending_ = action;
+  argument_ = std::move(argument);
+  return GuardedAction::kNone;
+}
+
+GuardedAction UnsavedChangesGuard::Discard() {
+  const GuardedAction action = pending_;
+  pending_ = GuardedAction::kNone;
+  return action;
+}
+
+void UnsavedChangesGuard::Cancel() {
+  pending_ = GuardedAction::kNone;
+  argument_.clear();
+}
+
+}  // namespace sky::ui

@@ -1,0 +1,70 @@
+// The open document: the scene being edited, its undo history, the file it came from and the state
+// last saved, so the editor knows the window title and whether closing would lose changes. Pure
+// state: reading and writing files is the app's job, which reports the outcome here.
+#pragma once
+
+#include <string>
+
+#include "renderer/core/scene.h"
+#include "ui/undo_stack.h"
+
+namespace sky::ui {
+
+class Document {
+ public:
+  // An untitled document of `scene` (New): unsaved, so closing it asks only once it was edited.
+  explicit Document(const core::Scene& scene = {}, std::string name = "Untitled");
+
+  const core::Scene& scene() const { return undo_.Current(); }
+  const std::string& name() const { return name_; }
+  const std::string& path() const { return path_; }  // empty when the document has no file yet
+  // The state differs from the one last saved or opened (undoing back to it makes it clean again).
+  bool Dirty() const { return scene() != saved_; }
+
+  // One edit; edits with the same non-empty merge key in a row are one undo step (a slider drag).
+  bool Edit(const core::Scene& scene, const std::string& merge_key = {});
+  void EndEdit() { undo_.EndMerge(); }
+  bool CanUndo() const { return undo_.CanUndo(); }
+  bool CanRedo() const { return undo_.CanRedo(); }
+  void Undo() { undo_.Undo(); }
+  void Redo() { undo_.Redo(); }
+
+  // A preset was opened: new history, clean. `path` empty for a built-in (Save then asks for a file).
+  void Opened(const core::Scene& scene, std::string name, std::string path);
+  // The scene was written to `path`: clean from here, and Save writes there again.
+  void Saved(std::string path);
+  void Rename(std::string name) { name_ = std::move(name); }
+
+  // "Earth, sunset* — /home/me/sunset.json", the window title.
+  std::string Title() const;
+
+ private:
+  UndoStack undo_;
+  core::Scene saved_;
+  std::string name_;
+  std::string path_;
+};
+
+// What the editor does once the user has confirmed (or did not need to confirm) losing unsaved
+// changes: New, Open, a built-in, or closing the window.
+enum class GuardedAction { kNone, kNew, kOpen, kOpenBuiltin, kQuit };
+
+// Asks before an action would drop unsaved changes: Request() either lets it through at once (the
+// document is clean) or holds it until the user answers the dialog.
+class UnsavedChangesGuard {
+ public:
+  // Returns the action to run now: `action` when `dirty` is false, kNone when it now waits.
+  GuardedAction Request(GuardedAction action, std::string argument, bool dirty);
+  bool Waiting() const { return pending_ != GuardedAction::kNone; }
+  GuardedAction pending() const { return pending_; }
+  const std::string& argument() const { return argument_; }
+  // The user's answer: Discard runs the pending action (returned), Cancel drops it.
+  GuardedAction Discard();
+  void Cancel();
+
+ private:
+  GuardedAction pending_ = GuardedAction::kNone;
+  std::string argument_;
+};
+
+}  // namespace sky::ui

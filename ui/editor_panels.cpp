@@ -1,0 +1,241 @@
+// Menu, file dialog, unsaved-changes dialog, overlay and status line (ui/editor_panels.h).
+#include "ui/editor_panels.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string_view>
+
+namespace sky::ui {
+namespace {
+
+constexpr const char* kFileDialogId = "File##dialog";
+constexpr const char* kUnsavedDialogId = "Unsaved changes";
+
+std::string_view Extension(const std::string& name) {
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos ? std::string_view() : std::string_view(name).substr(dot);
+}
+
+bool Shown(FileDialogMode mode, const DirectoryEntry& entry) {
+  if (entry.is_directory) return true;
+  const std::string_view ext = Extension(entry.name);
+  if (mode == FileDialogMode::kExportEnvironment) return ext == ".hdr" || ext == ".exr";
+  return ext == ".json";
+}
+
+std::string Parent(const std::string& directory) {
+  if (directory.size() <= 1) return "/";
+  std::string trimmed = directory.back() == '/' ? directory.substr(0, directory.size() - 1) : directory;
+  const std::size_t slash = trimmed.rfind('/');
+  return slash == 0 || slash == std::string::npos ? "/" : trimmed.substr(0, slash);
+}
+
+std::string Join(const std::string& directory, const std::string& name) {
+  return directory.empty() || directory.back() == '/' ? directory + name : directory + "/" + name;
+}
+
+const char* Title(FileDialogMode mode) {
+  switch (mode) {
+    case FileDialogMode::kOpen:
+      return "Open preset";
+    case FileDialogMode::kSaveAs:
+      return "Save preset as";
+    case FileDialogMode::kExportEnvironment:
+      return "Export environment map (equirect, linear radiance)";
+    case FileDialogMode::kClosed:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
+void FileDialogState::Open(FileDialogMode new_mode, std::string start_directory, std::string start_path) {
+  mode = new_mode;
+  directory = std::move(start_directory);
+  path = std::move(start_path);
+  needs_listing = true;
+}
+
+std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog) {
+  std::vector<Intent> intents;
+  if (!ImGui::BeginMainMenuBar()) return intents;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) intents.push_back({IntentType::kNew, {}});
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) intents.push_back({IntentType::kOpen, {}});
+    if (ImGui::BeginMenu("Built-in presets")) {
+      for (const std::string& name : state.builtins) {
+        if (ImGui::MenuItem(name.c_str())) intents.push_back({IntentType::kOpenBuiltin, name});
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Recent", !state.recent.empty())) {
+      for (const std::string& path : state.recent) {
+        if (ImGui::MenuItem(path.c_str())) intents.push_back({IntentType::kOpen, path});
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S")) intents.push_back({IntentType::kSave, {}});
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) intents.push_back({IntentType::kSaveAs, {}});
+    ImGui::Separator();
+    if (ImGui::MenuItem("Screenshot", "F12")) intents.push_back({IntentType::kScreenshot, {}});
+    if (ImGui::MenuItem("Export environment map...")) {
+      dialog.mode = FileDialogMode::kExportEnvironment;
+      dialog.needs_listing = true;
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) intents.push_back({IntentType::kQuit, {}});
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.can_undo)) intents.push_back({IntentType::kUndo, {}});
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.can_redo)) intents.push_back({IntentType::kRedo, {}});
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (state.show_inspector) ImGui::MenuItem("Inspector", "Tab", state.show_inspector);
+    if (state.show_overlay) ImGui::MenuItem("Overlay", "F1", state.show_overlay);
+    if (ImGui::MenuItem("Preset camera", "Home")) intents.push_back({IntentType::kResetCamera, {}});
+    if (state.render_scale) {
+      ImGui::SetNextItemWidth(120.0f);
+      ImGui::SliderFloat("render scale", state.render_scale, 0.25f, 1.0f, "%.2f");
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Viewport resolution while the scene changes; a still scene is redrawn at full size");
+      }
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+  return intents;
+}
+
+std::vector<Intent> DrawFileDialog(FileDialogState& dialog) {
+  std::vector<Intent> intents;
+  if (dialog.mode == FileDialogMode::kClosed) return intents;
+  if (!ImGui::IsPopupOpen(kFileDialogId)) ImGui::OpenPopup(kFileDialogId);
+  ImGui::SetNextWindowSize(ImVec2(640.0f, 420.0f), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(kFileDialogId, nullptr)) return intents;
+  ImGui::TextUnformatted(Title(dialog.mode));
+  if (ImGui::Button("Up")) {
+    dialog.directory = Parent(dialog.directory);
+    dialog.needs_listing = true;
+  }
+  ImGui::SameLine();
+  ImGui::TextUnformatted(dialog.directory.c_str());
+  const float footer = ImGui::GetFrameHeightWithSpacing() * (dialog.mode == FileDialogMode::kExportEnvironment ? 3.2f : 2.2f);
+  ImGui::BeginChild("entries", ImVec2(0.0f, -footer), true);
+  if (!dialog.listing_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", dialog.listing_error.c_str());
+  std::string enter_directory;
+  for (const DirectoryEntry& entry : dialog.entries) {
+    if (!Shown(dialog.mode, entry)) continue;
+    const std::string label = entry.is_directory ? entry.name + "/" : entry.name;
+    const std::string full = Join(dialog.directory, entry.name);
+    if (ImGui::Selectable(label.c_str(), dialog.path == full, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (entry.is_directory) {
+        if (ImGui::IsMouseDoubleClicked(0)) enter_directory = full;
+      } else {
+        dialog.path = full;
+      }
+    }
+  }
+  ImGui::EndChild();
+  if (!enter_directory.empty()) {
+    dialog.directory = enter_directory;
+    dialog.needs_listing = true;
+  }
+  if (dialog.mode == FileDialogMode::kExportEnvironment) {
+    ImGui::SetNextItemWidth(200.0f);
+    ImGui::InputInt("width", &dialog.export_width, 256, 1024);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(200.0f);
+    ImGui::InputInt("height", &dialog.export_height, 128, 512);
+    dialog.export_width = std::clamp(dialog.export_width, 8, 16384);
+    dialog.export_height = std::clamp(dialog.export_height, 4, 8192);
+  }
+  ImGui::SetNextItemWidth(-120.0f);
+  const bool entered = ImGui::InputText("path", &dialog.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool ok = ImGui::Button("OK") || entered;
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if (ok && !dialog.path.empty()) {
+    switch (dialog.mode) {
+      case FileDialogMode::kOpen:
+        intents.push_back({IntentType::kOpen, dialog.path});
+        break;
+      case FileDialogMode::kSaveAs:
+        intents.push_back({IntentType::kSaveAs, dialog.path});
+        break;
+      case FileDialogMode::kExportEnvironment:
+        intents.push_back({IntentType::kExportEnvironment, dialog.path, dialog.export_width, dialog.export_height});
+        break;
+      case FileDialogMode::kClosed:
+        break;
+    }
+  }
+  if ((ok && !dialog.path.empty()) || cancel) {
+    dialog.mode = FileDialogMode::kClosed;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  return intents;
+}
+
+std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_name) {
+  std::vector<Intent> intents;
+  if (open && !ImGui::IsPopupOpen(kUnsavedDialogId)) ImGui::OpenPopup(kUnsavedDialogId);
+  if (!ImGui::BeginPopupModal(kUnsavedDialogId, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return intents;
+  ImGui::Text("\"%s\" has unsaved changes.", document_name.c_str());
+  if (ImGui::Button("Save")) intents.push_back({IntentType::kUnsavedSave, {}});
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) intents.push_back({IntentType::kUnsavedDiscard, {}});
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) intents.push_back({IntentType::kUnsavedCancel, {}});
+  if (!intents.empty() || !open) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return intents;
+}
+
+void DrawOverlay(const OverlayInfo& info) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10.0f, viewport->WorkPos.y + 10.0f),
+                          ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("overlay", nullptr, flags)) {
+    if (info.frame_ms > 0.0) {
+      ImGui::Text("scene frame %.2f ms GPU (%.1f fps)", info.frame_ms, 1000.0 / info.frame_ms);
+    } else {
+      ImGui::TextUnformatted("scene frame: measuring");
+    }
+    ImGui::Text("editor frame %.2f ms", info.cpu_frame_ms);
+    if (info.rendering_idle) ImGui::TextUnformatted("(scene unchanged: not redrawn)");
+    for (const auto& [name, ms] : info.passes) ImGui::Text("  %s %.3f ms", name.c_str(), ms);
+    ImGui::Text("%d x %d, %s", info.width, info.height, info.method.c_str());
+    ImGui::TextUnformatted(info.renderer.c_str());
+  }
+  ImGui::End();
+}
+
+void DrawStatusLine(const std::string& message, bool error, float height) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + viewport->Size.y - height));
+  ImGui::SetNextWindowSize(ImVec2(viewport->Size.x, height));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                 ImGuiWindowFlags_NoMove;
+  if (ImGui::Begin("status", nullptr, flags)) {
+    if (error) {
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.c_str());
+    } else {
+      ImGui::TextUnformatted(message.c_str());
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace sky::ui

@@ -1,0 +1,95 @@
+// The editor's panels besides the inspector: the main menu, the file dialog (a path field and a
+// directory listing the app supplies), the unsaved-changes dialog, the environment-map export
+// dialog, the overlay and the status line. They draw and return intents; the app carries them out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ui/document.h"
+
+namespace sky::ui {
+
+enum class IntentType {
+  kNew,
+  kOpen,         // path
+  kOpenBuiltin,  // path holds the built-in's name
+  kSave,
+  kSaveAs,  // path
+  kUndo,
+  kRedo,
+  kScreenshot,
+  kExportEnvironment,  // path, width, height
+  kResetCamera,
+  kQuit,
+  kUnsavedSave,     // the unsaved-changes dialog's answers
+  kUnsavedDiscard,
+  kUnsavedCancel,
+};
+
+struct Intent {
+  IntentType type;
+  std::string path;
+  int width = 0;
+  int height = 0;
+};
+
+struct MenuState {
+  bool can_undo = false;
+  bool can_redo = false;
+  bool has_path = false;  // Save writes without asking
+  std::vector<std::string> builtins;  // built-in preset names
+  std::vector<std::string> recent;    // recently used files, newest first
+  bool* show_overlay = nullptr;
+  bool* show_inspector = nullptr;
+  float* render_scale = nullptr;  // the viewport's resolution factor while interacting
+};
+
+// The kinds of file the dialog picks.
+enum class FileDialogMode { kClosed, kOpen, kSaveAs, kExportEnvironment };
+
+struct DirectoryEntry {
+  std::string name;
+  bool is_directory = false;
+};
+
+struct FileDialogState {
+  FileDialogMode mode = FileDialogMode::kClosed;
+  std::string directory;  // shown directory (absolute)
+  std::string path;       // the path field, typed or picked
+  std::vector<DirectoryEntry> entries;  // the app fills these when `needs_listing` is set
+  std::string listing_error;
+  bool needs_listing = false;
+  int export_width = 2048;  // kExportEnvironment: equirect size
+  int export_height = 1024;
+
+  void Open(FileDialogMode new_mode, std::string start_directory, std::string start_path);
+};
+
+// The main menu bar with File (New, Open, Save, Save As, built-ins, recent, screenshot, export, quit),
+// Edit (undo, redo) and View. Shortcuts are shown here and handled by the app.
+std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog);
+
+// The modal file dialog when open: a path field (typed paths work), the directory's entries (folders
+// first; .json or image files for the mode), Up, and OK / Cancel.
+std::vector<Intent> DrawFileDialog(FileDialogState& dialog);
+
+// The modal "unsaved changes" question while `open`: Save, Discard, Cancel.
+std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_name);
+
+struct OverlayInfo {
+  double frame_ms = 0.0;      // the last measured frame (GPU timestamp bracket), 0 when not measured yet
+  double cpu_frame_ms = 0.0;  // wall time of the whole frame, UI included
+  std::vector<std::pair<std::string, double>> passes;  // pass -> ms (GL_TIME_ELAPSED)
+  int width = 0;   // the scene's render size
+  int height = 0;
+  std::string method;
+  std::string renderer;  // GL_RENDERER
+  bool rendering_idle = false;  // nothing changed: the last image is shown again
+};
+void DrawOverlay(const OverlayInfo& info);
+
+// The status line along the bottom: the last message, red when it is an error.
+void DrawStatusLine(const std::string& message, bool error, float height);
+
+}  // namespace sky::ui

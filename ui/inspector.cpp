@@ -1,0 +1,371 @@
+// The inspector panel (ui/inspector.h): ImGui controls generated from the field table.
+#include "ui/inspector.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+#include "ui/coefficient_color.h"
+#include "ui/field_edit.h"
+#include "ui/sun_arc.h"
+
+namespace sky::ui {
+namespace {
+
+using core::FieldDescriptor;
+using core::FieldType;
+
+// The scale slider of a colour x scale control spans this much below the field's maximum; its far
+// left end is exactly 0 (the constituent switched off).
+constexpr double kScaleDecades = 8.0;
+
+std::string SectionTitle(std::string_view section) {
+  if (section == "planet") return "Planet";
+  if (section == "rayleigh") return "Rayleigh";
+  if (section == "mie") return "Mie";
+  if (section == "ozone") return "Ozone";
+  if (section == "sun") return "Sun";
+  if (section == "camera") return "Camera";
+  if (section == "terrain") return "Terrain";
+  if (section == "render") return "Render";
+  return std::string(section);
+}
+
+std::string NumberFormat(const FieldDescriptor& field) {
+  std::string format = "%.6g";
+  if (!field.unit.empty()) {
+    format.push_back(' ');
+    format.append(field.unit);
+  }
+  return format;
+}
+
+bool IsZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
+
+class FieldEditor {
+ public:
+  FieldEditor(core::Scene& scene, const core::Scene& defaults, InspectorResult& result)
+      : scene_(scene), defaults_(defaults), result_(result) {}
+
+  void Draw(const FieldDescriptor& field) {
+    ImGui::PushID(field.pointer.data(), field.pointer.data() + field.pointer.size());
+    const std::string reason = DisabledReason(field, scene_);
+    const core::Scene before = scene_;
+    ImGui::BeginDisabled(!reason.empty());
+    ImGui::BeginGroup();
+    bool finished = false;
+    switch (field.type) {
+      case FieldType::kNumber:
+        finished = Number(field);
+        break;
+      case FieldType::kInteger:
+        finished = Integer(field);
+        break;
+      case FieldType::kBoolean:
+        ImGui::Checkbox(FieldLabel(field).c_str(), field.boolean(scene_));
+        finished = ImGui::IsItemDeactivatedAfterEdit();
+        break;
+      case FieldType::kEnum:
+        finished = Enum(field);
+        break;
+      case FieldType::kRgb:
+        finished = EditsAsColorScale(field) ? ColorScaleControl(field) : Albedo(field);
+        break;
+      case FieldType::kVector3:
+        finished = Vector(field);
+        break;
+    }
+    ImGui::EndGroup();
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+      ImGui::BeginTooltip();
+      ImGui::Text("%.*s", static_cast<int>(field.pointer.size()), field.pointer.data());
+      ImGui::TextUnformatted(std::string(field.description).c_str());
+      const std::string range = core::FormatRange(field);
+      if (!range.empty()) ImGui::Text("range %s %.*s", range.c_str(), static_cast<int>(field.unit.size()), field.unit.data());
+      if (!reason.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "disabled: %s", reason.c_str());
+      ImGui::EndTooltip();
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("R")) {
+      ResetToDefault(field);
+      finished = true;
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Reset to the default: %s", core::FormatValue(field, defaults_).c_str());
+    }
+    if (scene_ != before) {
+      result_.changed = true;
+      result_.merge_key = std::string(field.pointer);
+    }
+    if (finished) result_.edit_finished = true;
+    ImGui::PopID();
+  }
+
+ private:
+  void Clamp(const FieldDescriptor& field, double* value, double previous) {
+    const ClampedValue clamped = ClampToField(field, *value, previous);
+    if (clamped.changed) {
+      *value = clamped.value;
+      if (!clamped.message.empty()) result_.messages.push_back(clamped.message);
+    }
+  }
+
+  void ClampVector(const FieldDescriptor& field, glm::dvec3* value, const glm::dvec3& previous) {
+    for (int c = 0; c < 3; ++c) Clamp(field, &(*value)[c], previous[c]);
+  }
+
+  bool Number(const FieldDescriptor& field) {
+    double* value = field.number(scene_);
+    const double previous = *value;
+    const std::string format = NumberFormat(field);
+    const bool wide = field.min >= 0.0 && field.max / std::max(field.min, 1e-3) >= 1e3;
+    const ImGuiSliderFlags flags = wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
+    ImGui::SliderScalar(FieldLabel(field).c_str(), ImGuiDataType_Double, value, &field.min, &field.max,
+                        format.c_str(), flags);
+    if (*value != previous) Clamp(field, value, previous);
+    return ImGui::IsItemDeactivatedAfterEdit();
+  }
+
+  bool Integer(const FieldDescriptor& field) {
+    const std::int64_t previous = field.get_integer(scene_);
+    std::int64_t value = previous;
+    const std::int64_t min = static_cast<std::int64_t>(field.min);
+    const std::int64_t max = static_cast<std::int64_t>(field.max);
+    if (max - min <= 4096) {
+      ImGui::SliderScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value, &min, &max, "%lld");
+    } else {
+      ImGui::InputScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value);
+    }
+    const bool finished = ImGui::IsItemDeactivatedAfterEdit();
+    if (value != previous) {
+      double typed = static_cast<double>(value);
+      Clamp(field, &typed, static_cast<double>(previous));
+      field.set_integer(scene_, static_cast<std::int64_t>(typed));
+    }
+    return finished;
+  }
+
+  bool Enum(const FieldDescriptor& field) {
+    const std::int64_t current = field.get_integer(scene_);
+    const std::string preview(field.choices[static_cast<std::size_t>(std::clamp<std::int64_t>(
+        current, 0, static_cast<std::int64_t>(field.choices.size()) - 1))]);
+    bool finished = false;
+    if (ImGui::BeginCombo(FieldLabel(field).c_str(), preview.c_str())) {
+      for (std::size_t i = 0; i < field.choices.size(); ++i) {
+        const bool selected = static_cast<std::int64_t>(i) == current;
+        if (ImGui::Selectable(std::string(field.choices[i]).c_str(), selected)) {
+          field.set_integer(scene_, static_cast<std::int64_t>(i));
+          finished = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    return finished;
+  }
+
+  // An albedo: a plain colour in [0, 1] plus its numbers.
+  bool Albedo(const FieldDescriptor& field) {
+    glm::dvec3* value = field.vector(scene_);
+    const glm::dvec3 previous = *value;
+    std::array<float, 3> color{static_cast<float>(value->x), static_cast<float>(value->y),
+                               static_cast<float>(value->z)};
+    ImGui::ColorEdit3(FieldLabel(field).c_str(), color.data(), ImGuiColorEditFlags_Float);
+    bool finished = ImGui::IsItemDeactivatedAfterEdit();
+    const glm::dvec3 edited(color[0], color[1], color[2]);
+    if (glm::dvec3(static_cast<float>(previous.x), static_cast<float>(previous.y),
+                   static_cast<float>(previous.z)) != edited) {
+      *value = edited;
+      ClampVector(field, value, previous);
+    }
+    return finished;
+  }
+
+  // Colour (largest channel 1) x scale on a logarithmic slider, and the raw values (field unit).
+  bool ColorScaleControl(const FieldDescriptor& field) {
+    glm::dvec3* value = field.vector(scene_);
+    const glm::dvec3 previous = *value;
+    ColorScale color_scale = ToColorScale(previous);
+    const std::string label = FieldLabel(field);
+    bool finished = false;
+
+    std::array<float, 3> color{static_cast<float>(color_scale.color.r), static_cast<float>(color_scale.color.g),
+                               static_cast<float>(color_scale.color.b)};
+    if (ImGui::ColorEdit3("##color", color.data(), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoInputs)) {
+      color_scale.color = glm::dvec3(color[0], color[1], color[2]);
+      if (color_scale.scale == 0.0) color_scale.scale = field.max * std::pow(10.0, -kScaleDecades / 2.0);
+      *value = ToCoefficients(color_scale);
+    }
+    finished |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SameLine();
+    const double max = field.max;
+    const double min = max * std::pow(10.0, -kScaleDecades);
+    double position = LogSliderPosition(color_scale.scale, min, max);
+    const double zero = 0.0;
+    const double one = 1.0;
+    char text[64];
+    std::snprintf(text, sizeof text, color_scale.scale == 0.0 ? "off (0)" : "x %.4g %s", color_scale.scale,
+                  std::string(field.unit).c_str());
+    ImGui::SetNextItemWidth(std::max(60.0f, ImGui::CalcItemWidth() - ImGui::GetFrameHeight() -
+                                                ImGui::GetStyle().ItemInnerSpacing.x));
+    if (ImGui::SliderScalar(("##scale" + label).c_str(), ImGuiDataType_Double, &position, &zero, &one, text,
+                            ImGuiSliderFlags_NoInput)) {
+      color_scale.scale = position <= 0.0 ? 0.0 : LogSliderValue(position, min, max);
+      *value = ToCoefficients(color_scale);
+    }
+    finished |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label.c_str());
+
+    glm::dvec3 raw = *value;
+    const std::string format = "%.6g";
+    if (ImGui::InputScalarN(("per channel " + std::string(field.unit)).c_str(), ImGuiDataType_Double, &raw.x, 3,
+                            nullptr, nullptr, format.c_str())) {
+      *value = raw;
+    }
+    finished |= ImGui::IsItemDeactivatedAfterEdit();
+    if (*value != previous) ClampVector(field, value, previous);
+    return finished;
+  }
+
+  bool Vector(const FieldDescriptor& field) {
+    glm::dvec3* value = field.vector(scene_);
+    const glm::dvec3 previous = *value;
+    const float speed = static_cast<float>(std::max(0.001, 0.005 * std::abs(previous.y)));
+    const std::string format = NumberFormat(field);
+    ImGui::DragScalarN(FieldLabel(field).c_str(), ImGuiDataType_Double, &value->x, 3, speed, &field.min,
+                       &field.max, format.c_str());
+    const bool finished = ImGui::IsItemDeactivatedAfterEdit();
+    if (*value != previous) ClampVector(field, value, previous);
+    return finished;
+  }
+
+  void ResetToDefault(const FieldDescriptor& field) {
+    core::Scene defaults = defaults_;
+    switch (field.type) {
+      case FieldType::kNumber:
+        *field.number(scene_) = *field.number(defaults);
+        break;
+      case FieldType::kInteger:
+      case FieldType::kEnum:
+        field.set_integer(scene_, field.get_integer(defaults));
+        break;
+      case FieldType::kBoolean:
+        *field.boolean(scene_) = *field.boolean(defaults);
+        break;
+      case FieldType::kRgb:
+      case FieldType::kVector3:
+        *field.vector(scene_) = *field.vector(defaults);
+        break;
+    }
+  }
+
+  core::Scene& scene_;
+  const core::Scene& defaults_;
+  InspectorResult& result_;
+};
+
+// Hours as "14:30".
+std::string ClockText(double hours) {
+  const int minutes = static_cast<int>(std::lround(hours * 60.0)) % (24 * 60);
+  char text[16];
+  std::snprintf(text, sizeof text, "%02d:%02d", minutes / 60, minutes % 60);
+  return text;
+}
+
+void TimeOfDay(core::Scene& scene, InspectorState& state, InspectorResult& result) {
+  double hours = TimeOfDayFromSun(scene.sun.elevation_deg, scene.sun.azimuth_deg, state.noon_elevation_deg);
+  const double min_hours = 0.0;
+  const double max_hours = 24.0;
+  const std::string text = ClockText(hours);
+  if (ImGui::SliderScalar("time of day", ImGuiDataType_Double, &hours, &min_hours, &max_hours, text.c_str(),
+                          ImGuiSliderFlags_NoInput)) {
+    const SunAngles sun = SunFromTimeOfDay(hours, state.noon_elevation_deg);
+    scene.sun.elevation_deg = sun.elevation_deg;
+    scene.sun.azimuth_deg = sun.azimuth_deg;
+    result.changed = true;
+    result.merge_key = "/sun/time_of_day";
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) result.edit_finished = true;
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Sweeps the sun along a daily arc: sunrise 6:00 east, noon south, sunset 18:00 west");
+  }
+  const double min_noon = 1.0;
+  const double max_noon = 90.0;
+  ImGui::SliderScalar("noon elevation", ImGuiDataType_Double, &state.noon_elevation_deg, &min_noon, &max_noon,
+                      "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+}
+
+}  // namespace
+
+std::string FieldLabel(const FieldDescriptor& field) {
+  std::string key(field.Key());
+  for (const std::string_view suffix : {"_per_km", "_km", "_deg", "_ev"}) {
+    if (key.size() > suffix.size() && key.ends_with(suffix)) {
+      key.resize(key.size() - suffix.size());
+      break;
+    }
+  }
+  std::replace(key.begin(), key.end(), '_', ' ');
+  return key;
+}
+
+std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scene) {
+  const std::string_view pointer = field.pointer;
+  const core::Mie& mie = scene.atmosphere.mie;
+  if ((pointer == "/mie/g" || pointer == "/mie/phase") && IsZero(mie.scattering_per_km)) {
+    return "no Mie scattering";
+  }
+  if (pointer == "/mie/scale_height_km" && IsZero(mie.scattering_per_km) && IsZero(mie.absorption_per_km)) {
+    return "no Mie scattering or absorption";
+  }
+  if (pointer == "/rayleigh/scale_height_km" && IsZero(scene.atmosphere.rayleigh.scattering_per_km)) {
+    return "no Rayleigh scattering";
+  }
+  if ((pointer == "/ozone/peak_altitude_km" || pointer == "/ozone/half_width_km") &&
+      IsZero(scene.atmosphere.ozone.absorption_per_km)) {
+    return "no ozone absorption";
+  }
+  if (pointer == "/sun/angular_radius_deg" && !scene.sun.show_disk) return "the sun disk is off";
+  if (field.Section() == "terrain" && pointer != "/terrain/enabled" && !scene.terrain.enabled) {
+    return "the terrain is off";
+  }
+  if (pointer == "/render/multiple_scattering" && scene.render.method == core::Method::kRaymarch) {
+    return "the raymarch computes single scattering only (method lut adds multiple scattering)";
+  }
+  return {};
+}
+
+bool EditsAsColorScale(const FieldDescriptor& field) { return field.type == FieldType::kRgb && field.max > 1.0; }
+
+InspectorResult DrawInspector(core::Scene& scene, const core::Scene& defaults, InspectorState& state) {
+  InspectorResult result;
+  FieldEditor editor(scene, defaults, result);
+  if (ImGui::SmallButton("Expand all")) state.expand_all = true;
+  ImGui::SameLine();
+  const bool collapse_all = ImGui::SmallButton("Collapse all");
+  for (const std::string_view section : core::SceneSections()) {
+    const std::string title = SectionTitle(section);
+    const ImGuiTreeNodeFlags flags = section == "sun" || section == "camera" ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+    if (state.expand_all || collapse_all) ImGui::SetNextItemOpen(state.expand_all, ImGuiCond_Always);
+    if (!ImGui::CollapsingHeader(title.c_str(), flags)) continue;
+    ImGui::PushID(title.c_str());
+    if (section == "sun") TimeOfDay(scene, state, result);
+    for (const FieldDescriptor& field : core::SceneFields()) {
+      if (field.Section() == section) editor.Draw(field);
+    }
+    if (section == "camera") {
+      if (ImGui::Button("Preset camera (Home)")) result.reset_camera = true;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Back to the camera of the preset as it was opened");
+    }
+    ImGui::PopID();
+  }
+  state.expand_all = false;
+  return result;
+}
+
+}  // namespace sky::ui

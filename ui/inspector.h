@@ -1,0 +1,43 @@
+// The inspector panel: one collapsible section per preset section, a control for every field of the
+// field table (renderer/core/scene_fields.h) with its unit and range, coefficients as an HDR colour
+// times a logarithmic scale with the raw per-km values beside, a reset per field, and the sun's
+// time-of-day arc. It edits a copy of the scene and returns what happened; the app commits it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "renderer/core/scene.h"
+#include "renderer/core/scene_fields.h"
+
+namespace sky::ui {
+
+struct InspectorState {
+  double noon_elevation_deg = 60.0;  // the time-of-day arc's highest elevation
+  bool expand_all = false;           // open every section this frame ("Expand all", and tests)
+};
+
+struct InspectorResult {
+  bool changed = false;       // `scene` was modified this frame
+  std::string merge_key;      // the edited field's pointer: consecutive edits of it are one undo step
+  bool edit_finished = false;  // a control was released after an edit: the undo step is complete
+  std::vector<std::string> messages;  // clamped values, for the status line
+  bool reset_camera = false;          // "Preset camera" was pressed: the app restores the opened camera
+};
+
+// Draws the inspector into the current ImGui window. `defaults` gives each field's reset value.
+InspectorResult DrawInspector(core::Scene& scene, const core::Scene& defaults, InspectorState& state);
+
+// "scale height" for "scale_height_km", "scattering" for "scattering_per_km": the key without its unit
+// suffix, underscores as spaces.
+std::string FieldLabel(const core::FieldDescriptor& field);
+
+// Why a field's control is disabled by another one in `scene` ("no Mie scattering or absorption"), or
+// empty when it is enabled.
+std::string DisabledReason(const core::FieldDescriptor& field, const core::Scene& scene);
+
+// A coefficient-like colour (1/km, or the sun's irradiance) is edited as colour x scale; an albedo
+// (range [0, 1]) as a plain colour.
+bool EditsAsColorScale(const core::FieldDescriptor& field);
+
+}  // namespace sky::ui
