@@ -1,12 +1,14 @@
-# sky::core — physics, units, scene state and the CPU reference integrator. glm (and Boost.Math for
-# the reference's quadrature) only.
+# sky::core — physics, units, scene state, the CPU reference integrator and the path tracer. glm
+# (and Boost.Math for the reference's quadrature, std::thread for the path tracer) only.
 add_library(sky_core
   atmosphere.cpp
   geometry.cpp
+  path_tracer.cpp
   reference_integrator.cpp
   scene_fields.cpp
   terrain.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_core PUBLIC glm::glm PRIVATE Boost::headers)
+find_package(Threads REQUIRED)
+target_link_libraries(sky_core PUBLIC glm::glm PRIVATE Boost::headers Threads::Threads)
