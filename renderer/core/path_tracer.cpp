@@ -5,6 +5,7 @@
 #include "renderer/core/path_tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -15,6 +16,29 @@
 
 namespace sky::core {
 namespace {
+
+// Count, mean and sum of squared deviations of one channel's path values: Welford's update within
+// a block, Chan et al. 1979's pairwise combination across blocks (exact zeros for constant values,
+// unlike sum-of-squares differences).
+struct Moments {
+  double n = 0.0;
+  double mean = 0.0;
+  double m2 = 0.0;
+  void Add(double x) {
+    n += 1.0;
+    const double d = x - mean;
+    mean += d / n;
+    m2 += d * (x - mean);
+  }
+  void Merge(const Moments& o) {
+    if (o.n == 0.0) return;
+    const double total = n + o.n;
+    const double d = o.mean - mean;
+    mean += d * (o.n / total);
+    m2 += o.m2 + d * d * (n * o.n / total);
+    n = total;
+  }
+};
 
 // Per-path random streams: splitmix64 (Steele, Lea and Flood 2014), seeded by hashing
 // (seed, direction index, path, channel), so no result depends on threads or call order.
@@ -315,25 +339,18 @@ double PathTracer::TracePath(const Context& context, int c, std::uint64_t stream
 RadianceEstimate PathTracer::Radiance(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
                                       const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
                                       std::uint64_t direction_index) const {
-  // A batch of one with the stream of `direction_index`.
-  struct Sums {
-    Rgb sum{0.0};
-    Rgb sum_squares{0.0};
-  };
   const long paths = std::max(options_.paths, 0L);
   const long blocks = (paths + kBlockPaths - 1) / kBlockPaths;
-  std::vector<Sums> block_sums(static_cast<size_t>(blocks));
+  std::vector<std::array<Moments, 3>> block_moments(static_cast<size_t>(blocks));
   const Context context{*this, camera_km, glm::normalize(view_direction), glm::normalize(sun_direction)};
   const auto run_block = [&](long block) {
-    Sums& s = block_sums[static_cast<size_t>(block)];
+    std::array<Moments, 3>& m = block_moments[static_cast<size_t>(block)];
     const long end = std::min(paths, (block + 1) * kBlockPaths);
     for (long p = block * kBlockPaths; p < end; ++p) {
       for (int c = 0; c < 3; ++c) {
-        if (sun_irradiance[c] == 0.0) continue;
-        const double value =
-            TracePath(context, c, StreamSeed(options_.seed, direction_index, static_cast<std::uint64_t>(p), c));
-        s.sum[c] += value;
-        s.sum_squares[c] += value * value;
+        m[c].Add(sun_irradiance[c] == 0.0 ? 0.0
+                                          : TracePath(context, c, StreamSeed(options_.seed, direction_index,
+                                                                             static_cast<std::uint64_t>(p), c)));
       }
     }
   };
@@ -351,21 +368,17 @@ RadianceEstimate PathTracer::Radiance(const glm::dvec3& camera_km, const glm::dv
     }
   }  // the jthreads join here
 
-  Sums total;
-  for (const Sums& s : block_sums) {  // in block order: independent of the thread count
-    total.sum += s.sum;
-    total.sum_squares += s.sum_squares;
+  std::array<Moments, 3> total;
+  for (const auto& m : block_moments) {  // in block order: independent of the thread count
+    for (int c = 0; c < 3; ++c) total[c].Merge(m[c]);
   }
   RadianceEstimate estimate;
   estimate.paths = paths;
   for (int c = 0; c < 3; ++c) {
-    const double n = static_cast<double>(paths);
-    const double mean = paths > 0 ? total.sum[c] / n : 0.0;
-    const double variance =
-        paths > 1 ? std::max(0.0, (total.sum_squares[c] - n * mean * mean) / (n - 1.0)) : 0.0;
-    estimate.radiance[c] = mean * sun_irradiance[c];
-    estimate.standard_error[c] = paths > 1 ? std::sqrt(variance / n) * std::abs(sun_irradiance[c])
-                                           : std::numeric_limits<double>::infinity();
+    const double n = total[c].n;
+    estimate.radiance[c] = total[c].mean * sun_irradiance[c];
+    estimate.standard_error[c] = n > 1.0 ? std::sqrt(total[c].m2 / (n - 1.0) / n) * std::abs(sun_irradiance[c])
+                                         : std::numeric_limits<double>::infinity();
   }
   return estimate;
 }
