@@ -139,7 +139,8 @@ PathTracer::PathTracer(const Atmosphere& atmosphere, PathTracerOptions options)
     if (!(beta_max > 0.0) || !(scale_height_km > 0.0)) return;
     for (int k = 1; k <= kMaxLevelsPerConstituent; ++k) {
       const double level = k * scale_height_km;
-      if (level >= top || beta_max * ExponentialDensity(level, scale_height_km) * longest_chord < kTailOpticalDepth)
+      if (level >= top ||
+          beta_max * ExponentialDensity(level, scale_height_km) * longest_chord < kTailOpticalDepth)
         break;
       levels_.push_back(level);
     }
@@ -205,7 +206,8 @@ struct PathTracer::Context {
     const double h_max = std::max(ray.Altitude(t0), ray.Altitude(t1));
     const auto first = std::upper_bound(tracer.levels_.begin(), tracer.levels_.end(), h_min);
     for (auto level = first; level != tracer.levels_.end() && *level < h_max; ++level) {
-      if (const auto hit = IntersectSphere(ray.origin, ray.direction, tracer.center_, tracer.radius_ + *level)) {
+      if (const auto hit =
+              IntersectSphere(ray.origin, ray.direction, tracer.center_, tracer.radius_ + *level)) {
         for (double t : {hit->t0, hit->t1}) {
           if (t > t0 && t < t1) points->push_back(t);
         }
@@ -214,11 +216,12 @@ struct PathTracer::Context {
     std::sort(points->begin(), points->end());
   }
 
-  // Delta tracking over [t0, t1] with the piecewise-constant majorant; true and *t_hit on a real
-  // collision, false when the flight leaves the segment. Memorylessness lets the free path restart
-  // at each piece boundary with the next piece's majorant.
-  bool SampleCollision(const Ray& ray, double t0, double t1, int c, Rng& rng, std::vector<double>& points,
-                       double* t_hit) const {
+  // Walks the tentative collisions of [t0, t1] under the piecewise-constant majorant, calling
+  // visit(t, majorant) at each until it returns true (then returns true). Memorylessness lets the
+  // free path restart at each piece boundary with the next piece's majorant.
+  template <class Visit>
+  bool Track(const Ray& ray, double t0, double t1, int c, Rng& rng, std::vector<double>& points,
+             const Visit& visit) const {
     Pieces(ray, t0, t1, &points);
     for (size_t i = 0; i + 1 < points.size(); ++i) {
       const double end = points[i + 1];
@@ -226,43 +229,38 @@ struct PathTracer::Context {
       const double h_b = ray.Altitude(end);
       const double majorant = Majorant(std::min(h_a, h_b), std::max(h_a, h_b), c);
       if (!(majorant > 0.0)) continue;
-      double t = points[i];
-      for (;;) {
-        t += rng.Exponential() / majorant;
-        if (!(t < end)) break;
-        if (rng.Uniform() * majorant < At(ray.Altitude(t), c).extinction) {
-          *t_hit = t;
-          return true;
-        }
+      for (double t = points[i] + rng.Exponential() / majorant; t < end; t += rng.Exponential() / majorant) {
+        if (visit(t, majorant)) return true;
       }
     }
     return false;
   }
 
-  // Ratio tracking over [t0, t1]: the product of (1 - sigma_t / majorant) at the tentative
-  // collisions is an unbiased transmittance. Once it is below 0.1, each further collision plays
-  // Russian roulette (survive with 1/2, weight doubled), which keeps the expectation.
-  double RatioTrack(const Ray& ray, double t0, double t1, int c, Rng& rng, std::vector<double>& points) const {
-    Pieces(ray, t0, t1, &points);
+  // Delta tracking: a tentative collision is real with probability sigma_t / majorant. True and
+  // *t_hit on a real collision, false when the flight leaves the segment.
+  bool SampleCollision(const Ray& ray, double t0, double t1, int c, Rng& rng, std::vector<double>& points,
+                       double* t_hit) const {
+    return Track(ray, t0, t1, c, rng, points, [&](double t, double majorant) {
+      if (!(rng.Uniform() * majorant < At(ray.Altitude(t), c).extinction)) return false;
+      *t_hit = t;
+      return true;
+    });
+  }
+
+  // Ratio tracking: the product of (1 - sigma_t / majorant) at the tentative collisions is an
+  // unbiased transmittance. Once it is below 0.1, each further collision plays Russian roulette
+  // (survive with 1/2, weight doubled), which keeps the expectation.
+  double RatioTrack(const Ray& ray, double t0, double t1, int c, Rng& rng,
+                    std::vector<double>& points) const {
     double transmittance = 1.0;
-    for (size_t i = 0; i + 1 < points.size(); ++i) {
-      const double end = points[i + 1];
-      const double h_a = ray.Altitude(points[i]);
-      const double h_b = ray.Altitude(end);
-      const double majorant = Majorant(std::min(h_a, h_b), std::max(h_a, h_b), c);
-      if (!(majorant > 0.0)) continue;
-      double t = points[i];
-      for (;;) {
-        t += rng.Exponential() / majorant;
-        if (!(t < end)) break;
-        transmittance *= 1.0 - At(ray.Altitude(t), c).extinction / majorant;
-        if (transmittance < 0.1) {
-          if (rng.Uniform() < 0.5) return 0.0;
-          transmittance *= 2.0;
-        }
-      }
-    }
-    return transmittance;
+    const bool killed = Track(ray, t0, t1, c, rng, points, [&](double t, double majorant) {
+      transmittance *= 1.0 - At(ray.Altitude(t), c).extinction / majorant;
+      if (transmittance >= 0.1) return false;
+      if (rng.Uniform() < 0.5) return true;
+      transmittance *= 2.0;
+      return false;
+    });
+    return killed ? 0.0 : transmittance;
   }
 
   // Transmittance from x to the sun, 0 in the planet's shadow.
@@ -270,7 +268,8 @@ struct PathTracer::Context {
     if (InPlanetShadow(x, sun, tracer.center_, tracer.radius_)) return 0.0;
     const auto top = IntersectSphere(x, sun, tracer.center_, tracer.top_radius_);
     if (!top || !(top->t1 > 0.0)) return 1.0;
-    return RatioTrack(Ray(x, sun, tracer.center_, tracer.radius_), std::max(top->t0, 0.0), top->t1, c, rng, points);
+    return RatioTrack(Ray(x, sun, tracer.center_, tracer.radius_), std::max(top->t0, 0.0), top->t1, c, rng,
+                      points);
   }
 };
 
@@ -298,7 +297,8 @@ double PathTracer::TracePath(const Context& context, int c, std::uint64_t stream
       // Next-event estimation with the mixture phase: sum_i sigma_s,i P_i / sigma_s.
       const double cos_sun = glm::dot(direction, context.sun);
       const double phase = (k.rayleigh_scattering * RayleighPhase(cos_sun) +
-                            k.mie_scattering * MiePhaseValue(atmosphere_.mie, cos_sun)) / scattering;
+                            k.mie_scattering * MiePhaseValue(atmosphere_.mie, cos_sun)) /
+                           scattering;
       radiance += weight * phase * context.SunTransmittance(x, c, rng, points);
       if (order >= options_.max_order) return radiance;
       // Sample the mixture exactly: the constituent by its scattering, then its phase; weight 1.
@@ -319,7 +319,8 @@ double PathTracer::TracePath(const Context& context, int c, std::uint64_t stream
       const glm::dvec3 normal = glm::normalize(from_center);
       const glm::dvec3 x = center_ + normal * radius_;
       const double cos_sun = glm::dot(normal, context.sun);
-      if (cos_sun > 0.0) radiance += weight * albedo / kPi * cos_sun * context.SunTransmittance(x, c, rng, points);
+      if (cos_sun > 0.0)
+        radiance += weight * albedo / kPi * cos_sun * context.SunTransmittance(x, c, rng, points);
       if (order >= options_.max_order) return radiance;
       weight *= albedo;
       const double u = rng.Uniform();
@@ -349,12 +350,14 @@ RadianceEstimate PathTracer::Radiance(const glm::dvec3& camera_km, const glm::dv
     for (long p = block * kBlockPaths; p < end; ++p) {
       for (int c = 0; c < 3; ++c) {
         m[c].Add(sun_irradiance[c] == 0.0 ? 0.0
-                                          : TracePath(context, c, StreamSeed(options_.seed, direction_index,
-                                                                             static_cast<std::uint64_t>(p), c)));
+                                          : TracePath(context, c,
+                                                      StreamSeed(options_.seed, direction_index,
+                                                                 static_cast<std::uint64_t>(p), c)));
       }
     }
   };
-  unsigned threads = options_.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options_.threads;
+  unsigned threads =
+      options_.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options_.threads;
   threads = static_cast<unsigned>(std::min<long>(threads, std::max(blocks, 1L)));
   if (threads <= 1) {
     for (long b = 0; b < blocks; ++b) run_block(b);
@@ -377,8 +380,9 @@ RadianceEstimate PathTracer::Radiance(const glm::dvec3& camera_km, const glm::dv
   for (int c = 0; c < 3; ++c) {
     const double n = total[c].n;
     estimate.radiance[c] = total[c].mean * sun_irradiance[c];
-    estimate.standard_error[c] = n > 1.0 ? std::sqrt(total[c].m2 / (n - 1.0) / n) * std::abs(sun_irradiance[c])
-                                         : std::numeric_limits<double>::infinity();
+    estimate.standard_error[c] = n > 1.0
+                                     ? std::sqrt(total[c].m2 / (n - 1.0) / n) * std::abs(sun_irradiance[c])
+                                     : std::numeric_limits<double>::infinity();
   }
   return estimate;
 }

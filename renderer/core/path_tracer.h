@@ -15,11 +15,11 @@ namespace sky::core {
 
 struct PathTracerOptions {
   std::uint64_t seed = 1;
-  long paths = 4096;         // paths per direction and per channel (each channel is traced alone)
-  int max_order = 64;        // interactions (volume scatterings and ground reflections) per path
-  int roulette_order = 4;    // Russian roulette on the throughput after this many interactions
+  long paths = 4096;           // paths per direction and per channel (each channel is traced alone)
+  int max_order = 64;          // interactions (volume scatterings and ground reflections) per path
+  int roulette_order = 4;      // Russian roulette on the throughput after this many interactions
   bool include_ground = true;  // false: a black ground, as ReferenceIntegrator::SingleScattering
-  unsigned threads = 1;      // 0: std::thread::hardware_concurrency(); results do not depend on it
+  unsigned threads = 1;        // 0: std::thread::hardware_concurrency(); results do not depend on it
 };
 
 struct RadianceEstimate {
@@ -47,7 +47,8 @@ class PathTracer {
   // One estimate per view direction; element i equals Radiance(..., direction_index = i).
   std::vector<RadianceEstimate> RadianceBatch(const glm::dvec3& camera_km,
                                               const std::vector<glm::dvec3>& view_directions,
-                                              const glm::dvec3& sun_direction, const Rgb& sun_irradiance) const;
+                                              const glm::dvec3& sun_direction,
+                                              const Rgb& sun_irradiance) const;
 
   // The altitude levels (km) bounding the shells of the piecewise-constant majorant.
   const std::vector<double>& majorant_levels() const { return levels_; }

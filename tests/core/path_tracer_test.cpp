@@ -37,7 +37,8 @@ struct SingleScatteringCase {
 // own standard error, and sigma <= 2% of the reference so that the comparison means something.
 void ExpectAgreesWithReference(const SingleScatteringCase& test) {
   const ReferenceIntegrator ref(test.atmosphere);
-  const PathTracer tracer(test.atmosphere, {.seed = 7, .paths = test.paths, .max_order = 1, .include_ground = false});
+  const PathTracer tracer(test.atmosphere,
+                          {.seed = 7, .paths = test.paths, .max_order = 1, .include_ground = false});
   const glm::dvec3 sun = DirectionFromAngles(test.sun_elevation_deg, 0.0);
   double worst_sigmas = 0.0;
   double worst_relative_sigma = 0.0;
@@ -55,23 +56,26 @@ void ExpectAgreesWithReference(const SingleScatteringCase& test) {
       worst_relative_sigma = std::max(worst_relative_sigma, sigma / expected[c]);
     }
   }
-  std::printf("[ single ] %-16s %zu views x %ld paths: worst |mc - ref| = %.2f sigma, worst sigma/ref = %.4f\n",
-              test.name.c_str(), test.views.size(), test.paths, worst_sigmas, worst_relative_sigma);
+  std::printf(
+      "[ single ] %-16s %zu views x %ld paths: worst |mc - ref| = %.2f sigma, worst sigma/ref = %.4f\n",
+      test.name.c_str(), test.views.size(), test.paths, worst_sigmas, worst_relative_sigma);
 }
 
 TEST(PathTracer, SingleScatteringMatchesReferenceForEarthDaytime) {
-  ExpectAgreesWithReference({"earth_daytime", Atmosphere{}, {0, 1.5, 0}, 30.0,
-                             {{3, 0}, {10, 90}, {1, 180}, {30, 45}}, 40000});
+  ExpectAgreesWithReference(
+      {"earth_daytime", Atmosphere{}, {0, 1.5, 0}, 30.0, {{3, 0}, {10, 90}, {1, 180}, {30, 45}}, 40000});
 }
 
 TEST(PathTracer, SingleScatteringMatchesReferenceAtSunset) {
-  ExpectAgreesWithReference({"earth_sunset", Atmosphere{}, {0, 0.2, 0}, 2.0, {{2, 0}, {5, 180}, {1, 90}}, 150000});
+  ExpectAgreesWithReference(
+      {"earth_sunset", Atmosphere{}, {0, 0.2, 0}, 2.0, {{2, 0}, {5, 180}, {1, 90}}, 150000});
 }
 
 TEST(PathTracer, SingleScatteringMatchesReferenceFrom80Km) {
   // Straight down onto the black ground, and through the limb with a tangent altitude of ~20 km.
   const double limb = -Degrees(std::acos(6380.0 / 6440.0));
-  ExpectAgreesWithReference({"earth_80km", Atmosphere{}, {0, 80, 0}, 30.0, {{-90, 0}, {limb, 0}, {limb, 150}}, 80000});
+  ExpectAgreesWithReference(
+      {"earth_80km", Atmosphere{}, {0, 80, 0}, 30.0, {{-90, 0}, {limb, 0}, {limb, 150}}, 80000});
 }
 
 TEST(PathTracer, SingleScatteringMatchesReferenceForMieOnlyHenyeyGreenstein) {
@@ -117,7 +121,8 @@ struct Flux {
   double value;
   double sigma;
 };
-Flux HemisphereFlux(const PathTracer& tracer, const glm::dvec3& camera, double up_sign, const glm::dvec3& sun) {
+Flux HemisphereFlux(const PathTracer& tracer, const glm::dvec3& camera, double up_sign,
+                    const glm::dvec3& sun) {
   const std::vector<RadianceEstimate> estimates =
       tracer.RadianceBatch(camera, CosineWeightedDirections(up_sign, 40000), sun, Rgb(0.0, 1.0, 0.0));
   double sum = 0.0;
@@ -177,8 +182,8 @@ TEST(PathTracer, VacuumGivesExactlyZeroAndTheBareGround) {
     for (double elevation : {90.0, 10.0, 0.0, -0.5, -30.0}) {
       for (const glm::dvec3 camera : {glm::dvec3(0, 1, 0), glm::dvec3(0, 5000, 0)}) {
         const RadianceEstimate e = tracer.Radiance(camera, DirectionFromAngles(elevation, 30), sun, Rgb(1.0));
-        const bool sees_ground =
-            ground && DistanceToGround(camera, DirectionFromAngles(elevation, 30), PlanetCenter(6360.0), 6360.0);
+        const bool sees_ground = ground && DistanceToGround(camera, DirectionFromAngles(elevation, 30),
+                                                            PlanetCenter(6360.0), 6360.0);
         for (int c = 0; c < 3; ++c) {
           ASSERT_FALSE(std::isnan(e.radiance[c]));
           EXPECT_EQ(e.standard_error[c], 0.0);
@@ -229,7 +234,8 @@ TEST(PathTracer, IsReproducibleAndIndependentOfThreads) {
 }
 
 // The difference a - b exceeds four standard errors of the difference in every channel.
-void ExpectBrighterBeyondNoise(const RadianceEstimate& a, const RadianceEstimate& b, const std::string& where) {
+void ExpectBrighterBeyondNoise(const RadianceEstimate& a, const RadianceEstimate& b,
+                               const std::string& where) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_GT(a.radiance[c] - b.radiance[c], 4.0 * std::hypot(a.standard_error[c], b.standard_error[c]))
         << where << " channel " << c << ": " << a.radiance[c] << " vs " << b.radiance[c];
@@ -251,19 +257,22 @@ TEST(PathTracer, MultipleScatteringAndTheGroundAddLight) {
     const RadianceEstimate m = black.Radiance(camera, view, sun, Rgb(1.0));
     ExpectBrighterBeyondNoise(m, s, where);
     const RadianceEstimate g = lit.Radiance(camera, view, sun, Rgb(1.0));
-    std::printf("[ orders ] earth sun 30, view %4.0f/%4.0f: all/single = %.3f %.3f %.3f (black ground), "
-                "%.3f %.3f %.3f (albedo 0.3)\n", elevation, azimuth, m.radiance.r / s.radiance.r,
-                m.radiance.g / s.radiance.g, m.radiance.b / s.radiance.b, g.radiance.r / s.radiance.r,
-                g.radiance.g / s.radiance.g, g.radiance.b / s.radiance.b);
+    std::printf(
+        "[ orders ] earth sun 30, view %4.0f/%4.0f: all/single = %.3f %.3f %.3f (black ground), "
+        "%.3f %.3f %.3f (albedo 0.3)\n",
+        elevation, azimuth, m.radiance.r / s.radiance.r, m.radiance.g / s.radiance.g,
+        m.radiance.b / s.radiance.b, g.radiance.r / s.radiance.r, g.radiance.g / s.radiance.g,
+        g.radiance.b / s.radiance.b);
   }
   // Looking down from 10 km onto the ground: albedo 0.3 against 0 (the ground's own radiance
   // included).
   Atmosphere dark = earth;
   dark.planet.ground_albedo = Rgb(0.0);
   const glm::dvec3 down = DirectionFromAngles(-30.0, 180.0);
-  ExpectBrighterBeyondNoise(lit.Radiance({0, 10, 0}, down, sun, Rgb(1.0)),
-                            PathTracer(dark, {.seed = 4, .paths = 20000}).Radiance({0, 10, 0}, down, sun, Rgb(1.0)),
-                            "looking down");
+  ExpectBrighterBeyondNoise(
+      lit.Radiance({0, 10, 0}, down, sun, Rgb(1.0)),
+      PathTracer(dark, {.seed = 4, .paths = 20000}).Radiance({0, 10, 0}, down, sun, Rgb(1.0)),
+      "looking down");
 }
 
 TEST(PathTracer, ExtremeCasesStayFinite) {
@@ -283,8 +292,8 @@ TEST(PathTracer, ExtremeCasesStayFinite) {
     a.mie.g = -0.999;
     a.mie.phase = MiePhase::kHenyeyGreenstein;
   });
-  add("scale_height_0.001km", [](Atmosphere& a) { a.rayleigh.scale_height_km = a.mie.scale_height_km = 0.001; },
-      {0, 0.0005, 0});
+  add("scale_height_0.001km",
+      [](Atmosphere& a) { a.rayleigh.scale_height_km = a.mie.scale_height_km = 0.001; }, {0, 0.0005, 0});
   add("coefficients_10_per_km", [](Atmosphere& a) {
     a.rayleigh.scattering_per_km = a.mie.scattering_per_km = a.mie.absorption_per_km = Rgb(10.0);
   });
@@ -294,7 +303,8 @@ TEST(PathTracer, ExtremeCasesStayFinite) {
   for (const Extreme& e : cases) {
     const PathTracer tracer(e.atmosphere, {.paths = 300});
     for (double elevation : {89.0, 5.0, 0.0, -5.0, -89.0}) {
-      const RadianceEstimate r = tracer.Radiance(e.camera_km, DirectionFromAngles(elevation, 10), sun, Rgb(1.0));
+      const RadianceEstimate r =
+          tracer.Radiance(e.camera_km, DirectionFromAngles(elevation, 10), sun, Rgb(1.0));
       for (int c = 0; c < 3; ++c) {
         EXPECT_TRUE(std::isfinite(r.radiance[c]) && r.radiance[c] >= 0.0) << e.name << " " << elevation;
         EXPECT_TRUE(std::isfinite(r.standard_error[c])) << e.name << " " << elevation;
