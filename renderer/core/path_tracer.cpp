@@ -119,10 +119,11 @@ double SampleRayleighCos(double u) {
 
 double SampleHenyeyGreensteinCos(double u, double g) {
   // Inverse CDF of the Henyey–Greenstein phase (Henyey and Greenstein 1941; e.g. Pharr et al.,
-  // PBRT 4th ed. §11.3.1, with mu the cosine between incident and scattered propagation).
-  if (std::abs(g) < 1e-4) return ClampCos(2.0 * u - 1.0);
-  const double s = (1.0 - g * g) / (1.0 - g + 2.0 * g * u);
-  return ClampCos((1.0 + g * g - s * s) / (2.0 * g));
+  // PBRT 4th ed. §11.3.1, with mu the cosine between incident and scattered propagation):
+  // mu = (1 + g^2 - s^2) / (2g), s = (1 - g^2) / D, D = 1 - g + 2gu. Rewritten with
+  // 1 - s^2 = g (2u - 1 + g)(2 - g + 2gu - g^2) / D^2 so that no 1/g cancels: exact at g = 0.
+  const double d = 1.0 - g + 2.0 * g * u;
+  return ClampCos(0.5 * g + (2.0 * u - 1.0 + g) * (2.0 - g + 2.0 * g * u - g * g) / (2.0 * d * d));
 }
 
 PathTracer::PathTracer(const Atmosphere& atmosphere, PathTracerOptions options)
