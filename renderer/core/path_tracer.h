@@ -39,7 +39,8 @@ class PathTracer {
   // Lambertian ground seen directly or through the air). The sun is a delta light: no sun disk.
   // Cameras below the ground are clamped onto it; cameras in space start where the ray enters the
   // atmosphere (ReferenceIntegrator::ViewSegment). `direction_index` selects the random streams:
-  // the same (options, inputs, index) give bit-identical results.
+  // the same (options, inputs, index) give bit-identical results. A channel whose sun irradiance
+  // is 0 is not traced (radiance and standard error 0).
   RadianceEstimate Radiance(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
                             const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
                             std::uint64_t direction_index = 0) const;
