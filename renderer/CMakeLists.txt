@@ -1,6 +1,7 @@
 # sky::renderer — the passes (terrain, sky raymarch with the shaded ground, tone map) and their timers. core + gl
 # only: no presets, files, UI or GLFW.
 add_library(sky_renderer
+  expected_radiance.cpp
   sky_params.cpp
   sky_renderer.cpp
   terrain_mesh_buffers.cpp

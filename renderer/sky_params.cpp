@@ -32,13 +32,10 @@ glm::vec4 Vec4(const glm::dvec3& v, double w) {
 
 }  // namespace
 
-SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection) {
-  const core::Atmosphere& atmosphere = scene.atmosphere;
-  const double radius = atmosphere.planet.radius_km;
-  const double top = atmosphere.planet.atmosphere_height_km;
-
+glm::dvec3 RenderedCameraKm(const core::Scene& scene) {
+  const double radius = scene.atmosphere.planet.radius_km;
   glm::dvec3 from_center = scene.camera.position_km - core::PlanetCenter(radius);
-  double r0 = glm::length(from_center);
+  const double r0 = glm::length(from_center);
   // The lowest radius the camera may have: the ground, or with terrain a margin above the terrain's
   // surface below the camera (the mesh between vertices differs from the exact height by metres).
   double floor_radius = radius;
@@ -49,8 +46,17 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   }
   if (r0 < floor_radius) {
     from_center = r0 > 0.0 ? from_center * (floor_radius / r0) : glm::dvec3(0.0, floor_radius, 0.0);
-    r0 = floor_radius;
   }
+  return from_center + core::PlanetCenter(radius);
+}
+
+SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection) {
+  const core::Atmosphere& atmosphere = scene.atmosphere;
+  const double radius = atmosphere.planet.radius_km;
+  const double top = atmosphere.planet.atmosphere_height_km;
+
+  const glm::dvec3 from_center = RenderedCameraKm(scene) - core::PlanetCenter(radius);
+  const double r0 = glm::length(from_center);
   const double altitude = std::max(r0 - radius, 0.0);
 
   const double tan_half = std::tan(core::Radians(scene.camera.fov_y_deg) * 0.5);
@@ -80,7 +86,7 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   params.samples = glm::ivec4(std::max(scene.render.view_samples, 1), std::max(scene.render.light_samples, 0),
                               projection == Projection::kEquirect ? 1 : 0, disk ? 1 : 0);
   params.viewport = glm::vec4(static_cast<float>(width), static_cast<float>(height), 0.0f, 0.0f);
-  params.camera_position_km = Vec4(from_center + core::PlanetCenter(radius), 0.0);
+  params.camera_position_km = Vec4(RenderedCameraKm(scene), 0.0);
   params.ground_albedo = Vec4(atmosphere.planet.ground_albedo, kAmbientFraction);
   params.terrain_albedo = Vec4(scene.terrain.albedo, 0.0);
   return params;

@@ -53,6 +53,15 @@ inline constexpr double kAmbientFraction = 0.1;
 // hill's inside.
 inline constexpr double kCameraAboveTerrainKm = 0.01;
 
+// The terrain pass's depth: log2(t / near) / log2(far / near) of the distance t along the pixel's ray,
+// over [kNearDepthKm, kFarDepthKm] (resources/shaders/terrain.frag.glsl holds the same constants).
+inline constexpr double kNearDepthKm = 1e-3;
+inline constexpr double kFarDepthKm = 1e5;
+
+// The camera position the renderer uses (km, relative to the scene origin, double): moved onto the
+// ground if below it, and with terrain enabled to kCameraAboveTerrainKm above the terrain if below that.
+glm::dvec3 RenderedCameraKm(const core::Scene& scene);
+
 // The block for `scene` drawn at width x height. The camera is moved onto the ground if below it, and
 // with terrain enabled to kCameraAboveTerrainKm above the terrain if below that; its position relative
 // to the planet centre and its altitude are computed in double first.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "renderer/gl/readback.h"
@@ -146,6 +147,31 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   gl::Framebuffer::BindDefault();
   timer_.Poll();
   gl::CheckErrors("SkyRenderer::Render");
+}
+
+std::vector<float> SkyRenderer::ReadTerrainDistanceKm() const {
+  if (!hdr_) return {};
+  const int width = hdr_.width();
+  const int height = hdr_.height();
+  std::vector<float> distance(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+                              std::numeric_limits<float>::infinity());
+  if (!info_.terrain) return distance;
+  GLint alignment = 4;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  hdr_target_.Bind();
+  std::vector<float> depth(distance.size());
+  glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  gl::Framebuffer::BindDefault();
+  glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+  gl::CheckErrors("SkyRenderer::ReadTerrainDistanceKm");
+  const double log_range = std::log2(kFarDepthKm / kNearDepthKm);
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    if (depth[i] < 1.0f) distance[i] = static_cast<float>(kNearDepthKm * std::exp2(depth[i] * log_range));
+  }
+  FlipRows(distance, static_cast<std::size_t>(width), height);
+  return distance;
 }
 
 void SkyRenderer::BlitDisplayToDefault(int width, int height) const {

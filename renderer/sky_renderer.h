@@ -46,6 +46,9 @@ class SkyRenderer {
 
   // Linear radiance RGBA (alpha 1), width * height * 4 floats, row 0 at the top. Finite everywhere.
   std::vector<float> ReadLinearRgba() const;
+  // Distance (km) from the camera to the terrain along each pixel's ray, row 0 at the top; +infinity
+  // where no terrain covers the pixel (or the terrain pass did not run).
+  std::vector<float> ReadTerrainDistanceKm() const;
   // Exposed, tone-mapped, sRGB-encoded, dithered RGBA8, row 0 at the top.
   std::vector<std::uint8_t> ReadDisplayRgba8() const;
 

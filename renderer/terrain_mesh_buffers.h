@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "renderer/core/scene.h"
+#include "renderer/core/terrain.h"
 #include "renderer/gl/buffer.h"
 #include "renderer/gl/vertex_array.h"
 
@@ -13,7 +14,7 @@ namespace sky::render {
 class TerrainMeshBuffers {
  public:
   // Vertices per side of the grid: 256 x 256 over the terrain square (156 m cells at the default 40 km).
-  static constexpr int kResolution = 256;
+  static constexpr int kResolution = core::kTerrainMeshResolution;
 
   // Rebuilds the mesh when `terrain` or `planet_radius_km` differ from the last build; true when it did.
   // Positions are stored as float km relative to the scene origin (the terrain spans at most 1000 km, so

@@ -238,9 +238,14 @@ bool ReferenceIntegrator::ViewSegment(const glm::dvec3& camera_km, const glm::dv
 }
 
 Rgb ReferenceIntegrator::SingleScattering(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
-                                          const glm::dvec3& sun_direction, const Rgb& sun_irradiance) const {
+                                          const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
+                                          double max_distance_km) const {
   Segment segment;
   if (!ViewSegment(camera_km, view_direction, &segment)) return Rgb(0.0);
+  if (max_distance_km < segment.t_end) {
+    segment.t_end = max_distance_km;
+    if (!(segment.t_end > segment.t_begin)) return Rgb(0.0);
+  }
   const Ray ray(segment.origin, view_direction, center_, radius_);
 
   const double cos_theta = glm::dot(view_direction, sun_direction);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <limits>
 
 #include "renderer/core/atmosphere.h"
 #include "renderer/core/scene.h"
@@ -36,8 +37,10 @@ class ReferenceIntegrator {
   // `camera_km` from the unit view direction: Rayleigh + Mie, with ozone absorption, the
   // planet's shadow on the sun path and a black ground. Cameras below the ground are clamped
   // onto it; cameras in space integrate from where the ray enters the atmosphere.
+  // `max_distance_km` ends the view ray earlier (at a terrain surface), measured from the clamped camera.
   Rgb SingleScattering(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
-                       const glm::dvec3& sun_direction, const Rgb& sun_irradiance) const;
+                       const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
+                       double max_distance_km = std::numeric_limits<double>::infinity()) const;
 
   // The view-ray segment [t_begin, t_end] inside the atmosphere and above the ground, if any.
   struct Segment {

@@ -83,12 +83,25 @@ glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double 
   return ground + up * TerrainHeight(terrain, x_km, z_km);
 }
 
+glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double x_km, double z_km, double step_km) {
+  const double h = step_km;
+  const glm::dvec3 dx = TerrainPoint(terrain, planet_radius_km, x_km + h, z_km) -
+                        TerrainPoint(terrain, planet_radius_km, x_km - h, z_km);
+  const glm::dvec3 dz = TerrainPoint(terrain, planet_radius_km, x_km, z_km + h) -
+                        TerrainPoint(terrain, planet_radius_km, x_km, z_km - h);
+  return glm::normalize(glm::cross(dz, dx));
+}
+
+double TerrainGridStepKm(const Terrain& terrain, int resolution) {
+  return terrain.extent_km / (std::max(resolution, 2) - 1);
+}
+
 TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, int resolution) {
   TerrainMesh mesh;
   mesh.resolution = std::max(resolution, 2);
   const int n = mesh.resolution;
   const double half = 0.5 * terrain.extent_km;
-  const double step = terrain.extent_km / (n - 1);
+  const double step = TerrainGridStepKm(terrain, n);
   const auto coord = [&](int i) { return -half + step * i; };
   mesh.positions.reserve(static_cast<std::size_t>(n) * n);
   mesh.normals.reserve(static_cast<std::size_t>(n) * n);
@@ -98,12 +111,7 @@ TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, in
       const double z = coord(j);
       mesh.positions.push_back(TerrainPoint(terrain, planet_radius_km, x, z));
       // Central differences of the surface (a quarter step keeps small features in the normal).
-      const double h = 0.25 * step;
-      const glm::dvec3 dx = TerrainPoint(terrain, planet_radius_km, x + h, z) -
-                            TerrainPoint(terrain, planet_radius_km, x - h, z);
-      const glm::dvec3 dz = TerrainPoint(terrain, planet_radius_km, x, z + h) -
-                            TerrainPoint(terrain, planet_radius_km, x, z - h);
-      mesh.normals.push_back(glm::normalize(glm::cross(dz, dx)));
+      mesh.normals.push_back(TerrainNormal(terrain, planet_radius_km, x, z, 0.25 * step));
     }
   }
   mesh.indices.reserve(static_cast<std::size_t>(n - 1) * (n - 1) * 6);

@@ -19,6 +19,14 @@ double TerrainHeight(const Terrain& terrain, double x_km, double z_km);
 // terrain's edge lies exactly on the sphere of radius `planet_radius_km` around (0, -R, 0).
 glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double x_km, double z_km);
 
+// The unit surface normal at (x, z): central differences of TerrainPoint over +-step_km (the mesh uses
+// a quarter of its grid step, so its vertex normals are these).
+glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double x_km, double z_km, double step_km);
+
+// The grid step (km) of a mesh of `resolution` vertices per side, and the resolution the renderer uses.
+inline constexpr int kTerrainMeshResolution = 256;
+double TerrainGridStepKm(const Terrain& terrain, int resolution);
+
 struct TerrainMesh {
   std::vector<glm::dvec3> positions;  // km, scene coordinates
   std::vector<glm::dvec3> normals;    // unit

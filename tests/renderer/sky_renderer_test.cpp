@@ -16,6 +16,7 @@
 #include "presets/builtin_presets.h"
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/expected_radiance.h"
 #include "tests/gl/gl_test_context.h"
 
 namespace sky::render {
@@ -38,28 +39,6 @@ core::Scene SkyOnly() {
   core::Scene scene;
   scene.terrain.enabled = false;
   return scene;
-}
-
-// What the renderer should show in a direction, in double: the reference's single scattering plus,
-// where the ray ends on the ground, the shaded ground seen through the air —
-// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction) x T(camera -> p), the model of
-// SurfaceRadiance in atmosphere_common.glsl (on the sphere N = up, so the sky-view weight is 1).
-glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                            const glm::dvec3& direction, const glm::dvec3& sun) {
-  glm::dvec3 radiance =
-      reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance);
-  core::ReferenceIntegrator::Segment segment{};
-  if (!reference.ViewSegment(scene.camera.position_km, direction, &segment) || !segment.hits_ground) {
-    return radiance;
-  }
-  const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
-  const glm::dvec3 ground = segment.origin + segment.t_end * direction;
-  const glm::dvec3 up = glm::normalize(ground - core::PlanetCenter(scene.atmosphere.planet.radius_km));
-  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(ground, sun);
-  const double lit = std::max(glm::dot(up, sun), 0.0) + kAmbientFraction;
-  radiance += scene.atmosphere.planet.ground_albedo / core::kPi * scene.sun.irradiance * sun_transmittance *
-              lit * reference.Transmittance(begin, ground);
-  return radiance;
 }
 
 // 64 x 32 equirect: every probe pixel below is one the shader draws; a small image keeps the
@@ -103,7 +82,7 @@ ErrorStats CompareWithReference(const core::Scene& scene) {
       if (glm::dot(direction, sun) > cos_skip) continue;
       const std::size_t p = (static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4;
       gpu.emplace_back(image[p], image[p + 1], image[p + 2]);
-      ref.push_back(ExpectedRadiance(reference, scene, direction, sun));
+      ref.push_back(ExpectedRadiance(reference, scene, direction));
     }
   }
   std::vector<double> norms;
@@ -390,12 +369,11 @@ TEST_F(GlTest, PerspectiveMatchesCpuReference) {
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   const std::vector<float> image = renderer.ReadLinearRgba();
   const core::ReferenceIntegrator reference(scene.atmosphere);
-  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
   std::vector<double> errors;
   for (int j = 2; j < kH; j += 4) {
     for (int i = 2; i < kW; i += 4) {
       const glm::dvec3 ref =
-          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH), sun);
+          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH));
       const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
       ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or the lit ground
       errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /

@@ -13,6 +13,7 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
 #include "renderer/core/terrain.h"
+#include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 
@@ -248,6 +249,51 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
   }
   std::printf("darkest pixel from orbit: %.4g\n", darkest);
   EXPECT_GT(darkest, 0.01);
+}
+
+// Terrain pixels against the CPU oracle: the distance the terrain pass wrote (depth buffer, log
+// encoded) gives the surface point; ExpectedRadiance integrates the in-scattering up to it in double and
+// adds the surface's shading through the air. The GPU interpolates vertex normals across 156 m cells
+// where the oracle takes the normal at the point, and the mesh's facets lie up to metres off the smooth
+// height, so the errors are larger than the sky's (0.01 %): measured median 0.43 %, p95 1.5 %, max 3.2 %
+// (128 x 32 samples, 147 probes). Tolerances as for the sky in the issue: median 1 %, p95 3 %.
+TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
+  constexpr int kW = 64;
+  constexpr int kH = 36;
+  core::Scene scene = DefaultScene();
+  scene.render.view_samples = 128;
+  scene.render.light_samples = 32;
+  scene.camera.pitch_deg = -8.0;
+  SkyRenderer renderer;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  const std::vector<float> image = renderer.ReadLinearRgba();
+  const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
+  ASSERT_EQ(distance.size(), static_cast<std::size_t>(kW * kH));
+  const core::ReferenceIntegrator reference(scene.atmosphere);
+  std::vector<double> errors;
+  int sky = 0;
+  for (int j = 1; j < kH; j += 3) {
+    for (int i = 1; i < kW; i += 3) {
+      const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
+      const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
+      if (!std::isfinite(distance[p])) {
+        ++sky;
+        continue;
+      }
+      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, distance[p]);
+      const glm::dvec3 actual = Pixel(image, kW, i, j);
+      errors.push_back(glm::length(actual - expected) / glm::length(expected));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  ASSERT_GT(errors.size(), 100u);
+  EXPECT_GT(sky, 20);
+  const double median = errors[errors.size() / 2];
+  const double p95 = errors[errors.size() * 95 / 100];
+  std::printf("terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%%\n", errors.size(), sky,
+              100.0 * median, 100.0 * p95, 100.0 * errors.back());
+  EXPECT_LT(median, 0.01);
+  EXPECT_LT(p95, 0.03);
 }
 
 }  // namespace

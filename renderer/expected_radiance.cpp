@@ -1,0 +1,50 @@
+// The CPU oracle of the renderer's output (renderer/expected_radiance.h).
+#include "renderer/expected_radiance.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+#include "renderer/core/geometry.h"
+#include "renderer/core/terrain.h"
+#include "renderer/sky_params.h"
+
+namespace sky::render {
+
+glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo) {
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  const glm::dvec3 up = glm::normalize(point - core::PlanetCenter(scene.atmosphere.planet.radius_km));
+  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(point, sun);
+  const double direct = std::max(glm::dot(normal, sun), 0.0);
+  const double ambient = kAmbientFraction * 0.5 * (1.0 + std::clamp(glm::dot(normal, up), -1.0, 1.0));
+  return albedo / core::kPi * scene.sun.irradiance * sun_transmittance * (direct + ambient);
+}
+
+glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                            const glm::dvec3& direction, std::optional<double> terrain_distance_km) {
+  const glm::dvec3 camera = RenderedCameraKm(scene);
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  core::ReferenceIntegrator::Segment segment{};
+  const bool in_atmosphere = reference.ViewSegment(camera, direction, &segment);
+  const double radius = scene.atmosphere.planet.radius_km;
+  if (terrain_distance_km && (!in_atmosphere || *terrain_distance_km <= segment.t_end)) {
+    const double t = *terrain_distance_km;
+    const glm::dvec3 point = camera + t * direction;
+    const double step = 0.25 * core::TerrainGridStepKm(scene.terrain, core::kTerrainMeshResolution);
+    const glm::dvec3 normal = core::TerrainNormal(scene.terrain, radius, point.x, point.z, step);
+    glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance, t);
+    const glm::dvec3 surface = SurfaceRadiance(reference, scene, point, normal, scene.terrain.albedo);
+    const glm::dvec3 begin = in_atmosphere ? segment.origin + std::min(segment.t_begin, t) * direction : point;
+    return radiance + surface * reference.Transmittance(begin, point);
+  }
+  if (!in_atmosphere) return glm::dvec3(0.0);
+  glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance);
+  if (!segment.hits_ground) return radiance;
+  const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
+  const glm::dvec3 ground = segment.origin + segment.t_end * direction;
+  const glm::dvec3 up = glm::normalize(ground - core::PlanetCenter(radius));
+  return radiance + SurfaceRadiance(reference, scene, ground, up, scene.atmosphere.planet.ground_albedo) *
+                        reference.Transmittance(begin, ground);
+}
+
+}  // namespace sky::render

@@ -1,0 +1,27 @@
+// What the renderer should show in a direction, computed in double by the CPU reference: single
+// scattering up to where the ray ends (top of the atmosphere, the planet's ground, or a terrain surface
+// at a given distance) plus that surface's shading seen through the air, with the renderer's documented
+// shading model (docs/conventions.md). The oracle the GPU tests and `skyeditor report` compare with; it
+// shares no code with the shaders. The sun disk is not included.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <optional>
+
+#include "renderer/core/reference_integrator.h"
+#include "renderer/core/scene.h"
+
+namespace sky::render {
+
+// Radiance from RenderedCameraKm(scene) along the unit `direction` for the scene's sun. With
+// `terrain_distance_km`, the ray ends on the terrain there (its normal from core::TerrainNormal at the
+// mesh's vertex-normal step, its albedo the terrain's); otherwise on the planet's ground or in space.
+glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                            const glm::dvec3& direction, std::optional<double> terrain_distance_km = std::nullopt);
+
+// Radiance leaving a Lambertian surface point lit by the sun through the air, per the renderer's model:
+// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction x (1 + N.up) / 2).
+glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo);
+
+}  // namespace sky::render
