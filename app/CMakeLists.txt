@@ -4,6 +4,11 @@ add_library(sky_image_io image_io.cpp)
 target_include_directories(sky_image_io PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_image_io PRIVATE tinyexr::tinyexr)
 
+# The report's statistics and tables (pure), a library so tests/app can test them.
+add_library(sky_report report.cpp)
+target_include_directories(sky_report PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_report PUBLIC glm::glm)
+
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
   bench_command.cpp
@@ -12,15 +17,17 @@ add_executable(skyeditor
   editor/config_store.cpp
   editor/editor.cpp
   editor/editor_script.cpp
+  frame_timing.cpp
   main.cpp
   presets_command.cpp
   render_command.cpp
+  report_command.cpp
   scene_options.cpp
   validate_command.cpp
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky::ui sky_image_io CLI11::CLI11
+target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky::ui sky_image_io sky_report sky_plot CLI11::CLI11
                                         nlohmann_json::nlohmann_json glfw)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

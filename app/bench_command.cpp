@@ -1,8 +1,6 @@
 // `skyeditor bench PRESET`: renders warm-up frames then N timed frames headless and prints the median GPU
 // time of each pass and of the frame, and the wall time per frame; --floor times a bare full-screen pass.
 #include <algorithm>
-#include <chrono>
-#include <functional>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -14,13 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "app/frame_timing.h"
 #include "app/scene_options.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/gl.h"
 #include "renderer/gl/gpu_timer.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/gl/program_cache.h"
-#include "renderer/gl/query.h"
 #include "renderer/gl/texture.h"
 #include "renderer/gl/vertex_array.h"
 #include "renderer/sky_renderer.h"
@@ -36,60 +34,9 @@ struct BenchOptions : SceneOptions {
   bool floor = false;
 };
 
-// Medians of every timed frame: GPU time of the frame and of each pass, wall time of the frame.
-struct BenchResult {
-  double frame_ms = 0.0;
-  double wall_ms = 0.0;
-  std::map<std::string, double> passes_ms;
-};
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
-
-// Runs `draw` warmup + frames times. Each frame: a GL_TIMESTAMP and a flush, the draw, glFinish, a
-// GL_TIMESTAMP, so the frame's GPU time includes whatever rasterization the driver deferred (llvmpipe defers
-// it to glFinish); the wall clock brackets the same span. Without the flush llvmpipe stamps the first
-// timestamp when its threads reach it among the frame's tiles, late (docs/performance.md). The per-pass
-// GL_TIME_ELAPSED queries of `pass_timer` are waited for every frame, so each frame's values are exact. (A
-// TIME_ELAPSED query cannot enclose the per-pass ones: GL allows one active query per target, hence the
-// timestamps.)
-BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void()>& draw) {
-  const gl::Query frame_begin = gl::Query::Create("bench frame begin", GL_TIMESTAMP);
-  const gl::Query frame_end = gl::Query::Create("bench frame end", GL_TIMESTAMP);
-  std::vector<double> frame_ms;
-  std::vector<double> wall_ms;
-  std::map<std::string, std::vector<double>> passes_ms;
-  for (int frame = 0; frame < warmup + frames; ++frame) {
-    glFinish();
-    const auto wall_begin = std::chrono::steady_clock::now();
-    glQueryCounter(frame_begin.id(), GL_TIMESTAMP);
-    glFlush();  // llvmpipe: runs the timestamp now, not when the frame's first scene is rasterized
-    draw();
-    glFinish();
-    glQueryCounter(frame_end.id(), GL_TIMESTAMP);
-    const auto wall_end = std::chrono::steady_clock::now();
-    pass_timer.Wait();
-    const std::uint64_t begin_ns = frame_begin.Result();
-    const std::uint64_t end_ns = frame_end.Result();
-    gl::CheckErrors("skyeditor bench");
-    if (frame < warmup) continue;
-    constexpr double kMsPerNs = 1e-6;
-    frame_ms.push_back(end_ns > begin_ns ? static_cast<double>(end_ns - begin_ns) * kMsPerNs : 0.0);
-    wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_begin).count());
-    for (const auto& [pass, ms] : pass_timer.LatestMsByPass()) passes_ms[pass].push_back(ms);
-  }
-  BenchResult result{Median(frame_ms), Median(wall_ms), {}};
-  for (const auto& [pass, values] : passes_ms) result.passes_ms[pass] = Median(values);
-  return result;
-}
-
 // The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
 // of the bench's size (solid_color.frag.glsl), timed as the pass "floor".
-BenchResult RunFloor(const BenchOptions& options) {
+FrameTimes RunFloor(const BenchOptions& options) {
   gl::ProgramCache programs;
   const gl::Program& program = programs.Get({{"fullscreen.vert.glsl"}, {"solid_color.frag.glsl"}, {}});
   const gl::VertexArray empty = gl::VertexArray::Create("bench floor fullscreen");
@@ -99,7 +46,7 @@ BenchResult RunFloor(const BenchOptions& options) {
   target.AttachColor(0, target_texture);
   target.CheckComplete();
   gl::GpuTimer timer;
-  return RunFrames(options.warmup, options.frames, timer, [&] {
+  return RunFrames(options.warmup, options.frames, timer, [&](int) {
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glViewport(0, 0, options.width, options.height);
@@ -141,7 +88,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
   std::optional<gl::HeadlessContext> gl_context;
   if (!MakeContext("bench", context, &gl_context)) return kExitFailure;
 
-  BenchResult result;
+  FrameTimes result;
   int view_samples = 0;
   int light_samples = 0;
   try {
@@ -150,7 +97,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     } else {
       render::SkyRenderer renderer;
       result = RunFrames(options.warmup, options.frames, renderer.timer(),
-                         [&] { renderer.Render(*scene, options.width, options.height, projection); });
+                         [&](int) { renderer.Render(*scene, options.width, options.height, projection); });
       view_samples = renderer.info().view_samples;
       light_samples = renderer.info().light_samples;
     }

@@ -29,5 +29,6 @@ Command RegisterValidateCommand(CLI::App& root);
 Command RegisterPresetsCommand(CLI::App& root);
 Command RegisterRenderCommand(CLI::App& root);
 Command RegisterBenchCommand(CLI::App& root);
+Command RegisterReportCommand(CLI::App& root);
 
 }  // namespace sky::app

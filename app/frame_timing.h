@@ -1,0 +1,28 @@
+// Timing frames headless for `bench` and `report`: GL_TIMESTAMP queries around each frame ending in
+// glFinish (the GPU time including what llvmpipe defers), the wall clock over the same span, and the
+// per-pass GL_TIME_ELAPSED medians (docs/performance.md says what each is worth on llvmpipe).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "renderer/gl/gpu_timer.h"
+
+namespace sky::app {
+
+// Medians over the timed frames.
+struct FrameTimes {
+  double frame_ms = 0.0;
+  double wall_ms = 0.0;
+  std::map<std::string, double> passes_ms;
+};
+
+// Runs `draw(frame_index)` warmup + frames times and returns the medians of the timed frames. Each frame:
+// a GL_TIMESTAMP and a flush, the draw, glFinish, a GL_TIMESTAMP. Without the flush llvmpipe stamps the
+// first timestamp when its threads reach it among the frame's tiles, late. The per-pass queries of
+// `pass_timer` are waited for every frame, so each frame's values are exact. (A TIME_ELAPSED query
+// cannot enclose the per-pass ones: GL allows one active query per target, hence the timestamps.)
+FrameTimes RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void(int)>& draw);
+
+}  // namespace sky::app
