@@ -4,6 +4,10 @@ add_library(sky_image_io image_io.cpp)
 target_include_directories(sky_image_io PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_image_io PRIVATE tinyexr::tinyexr)
 
+# A CPU plot renderer (RGBA8, no GL) for reports such as error against time.
+add_library(sky_plot plot.cpp)
+target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
+
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
   bench_command.cpp
