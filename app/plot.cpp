@@ -29,30 +29,30 @@ constexpr PlotColor kMajorGrid{218, 218, 218};
 constexpr PlotColor kMinorGrid{238, 238, 238};
 constexpr PlotColor kReference{120, 120, 120};
 constexpr PlotColor kFront{25, 25, 25};
+constexpr PlotColor kFrontBandColor{200, 200, 200};
 constexpr PlotColor kHighlight{20, 20, 20};
 constexpr PlotColor kLegendBorder{170, 170, 170};
 
-constexpr double kTextScale = 2.0;   // tick labels, axis labels, legend
-constexpr double kTitleScale = 3.0;
-constexpr double kCapHeight = 7.0;   // stb_easy_font's glyph height above the baseline, in font units
-constexpr double kInset = 14.0;      // pixels between the frame and the data rectangle
+constexpr double kCapHeight = 7.0;       // stb_easy_font's glyph height above the baseline, in font units
+constexpr double kPercentAdvance = 7.0;  // stb_easy_font's advance for '%', in font units
+constexpr double kInset = 14.0;          // pixels between the frame and the data rectangle
 constexpr double kTickLength = 6.0;
 constexpr double kMarkerRadius = 4.5;
 constexpr double kSeriesLine = 2.5;
-constexpr double kFrontLine = 3.0;
+constexpr double kFrontBand = 12.0;
 constexpr double kFrontRing = 7.5;
 constexpr double kCrossArm = 10.0;
 constexpr int kMinSize = 64;
+constexpr double kMaxMinorDecades = 6;  // log axes spanning more get no 2..9 grid lines
 
 // An RGBA8 image with a clip rectangle; every primitive blends by its pixel coverage.
 class Canvas {
  public:
-  Canvas(int width, int height) : width_(width), height_(height), rgba_(std::size_t(width) * height * 4, 255) {
+  Canvas(int width, int height)
+      : width_(width), height_(height), rgba_(std::size_t(width) * height * 4, 255) {
     ResetClip();
   }
 
-  int Width() const { return width_; }
-  int Height() const { return height_; }
   std::vector<std::uint8_t> Take() { return std::move(rgba_); }
 
   // Pixels whose centres lie in [x0, x1) x [y0, y1), within the image.
@@ -151,6 +151,10 @@ double TextWidth(const std::string& text, double scale) {
 
 double TextHeight(double scale) { return kCapHeight * scale; }
 
+// Font scale of tick labels, axis labels and the legend: 2 (14 px capitals), 1 on small images.
+double TextScale(const PlotSpec& spec) { return spec.width >= 600 && spec.height >= 400 ? 2.0 : 1.0; }
+double TitleScale(const PlotSpec& spec) { return 1.5 * TextScale(spec); }
+
 TextBox PlaceText(double x, double y, const std::string& text, double scale, double align_x, double align_y,
                   bool rotated) {
   const double w = TextWidth(text, scale), h = TextHeight(scale);
@@ -160,28 +164,64 @@ TextBox PlaceText(double x, double y, const std::string& text, double scale, dou
   return {ox + across, oy - along - w, ox + across + h, oy - along};
 }
 
+// Font units (u rightwards, v downwards from the top of the capitals) to pixels.
+struct FontTransform {
+  TextBox box;
+  double scale;
+  bool rotated;  // u upwards, v rightwards
+
+  Point operator()(double u, double v) const {
+    if (!rotated) return {box.x0 + u * scale, box.y0 + v * scale};
+    return {box.x0 + v * scale, box.y1 - u * scale};
+  }
+  void FillRect(Canvas& canvas, double u0, double v0, double u1, double v1, PlotColor color) const {
+    const auto [xa, ya] = (*this)(u0, v0);
+    const auto [xb, yb] = (*this)(u1, v1);
+    canvas.FillRect(std::min(xa, xb), std::min(ya, yb), std::max(xa, xb), std::max(ya, yb), color);
+  }
+};
+
+// stb_easy_font's '%' reads as "Z" with dots; this one has round-ish dots and a clear slash
+// within the same 7-unit advance.
+void DrawPercent(Canvas& canvas, const FontTransform& transform, double u, PlotColor color) {
+  transform.FillRect(canvas, u, 0, u + 2, 2, color);
+  transform.FillRect(canvas, u + 4, 5, u + 6, 7, color);
+  const auto [xa, ya] = transform(u + 5.6, 0.3);
+  const auto [xb, yb] = transform(u + 0.4, 6.7);
+  canvas.Line(xa, ya, xb, yb, 1.1 * transform.scale, color);
+}
+
 TextBox DrawText(Canvas& canvas, double x, double y, const std::string& text, double scale, PlotColor color,
                  double align_x = 0, double align_y = 0, bool rotated = false) {
   const TextBox box = PlaceText(x, y, text, scale, align_x, align_y, rotated);
-  if (text.empty()) return box;
-  std::string copy = text;
-  std::vector<char> vertices(text.size() * 1200 + 64);
-  const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, vertices.data(), static_cast<int>(vertices.size()));
+  const FontTransform transform{box, scale, rotated};
   constexpr int kVertexBytes = 16;  // x, y, z floats and an RGBA8 colour
-  for (int q = 0; q < quads; ++q) {
-    float u0 = std::numeric_limits<float>::max(), v0 = u0, u1 = -u0, v1 = -u0;
-    for (int k = 0; k < 4; ++k) {
-      float uv[2];
-      std::memcpy(uv, &vertices[std::size_t(q * 4 + k) * kVertexBytes], sizeof(uv));
-      u0 = std::min(u0, uv[0]), u1 = std::max(u1, uv[0]);
-      v0 = std::min(v0, uv[1]), v1 = std::max(v1, uv[1]);
+  std::vector<char> vertices(text.size() * 1200 + 64);
+  double u = 0;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('%', begin), text.size());
+    std::string run = text.substr(begin, end - begin);
+    if (!run.empty()) {
+      const int quads = stb_easy_font_print(static_cast<float>(u), 0, run.data(), nullptr, vertices.data(),
+                                            static_cast<int>(vertices.size()));
+      for (int q = 0; q < quads; ++q) {
+        float u0 = std::numeric_limits<float>::max(), v0 = u0, u1 = -u0, v1 = -u0;
+        for (int k = 0; k < 4; ++k) {
+          float uv[2];
+          std::memcpy(uv, &vertices[std::size_t(q * 4 + k) * kVertexBytes], sizeof(uv));
+          u0 = std::min(u0, uv[0]), u1 = std::max(u1, uv[0]);
+          v0 = std::min(v0, uv[1]), v1 = std::max(v1, uv[1]);
+        }
+        transform.FillRect(canvas, u0, v0, u1, v1, color);
+      }
+      u += stb_easy_font_width(run.data());
     }
-    if (!rotated) {
-      canvas.FillRect(box.x0 + u0 * scale, box.y0 + v0 * scale, box.x0 + u1 * scale, box.y0 + v1 * scale, color);
-    } else {
-      // Font u (rightwards) becomes up, font v (downwards) becomes right.
-      canvas.FillRect(box.x0 + v0 * scale, box.y1 - u1 * scale, box.x0 + v1 * scale, box.y1 - u0 * scale, color);
+    if (end < text.size()) {
+      DrawPercent(canvas, transform, u, color);
+      u += kPercentAdvance;
     }
+    begin = end + 1;
   }
   return box;
 }
@@ -267,13 +307,16 @@ void DrawGrid(Canvas& canvas, const PlotLayout& layout) {
   const Frame f = FrameOf(layout);
   auto minor_ticks = [](const Axis& axis) {
     std::vector<double> minor;
-    if (!axis.log) return minor;
-    for (int d = static_cast<int>(std::floor(std::log10(axis.min))); d < std::ceil(std::log10(axis.max)); ++d) {
+    if (!axis.log || std::log10(axis.max / axis.min) > kMaxMinorDecades) return minor;
+    for (int d = static_cast<int>(std::floor(std::log10(axis.min))); d < std::ceil(std::log10(axis.max));
+         ++d) {
       for (int k = 2; k <= 9; ++k) minor.push_back(k * Decade(d));
     }
     return minor;
   };
-  auto in_range = [](const Axis& axis, double v) { return v >= axis.min * (1 - 1e-12) && v <= axis.max * (1 + 1e-12); };
+  auto in_range = [](const Axis& axis, double v) {
+    return v >= axis.min * (1 - 1e-12) && v <= axis.max * (1 + 1e-12);
+  };
   for (double v : minor_ticks(layout.x)) {
     if (!in_range(layout.x, v)) continue;
     const double x = std::floor(ToPixel(layout, v, layout.y.min).first) + 0.5;
@@ -296,8 +339,8 @@ void DrawGrid(Canvas& canvas, const PlotLayout& layout) {
 
 // Draws `points` (pixels) as a polyline, dashed when dash > 0 (on dash, off gap, phase carried
 // over the vertices).
-void Polyline(Canvas& canvas, const std::vector<Point>& points, double thickness, PlotColor color, double dash = 0,
-              double gap = 0) {
+void Polyline(Canvas& canvas, const std::vector<Point>& points, double thickness, PlotColor color,
+              double dash = 0, double gap = 0) {
   double phase = 0;
   for (std::size_t i = 1; i < points.size(); ++i) {
     const auto [x0, y0] = points[i - 1];
@@ -314,7 +357,8 @@ void Polyline(Canvas& canvas, const std::vector<Point>& points, double thickness
       const double step = std::min(period_left, length - s);
       if (phase < dash) {
         const double a = s / length, b = (s + step) / length;
-        canvas.Line(x0 + a * (x1 - x0), y0 + a * (y1 - y0), x0 + b * (x1 - x0), y0 + b * (y1 - y0), thickness, color);
+        canvas.Line(x0 + a * (x1 - x0), y0 + a * (y1 - y0), x0 + b * (x1 - x0), y0 + b * (y1 - y0), thickness,
+                    color);
       }
       s += step;
       phase = std::fmod(phase + step, dash + gap);
@@ -327,10 +371,7 @@ void Marker(Canvas& canvas, double x, double y, PlotColor color) {
   canvas.Disc(x, y, kMarkerRadius, color);
 }
 
-void FrontMarker(Canvas& canvas, double x, double y) {
-  canvas.Ring(x, y, kFrontRing, 4.0, kWhite);
-  canvas.Ring(x, y, kFrontRing, 2.0, kFront);
-}
+void FrontMarker(Canvas& canvas, double x, double y) { canvas.Ring(x, y, kFrontRing, 2.0, kFront); }
 
 void Cross(Canvas& canvas, double x, double y) {
   for (auto [thickness, color] : {std::pair{7.0, kWhite}, std::pair{3.5, kHighlight}}) {
@@ -351,6 +392,7 @@ std::vector<Point> ToPixels(const PlotLayout& layout, const std::vector<Point>& 
 }
 
 void DrawTicks(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec) {
+  const double text_scale = TextScale(spec);
   const Frame f = FrameOf(layout);
   canvas.ResetClip();
   // Labels that would overlap one already drawn are left out; decades are drawn first.
@@ -364,9 +406,9 @@ void DrawTicks(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec) {
     const double x = std::floor(ToPixel(layout, v, layout.y.min).first) + 0.5;
     canvas.Line(x, f.bottom, x, f.bottom + kTickLength, 1.5, kFrame);
     const std::string label = XLabel(v, spec);
-    const TextBox box = PlaceText(x, f.bottom + kTickLength + 6, label, kTextScale, 0.5, 0, false);
+    const TextBox box = PlaceText(x, f.bottom + kTickLength + 6, label, text_scale, 0.5, 0, false);
     if (std::none_of(drawn.begin(), drawn.end(), [&](const TextBox& b) { return Overlaps(b, box, 10); })) {
-      drawn.push_back(DrawText(canvas, x, f.bottom + kTickLength + 6, label, kTextScale, kText, 0.5, 0));
+      drawn.push_back(DrawText(canvas, x, f.bottom + kTickLength + 6, label, text_scale, kText, 0.5, 0));
     }
   }
   drawn.clear();
@@ -374,9 +416,9 @@ void DrawTicks(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec) {
     const double y = std::floor(ToPixel(layout, layout.x.min, v).second) + 0.5;
     canvas.Line(f.left - kTickLength, y, f.left, y, 1.5, kFrame);
     const std::string label = YLabel(v, spec);
-    const TextBox box = PlaceText(f.left - kTickLength - 6, y, label, kTextScale, 1, 0.5, false);
+    const TextBox box = PlaceText(f.left - kTickLength - 6, y, label, text_scale, 1, 0.5, false);
     if (std::none_of(drawn.begin(), drawn.end(), [&](const TextBox& b) { return Overlaps(b, box, 6); })) {
-      drawn.push_back(DrawText(canvas, f.left - kTickLength - 6, y, label, kTextScale, kText, 1, 0.5));
+      drawn.push_back(DrawText(canvas, f.left - kTickLength - 6, y, label, text_scale, kText, 1, 0.5));
     }
   }
 }
@@ -391,29 +433,35 @@ struct LegendEntry {
 
 void DrawLegend(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec,
                 const std::vector<std::vector<Point>>& pixel_lines) {
+  const double text_scale = TextScale(spec);
   std::vector<LegendEntry> entries;
   for (const PlotSeries& s : spec.series) entries.push_back({s.name, EntryKind::kSeries, s.color, s.connect});
   if (!spec.front.empty()) entries.push_back({"Pareto front", EntryKind::kFront, kFront, true});
-  if (!spec.highlight.empty()) entries.push_back({spec.highlight_name, EntryKind::kHighlight, kHighlight, false});
+  if (!spec.highlight.empty())
+    entries.push_back({spec.highlight_name, EntryKind::kHighlight, kHighlight, false});
   if (entries.empty()) return;
 
-  constexpr double kPad = 10, kSample = 40, kRow = 26, kMargin = 10;
+  constexpr double kPad = 10, kSample = 40, kMargin = 10;
+  const double row = TextHeight(text_scale) + 12;
   double text_width = 0;
-  for (const LegendEntry& e : entries) text_width = std::max(text_width, TextWidth(e.name, kTextScale));
+  for (const LegendEntry& e : entries) text_width = std::max(text_width, TextWidth(e.name, text_scale));
   const double w = kPad + kSample + kPad + text_width + kPad + 2;
-  const double h = kPad + kRow * static_cast<double>(entries.size()) + kPad - (kRow - TextHeight(kTextScale)) + 4;
+  const double h =
+      kPad + row * static_cast<double>(entries.size()) + kPad - (row - TextHeight(text_scale)) + 4;
   const Frame f = FrameOf(layout);
+  if (w + 2 * kMargin > f.right - f.left || h + 2 * kMargin > f.bottom - f.top) return;  // no room
 
   // The corner that covers the fewest drawn points (lines sampled every few pixels); ties go to
   // top right, top left, bottom right, bottom left.
-  const std::array<Point, 4> corners{Point{f.right - kMargin - w, f.top + kMargin}, Point{f.left + kMargin, f.top + kMargin},
-                                     Point{f.right - kMargin - w, f.bottom - kMargin - h},
-                                     Point{f.left + kMargin, f.bottom - kMargin - h}};
+  const std::array<Point, 4> corners{
+      Point{f.right - kMargin - w, f.top + kMargin}, Point{f.left + kMargin, f.top + kMargin},
+      Point{f.right - kMargin - w, f.bottom - kMargin - h}, Point{f.left + kMargin, f.bottom - kMargin - h}};
   std::array<int, 4> covered{};
   for (const std::vector<Point>& line : pixel_lines) {
     for (std::size_t i = 0; i < line.size(); ++i) {
       const Point a = line[i], b = i + 1 < line.size() ? line[i + 1] : line[i];
-      const int steps = std::clamp(static_cast<int>(std::hypot(b.first - a.first, b.second - a.second) / 4), 1, 1000);
+      const int steps =
+          std::clamp(static_cast<int>(std::hypot(b.first - a.first, b.second - a.second) / 4), 1, 1000);
       for (int k = 0; k < steps; ++k) {
         const double t = static_cast<double>(k) / steps;
         const double x = a.first + t * (b.first - a.first), y = a.second + t * (b.second - a.second);
@@ -435,7 +483,7 @@ void DrawLegend(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec,
   canvas.FillRect(x0 + w - 1, y0, x0 + w, y0 + h, kLegendBorder);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
-    const double cy = y0 + kPad + 2 + kRow * static_cast<double>(i) + 0.5 * TextHeight(kTextScale);
+    const double cy = y0 + kPad + 2 + row * static_cast<double>(i) + 0.5 * TextHeight(text_scale);
     const double sx0 = x0 + kPad, sx1 = sx0 + kSample, sxm = 0.5 * (sx0 + sx1);
     switch (e.kind) {
       case EntryKind::kSeries:
@@ -443,14 +491,14 @@ void DrawLegend(Canvas& canvas, const PlotLayout& layout, const PlotSpec& spec,
         Marker(canvas, sxm, cy, e.color);
         break;
       case EntryKind::kFront:
-        Polyline(canvas, {{sx0, cy}, {sx1, cy}}, kFrontLine, kFront, 10, 6);
+        canvas.Line(sx0 + 0.5 * kFrontBand, cy, sx1 - 0.5 * kFrontBand, cy, kFrontBand, kFrontBandColor);
         FrontMarker(canvas, sxm, cy);
         break;
       case EntryKind::kHighlight:
         Cross(canvas, sxm, cy);
         break;
     }
-    DrawText(canvas, sx1 + kPad, cy, e.name, kTextScale, kText, 0, 0.5);
+    DrawText(canvas, sx1 + kPad, cy, e.name, text_scale, kText, 0, 0.5);
   }
 }
 
@@ -473,7 +521,8 @@ PlotColor DefaultColor(int index) {
 Axis MakeAxis(double data_min, double data_max, bool log) {
   Axis axis{log ? 1.0 : 0.0, log ? 10.0 : 1.0, log, {}};
   if (log) {
-    const bool valid = std::isfinite(data_min) && std::isfinite(data_max) && data_max > 0 && data_min <= data_max;
+    const bool valid =
+        std::isfinite(data_min) && std::isfinite(data_max) && data_max > 0 && data_min <= data_max;
     if (valid) {
       if (!(data_min > 0)) data_min = data_max;
       const int lo = static_cast<int>(std::floor(std::log10(data_min) + 1e-9));
@@ -514,7 +563,8 @@ Axis MakeAxis(double data_min, double data_max, bool log) {
 }
 
 double AxisFraction(const Axis& axis, double value) {
-  if (axis.log) return (std::log10(value) - std::log10(axis.min)) / (std::log10(axis.max) - std::log10(axis.min));
+  if (axis.log)
+    return (std::log10(value) - std::log10(axis.min)) / (std::log10(axis.max) - std::log10(axis.min));
   return (value - axis.min) / (axis.max - axis.min);
 }
 
@@ -531,6 +581,7 @@ std::string TimeLabel(double seconds) {
 }
 
 PlotLayout LayoutPlot(const PlotSpec& spec) {
+  const double text_scale = TextScale(spec);
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min, y_min = x_min, y_max = -x_min;
   auto extend = [&](const std::vector<Point>& points) {
     for (const Point& p : ValidPoints(points, spec)) {
@@ -545,13 +596,15 @@ PlotLayout LayoutPlot(const PlotSpec& spec) {
   PlotLayout layout{MakeAxis(x_min, x_max, spec.log_x), MakeAxis(y_min, y_max, spec.log_y), 0, 0, 0, 0};
   const double width = std::max(spec.width, kMinSize), height = std::max(spec.height, kMinSize);
   double y_labels = 0, x_label_half = 0;
-  for (double v : layout.y.ticks) y_labels = std::max(y_labels, TextWidth(YLabel(v, spec), kTextScale));
-  for (double v : layout.x.ticks) x_label_half = std::max(x_label_half, 0.5 * TextWidth(XLabel(v, spec), kTextScale));
-  const double text_h = TextHeight(kTextScale);
+  for (double v : layout.y.ticks) y_labels = std::max(y_labels, TextWidth(YLabel(v, spec), text_scale));
+  for (double v : layout.x.ticks)
+    x_label_half = std::max(x_label_half, 0.5 * TextWidth(XLabel(v, spec), text_scale));
+  const double text_h = TextHeight(text_scale);
 
-  const double frame_top = spec.title.empty() ? 24 : 20 + TextHeight(kTitleScale) + 22;
+  const double frame_top = spec.title.empty() ? 24 : 20 + TextHeight(TitleScale(spec)) + 22;
   const double frame_left = 16 + (spec.y_label.empty() ? 0 : text_h + 16) + y_labels + 6 + kTickLength;
-  const double frame_bottom = height - (16 + (spec.x_label.empty() ? 0 : text_h + 14) + text_h + 6 + kTickLength);
+  const double frame_bottom =
+      height - (16 + (spec.x_label.empty() ? 0 : text_h + 14) + text_h + 6 + kTickLength);
   const double frame_right = width - std::max(24.0, x_label_half + 8 - kInset);
   layout.left = frame_left + kInset;
   layout.top = frame_top + kInset;
@@ -567,6 +620,7 @@ std::pair<double, double> ToPixel(const PlotLayout& layout, double x, double y) 
 }
 
 std::vector<std::uint8_t> RenderPlot(const PlotSpec& spec) {
+  const double text_scale = TextScale(spec);
   const int width = std::max(spec.width, kMinSize), height = std::max(spec.height, kMinSize);
   Canvas canvas(width, height);
   const PlotLayout layout = LayoutPlot(spec);
@@ -581,9 +635,13 @@ std::vector<std::uint8_t> RenderPlot(const PlotSpec& spec) {
     Polyline(canvas, {{f.left, y}, {f.right, y}}, 1.5, kReference, 3, 4);
   }
 
-  // Series lines under all markers, then the front and the highlighted points on top.
+  // The front as a wide band under the series (so they stay visible where they lie on it), the
+  // series' lines under all markers, then the front's rings and the highlighted points on top.
   std::vector<std::vector<Point>> pixel_lines;
   bool any_point = false;
+  const std::vector<Point> front = ValidPoints(spec.front, spec);
+  const std::vector<Point> front_pixels = ToPixels(layout, front);
+  Polyline(canvas, front_pixels, kFrontBand, kFrontBandColor);
   for (const PlotSeries& s : spec.series) {
     pixel_lines.push_back(ToPixels(layout, ValidPoints(s.points, spec)));
     if (s.connect) Polyline(canvas, pixel_lines.back(), kSeriesLine, s.color);
@@ -596,10 +654,7 @@ std::vector<std::uint8_t> RenderPlot(const PlotSpec& spec) {
       any_point = true;
     }
   }
-  const std::vector<Point> front = ValidPoints(spec.front, spec);
-  pixel_lines.push_back(ToPixels(layout, front));
-  Polyline(canvas, pixel_lines.back(), kFrontLine + 3, kWhite);
-  Polyline(canvas, pixel_lines.back(), kFrontLine, kFront, 12, 7);
+  pixel_lines.push_back(front_pixels);
   for (const Point& p : front) {
     if (!InRange(layout, p)) continue;
     const auto [x, y] = ToPixel(layout, p.first, p.second);
@@ -621,9 +676,9 @@ std::vector<std::uint8_t> RenderPlot(const PlotSpec& spec) {
     if (!Valid({layout.x.min, v}, spec) || !InRange(layout, {layout.x.min, v})) continue;
     const double y = std::floor(ToPixel(layout, layout.x.min, v).second) + 0.5;
     const std::string label = TickLabel(v, spec.y_percent);
-    const TextBox box = PlaceText(f.right - 6, y - 4, label, kTextScale, 1, 1, false);
+    const TextBox box = PlaceText(f.right - 6, y - 4, label, text_scale, 1, 1, false);
     canvas.FillRect(box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 2, kWhite, 0.85);
-    DrawText(canvas, f.right - 6, y - 4, label, kTextScale, kReference, 1, 1);
+    DrawText(canvas, f.right - 6, y - 4, label, text_scale, kReference, 1, 1);
   }
 
   // The frame, ticks and labels.
@@ -632,15 +687,17 @@ std::vector<std::uint8_t> RenderPlot(const PlotSpec& spec) {
   canvas.Line(f.left, f.top, f.left, f.bottom, 1.5, kFrame);
   canvas.Line(f.right, f.top, f.right, f.bottom, 1.5, kFrame);
   DrawTicks(canvas, layout, spec);
-  if (!spec.title.empty()) DrawText(canvas, 0.5 * (f.left + f.right), 20, spec.title, kTitleScale, kText, 0.5, 0);
+  if (!spec.title.empty())
+    DrawText(canvas, 0.5 * (f.left + f.right), 20, spec.title, TitleScale(spec), kText, 0.5, 0);
   if (!spec.x_label.empty()) {
-    DrawText(canvas, 0.5 * (f.left + f.right), height - 16, spec.x_label, kTextScale, kText, 0.5, 1);
+    DrawText(canvas, 0.5 * (f.left + f.right), height - 16, spec.x_label, text_scale, kText, 0.5, 1);
   }
   if (!spec.y_label.empty()) {
-    DrawText(canvas, 16, 0.5 * (f.top + f.bottom), spec.y_label, kTextScale, kText, 0.5, 0, true);
+    DrawText(canvas, 16, 0.5 * (f.top + f.bottom), spec.y_label, text_scale, kText, 0.5, 0, true);
   }
   if (!any_point) {
-    DrawText(canvas, 0.5 * (f.left + f.right), 0.5 * (f.top + f.bottom), "no data", kTitleScale, kFrame, 0.5, 0.5);
+    DrawText(canvas, 0.5 * (f.left + f.right), 0.5 * (f.top + f.bottom), "no data", TitleScale(spec), kFrame,
+             0.5, 0.5);
   }
   DrawLegend(canvas, layout, spec, pixel_lines);
   return canvas.Take();

@@ -29,7 +29,9 @@ struct Image {
   }
 };
 
-Image Render(const PlotSpec& spec) { return {RenderPlot(spec), std::max(spec.width, 64), std::max(spec.height, 64)}; }
+Image Render(const PlotSpec& spec) {
+  return {RenderPlot(spec), std::max(spec.width, 64), std::max(spec.height, 64)};
+}
 
 int CountColor(const Image& image, PlotColor c) {
   int count = 0;
@@ -89,7 +91,8 @@ TEST(PlotAxis, LinearRoundsOutwardsToANiceStep) {
   const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
   EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
       << step;
-  for (std::size_t i = 1; i < axis.ticks.size(); ++i) EXPECT_NEAR(axis.ticks[i] - axis.ticks[i - 1], step, 1e-12);
+  for (std::size_t i = 1; i < axis.ticks.size(); ++i)
+    EXPECT_NEAR(axis.ticks[i] - axis.ticks[i - 1], step, 1e-12);
   EXPECT_DOUBLE_EQ(axis.ticks.front(), axis.min);
   EXPECT_NEAR(axis.ticks.back(), axis.max, 1e-12);
 }
@@ -212,7 +215,8 @@ TEST(RenderPlot, InvalidPointsAreSkipped) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   PlotSpec spec;
-  spec.series.push_back({"mixed", {{nan, 0.1}, {0.01, inf}, {-1, 0.1}, {0.01, 0}, {0.02, 0.03}, {0.5, 0.004}},
+  spec.series.push_back({"mixed",
+                         {{nan, 0.1}, {0.01, inf}, {-1, 0.1}, {0.01, 0}, {0.02, 0.03}, {0.5, 0.004}},
                          DefaultColor(0)});
   spec.front = {{nan, nan}, {0.02, 0.03}, {0.0, 0.01}};
   spec.highlight = {{inf, 1}};
@@ -280,6 +284,14 @@ TEST(RenderPlot, ReferenceLinesAreDrawnAtTheirValue) {
   const int width = static_cast<int>(layout.right - layout.left);
   EXPECT_GT(grey, width / 4);  // dotted: about half of the row
   EXPECT_LT(grey, width * 9 / 10);
+
+  // Lines outside the axis range (the axes follow the data, not the lines) are left out.
+  PlotSpec outside = spec;
+  outside.y_reference_lines = {1000.0, 1e-9};
+  PlotSpec none = spec;
+  none.y_reference_lines.clear();
+  EXPECT_EQ(LayoutPlot(outside).y.max, LayoutPlot(none).y.max);
+  EXPECT_EQ(RenderPlot(outside), RenderPlot(none));
 }
 
 // The readable-at-a-glance example of issue 6: an error-against-time report.
@@ -295,7 +307,8 @@ PlotSpec ExampleSpec() {
     const double error = 0.5 * std::pow(t / 1e-3, -0.75) * (1 + 0.25 * std::sin(1.7 * i));
     raymarch.points.push_back({t, std::max(error, 0.0005)});
   }
-  PlotSeries lut{"lut", {{0.0008, 0.03}, {0.0015, 0.012}, {0.003, 0.006}, {0.008, 0.0035}, {0.02, 0.003}},
+  PlotSeries lut{"lut",
+                 {{0.0008, 0.03}, {0.0015, 0.012}, {0.003, 0.006}, {0.008, 0.0035}, {0.02, 0.003}},
                  DefaultColor(1)};
   spec.series = {raymarch, lut};
   std::vector<std::pair<double, double>> all = raymarch.points;
