@@ -9,6 +9,10 @@ add_library(sky_report report.cpp)
 target_include_directories(sky_report PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_report PUBLIC glm::glm)
 
+# A CPU plot renderer (RGBA8, no GL) for reports such as error against time.
+add_library(sky_plot plot.cpp)
+target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
+
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
   bench_command.cpp
@@ -23,6 +27,7 @@ add_executable(skyeditor
   render_command.cpp
   report_command.cpp
   scene_options.cpp
+  stability_suite.cpp
   validate_command.cpp
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -27,6 +27,7 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/path_tracer.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/core/terrain.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
 
@@ -143,11 +144,18 @@ std::vector<Probe> MakeProbes(const core::Scene& scene, const ReportOptions& opt
   const auto start = std::chrono::steady_clock::now();
   if (!multiple_scattering) {
     const core::ReferenceIntegrator reference(scene.atmosphere);
-    for (Probe& probe : probes) probe.reference = render::ExpectedRadiance(reference, scene, probe.direction, probe.terrain_km);
+    const core::TerrainMesh mesh =
+        scene.terrain.enabled
+            ? core::BuildTerrainMesh(scene.terrain, scene.atmosphere.planet.radius_km, core::kTerrainMeshResolution)
+            : core::TerrainMesh{};
+    for (Probe& probe : probes) {
+      probe.reference = render::ExpectedRadiance(reference, scene, probe.direction, probe.terrain_km,
+                                                 scene.terrain.enabled ? &mesh : nullptr);
+    }
     *reference_text =
         "the deterministic single-scattering integrator (core::ReferenceIntegrator, adaptive Gauss-Kronrod, "
         "relative tolerance 1e-8 per integral; agrees with a 1000x tighter tolerance within 1e-5) plus the "
-        "renderer's ground and terrain shading model (renderer/expected_radiance.h)";
+        "renderer's ground and terrain shading model on the same terrain mesh (renderer/expected_radiance.h)";
   } else {
     core::PathTracerOptions pt_options;
     pt_options.paths = options.paths;
@@ -213,7 +221,7 @@ ReportRow Measure(render::SkyRenderer& renderer, const core::Scene& scene, const
 std::vector<std::pair<double, double>> Points(const std::vector<ReportRow>& rows, const std::string& method) {
   std::vector<std::pair<double, double>> points;
   for (const ReportRow& row : rows) {
-    if (row.method == method) points.emplace_back(row.frame_ms, RankError(row));
+    if (row.method == method) points.emplace_back(row.frame_ms * 1e-3, RankError(row));
   }
   return points;
 }
@@ -221,7 +229,7 @@ std::vector<std::pair<double, double>> Points(const std::vector<ReportRow>& rows
 std::string WritePlot(const std::string& path, const std::vector<ReportRow>& rows, const std::string& title) {
   PlotSpec spec;
   spec.title = title;
-  spec.x_label = "GPU time per frame (ms)";
+  spec.x_label = "GPU time per frame";
   spec.y_label = "relative RMSE against the reference";
   int index = 0;
   for (const std::string method : {"raymarch", "lut"}) {
@@ -235,7 +243,8 @@ std::string WritePlot(const std::string& path, const std::vector<ReportRow>& row
     series.connect = false;
     spec.series.push_back(series);
   }
-  for (const std::size_t i : ParetoFront(rows)) spec.front.emplace_back(rows[i].frame_ms, RankError(rows[i]));
+  for (const std::size_t i : ParetoFront(rows)) spec.front.emplace_back(rows[i].frame_ms * 1e-3, RankError(rows[i]));
+  spec.x_seconds = true;
   spec.y_reference_lines = {0.01, 0.02, 0.05};
   const std::vector<std::uint8_t> pixels = RenderPlot(spec);
   const EncodedImage image = EncodePng(pixels, spec.width, spec.height);

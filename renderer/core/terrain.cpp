@@ -125,4 +125,22 @@ TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, in
   return mesh;
 }
 
+glm::dvec3 InterpolatedMeshNormal(const TerrainMesh& mesh, const Terrain& terrain, double x_km, double z_km) {
+  const int n = mesh.resolution;
+  const double half = 0.5 * terrain.extent_km;
+  const double step = TerrainGridStepKm(terrain, n);
+  const double fx = std::clamp((x_km + half) / step, 0.0, static_cast<double>(n - 1));
+  const double fz = std::clamp((z_km + half) / step, 0.0, static_cast<double>(n - 1));
+  const int i = std::min(static_cast<int>(fx), n - 2);
+  const int j = std::min(static_cast<int>(fz), n - 2);
+  const double u = fx - i;
+  const double v = fz - j;
+  const auto normal = [&](int di, int dj) { return mesh.normals[static_cast<std::size_t>((j + dj) * n + i + di)]; };
+  // The cell's triangles as BuildTerrainMesh winds them: a-c-b (u + v <= 1) and b-c-d.
+  const glm::dvec3 blended = u + v <= 1.0
+                                 ? normal(0, 0) * (1.0 - u - v) + normal(1, 0) * u + normal(0, 1) * v
+                                 : normal(1, 1) * (u + v - 1.0) + normal(0, 1) * (1.0 - u) + normal(1, 0) * (1.0 - v);
+  return glm::normalize(blended);
+}
+
 }  // namespace sky::core
