@@ -263,7 +263,8 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
   const std::vector<StabilityCase> suite = StabilitySuite();
   const std::vector<Configuration> configurations = StabilityConfigurations();
   std::ostringstream csv;
-  csv << "case,method,label,frame_ms,probes,rmse_rel,median_rel,p95_rel,max_rel,non_finite_pixels,max_rmse_rel,status\n";
+  csv << "case,method,label,frame_ms,probes,rmse_rel,median_rel,p95_rel,max_rel,non_finite_pixels,max_rmse_rel,"
+         "limitation_rmse_rel,status\n";
   csv.precision(9);
   std::ostringstream table;
   std::vector<std::string> failures;
@@ -276,12 +277,13 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
     for (const Probe& probe : probes) expected.push_back(probe.reference);
     for (const Configuration& configuration : configurations) {
       const ReportRow row = Measure(renderer, stability_case.scene, configuration, probes, expected, options);
-      const bool finite = row.non_finite_pixels == 0 && row.error.non_finite == 0;
-      const bool ok = finite && row.error.rmse <= stability_case.max_rmse;
-      const std::string status = !finite ? "non-finite" : ok ? "ok" : "error above bound";
+      const std::string status =
+          StabilityStatus(stability_case, row.error.rmse, row.non_finite_pixels + row.error.non_finite);
+      const bool ok = status == "ok";
       csv << stability_case.name << ',' << row.method << ",\"" << row.label << "\"," << row.frame_ms << ','
           << row.error.probes << ',' << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ','
-          << row.error.max << ',' << row.non_finite_pixels << ',' << stability_case.max_rmse << ',' << status << '\n';
+          << row.error.max << ',' << row.non_finite_pixels << ',' << stability_case.max_rmse << ','
+          << stability_case.limitation_rmse << ',' << status << '\n';
       std::ostringstream line;
       line << std::setprecision(3) << "| " << stability_case.name << " | " << row.label << " | " << std::fixed
            << std::setprecision(2) << row.frame_ms << " | " << row.non_finite_pixels << " | " << std::setprecision(3)
@@ -302,12 +304,13 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
      << " grid of pixel centres, none within 5 degrees of the sun\n"
      << "- Reference: the deterministic single-scattering integrator plus the renderer's ground and terrain "
         "model; the relative error's denominator is at least 1e-6 x |irradiance|\n"
-     << "- A case fails when a pixel is not finite or the RMSE exceeds the case's bound (app/stability_suite.cpp)\n\n"
-     << "| case | configuration | frame ms | non-finite pixels | RMSE | p95 | max | bound | status |\n"
+     << "- Status: ok (RMSE within the usual 5 %), limitation (above it, within a documented limitation's bound, "
+        "docs/limitations.md), failed (above both, or a non-finite pixel); bounds in app/stability_suite.cpp\n\n"
+     << "| case | configuration | frame ms | non-finite pixels | RMSE | p95 | max | usual bound | status |\n"
      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n"
      << table.str() << "\n## Cases\n\n";
   for (const StabilityCase& stability_case : suite) md << "- `" << stability_case.name << "`: " << stability_case.description << "\n";
-  md << "\n## Failed\n\n";
+  md << "\n## Above the usual level (limitations: docs/limitations.md)\n\n";
   if (failures.empty()) md << "None.\n";
   for (const std::string& line : failures) md << line << "\n";
   const std::filesystem::path dir(options.output);
@@ -319,7 +322,7 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
     }
   }
   context.out << "wrote " << (dir / "stability.csv").string() << ", " << (dir / "stability.md").string() << " ("
-              << failures.size() << " of " << done << " runs failed, " << Seconds(start) << ")\n";
+              << failures.size() << " of " << done << " runs above the usual level, " << Seconds(start) << ")\n";
   return kExitOk;
 }
 

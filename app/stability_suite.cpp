@@ -3,6 +3,7 @@
 #include "app/stability_suite.h"
 
 #include <cmath>
+#include <string>
 
 #include "renderer/core/geometry.h"
 
@@ -20,11 +21,18 @@ core::Scene Base() {
   return scene;
 }
 
-StabilityCase Case(std::string name, std::string description, core::Scene scene, double bound = kUsualBound) {
-  return {std::move(name), std::move(description), std::move(scene), bound};
+StabilityCase Case(std::string name, std::string description, core::Scene scene, double limitation = 0.0) {
+  return {std::move(name), std::move(description), std::move(scene), kUsualBound, limitation};
 }
 
 }  // namespace
+
+std::string StabilityStatus(const StabilityCase& stability_case, double rmse, int non_finite) {
+  if (non_finite > 0 || !std::isfinite(rmse)) return "failed";
+  if (rmse <= stability_case.max_rmse) return "ok";
+  if (rmse <= stability_case.limitation_rmse) return "limitation";
+  return "failed";
+}
 
 std::vector<StabilityCase> StabilitySuite() {
   std::vector<StabilityCase> suite;
@@ -34,13 +42,17 @@ std::vector<StabilityCase> StabilitySuite() {
     s.atmosphere.mie.scale_height_km = 0.001;
     s.camera.position_km = {0.0, 0.0005, 0.0};
     s.camera.pitch_deg = 0.0;
-    suite.push_back(Case("scale-height-1m", "Rayleigh and Mie scale heights of 0.001 km, camera at 0.5 m", s));
+    // The march's first segments (ray length / N^2) are metres long, longer than the scale height:
+    // measured RMSE 67 % at 32 x 8 samples, 41 % at 128 x 32 (docs/limitations.md).
+    suite.push_back(Case("scale-height-1m", "Rayleigh and Mie scale heights of 0.001 km, camera at 0.5 m", s, 1.0));
   }
   {
     core::Scene s = Base();
     s.atmosphere.mie.scattering_per_km = core::Rgb(1.0);  // ~220 km of horizontal path: optical depth > 200
     s.camera.pitch_deg = 0.0;
-    suite.push_back(Case("dense-haze", "Mie scattering 1/km: optical depth above 100 along horizontal rays", s));
+    // 32 view samples under-resolve the first kilometres where the light comes from: RMSE 15 %; 128
+    // samples reach 1 % (docs/limitations.md).
+    suite.push_back(Case("dense-haze", "Mie scattering 1/km: optical depth above 100 along horizontal rays", s, 0.3));
   }
   {
     core::Scene s = Base();

@@ -46,7 +46,15 @@ glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const co
     const glm::dvec3 begin = in_atmosphere ? segment.origin + std::min(segment.t_begin, t) * direction : point;
     return radiance + surface * reference.Transmittance(begin, point);
   }
-  if (!in_atmosphere) return glm::dvec3(0.0);
+  if (!in_atmosphere) {
+    // A camera on the ground looking down sees the ground at its feet: no air in between.
+    const glm::dvec3 center = core::PlanetCenter(radius);
+    const glm::dvec3 origin = reference.ClampAboveGround(camera);
+    if (core::DistanceToGround(origin, direction, center, radius)) {
+      return SurfaceRadiance(reference, scene, origin, glm::normalize(origin - center), scene.atmosphere.planet.ground_albedo);
+    }
+    return glm::dvec3(0.0);
+  }
   glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance);
   if (!segment.hits_ground) return radiance;
   const glm::dvec3 begin = segment.origin + segment.t_begin * direction;

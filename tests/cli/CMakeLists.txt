@@ -151,6 +151,19 @@ sky_cli_test(bench_set_without_equals 2 "--set /mie/g: expected /json/pointer=va
   -- ${SKY_BIN} bench builtin:earth-clear --set /mie/g)
 sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:earth-clear --frobnicate)
 
+# report: a small sweep (CSV rows, errors falling, deterministic error columns, the plot) and the
+# stability suite at a small size (no non-finite pixel, no failed case); usage errors.
+set(SKY_REPORT_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/report_check.sh")
+foreach(mode sweep stability)
+  add_test(NAME cli.report_${mode} COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode})
+  set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+                                                     TIMEOUT 600)
+endforeach()
+sky_cli_test(report_needs_preset 2 "a PRESET is required" -- ${SKY_BIN} report -o x)
+sky_cli_test(report_stability_takes_no_preset 2 "--stability runs its own suite" -- ${SKY_BIN} report builtin:earth-clear --stability -o x)
+sky_cli_test(report_bad_multiple_scattering 2 "multiple-scattering" -- ${SKY_BIN} report builtin:earth-clear -o x --multiple-scattering maybe)
+sky_cli_test(report_unwritable 1 "/proc/skyeditor-report: cannot create the output folder" -- ${SKY_BIN} report builtin:earth-clear -o /proc/skyeditor-report)
+
 # The GL commands leave llvmpipe's worker threads running at exit (the EGL display is shared and not
 # terminated); LeakSanitizer's exit-time stop-the-world can crash on them ("Tracer caught signal 11"),
 # seen once in a sanitizer run. Leaks in our GL code are still checked in-process by the gl gtests.
@@ -161,3 +174,4 @@ foreach(test IN LISTS sky_cli_tests)
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 endforeach()
+
