@@ -15,6 +15,7 @@ target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
 
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
+  accuracy.cpp
   bench_command.cpp
   capture.cpp
   cli.cpp

@@ -1,34 +1,23 @@
 // `skyeditor report PRESET -o DIR`: sweeps methods and sample counts, times each configuration and
 // measures its error against the CPU reference at fixed probe directions, and writes report.csv,
 // report.md and error_vs_time.png into DIR (docs/report.md).
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <glm/geometric.hpp>
-
+#include "app/accuracy.h"
 #include "app/command.h"
-#include "app/frame_timing.h"
 #include "app/image_io.h"
-#include "app/plot.h"
 #include "app/report.h"
-#include "app/stability_suite.h"
 #include "app/scene_options.h"
+#include "app/stability_suite.h"
 #include "presets/atomic_file.h"
-#include "renderer/core/geometry.h"
-#include "renderer/core/path_tracer.h"
-#include "renderer/core/reference_integrator.h"
-#include "renderer/core/terrain.h"
-#include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
 
 #ifndef SKY_VERSION
@@ -38,20 +27,10 @@
 namespace sky::app {
 namespace {
 
-// Probes: the pixel centres of a kProbeColumns x kProbeRows grid over the image, minus those within
-// kSunExclusionDeg of the sun (the disk, which the reference leaves out, and the aureole's peak, where a
-// pixel's footprint matters more than the method).
-constexpr int kProbeColumns = 16;
-constexpr int kProbeRows = 9;
-constexpr double kSunExclusionDeg = 5.0;
-// The floor of the relative error's denominator, per unit of sun irradiance (radiance 1/sr): a black
-// reference (night, vacuum) compares absolute differences against this.
-constexpr double kRadianceFloor = 1e-6;
-
 struct ReportOptions : SceneOptions {
   std::string preset;
   std::string output;
-  int frames = 5;
+  int frames = 3;
   int warmup = 1;
   std::string multiple_scattering = "off";
   std::vector<int> view_samples = {4, 8, 16, 32, 64, 128, 256};
@@ -59,33 +38,6 @@ struct ReportOptions : SceneOptions {
   long paths = 4096;
   bool stability = false;
 };
-
-struct Probe {
-  int i;
-  int j;
-  glm::dvec3 direction;
-  std::optional<double> terrain_km;
-  glm::dvec3 reference;
-  double reference_sigma = 0.0;  // path tracer: relative standard error of the reference
-};
-
-struct Configuration {
-  std::string method;
-  int view_samples;
-  int light_samples;
-  std::string label;
-};
-
-std::vector<Configuration> Configurations(const ReportOptions& options) {
-  std::vector<Configuration> configurations;
-  for (const int view : options.view_samples) {
-    for (const int light : options.light_samples) {
-      configurations.push_back({"raymarch", view, light,
-                                "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
-    }
-  }
-  return configurations;
-}
 
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);
@@ -103,165 +55,34 @@ std::string Seconds(std::chrono::steady_clock::time_point start) {
   return text.str();
 }
 
-glm::dvec3 PixelAt(const std::vector<float>& image, int width, int i, int j) {
-  const std::size_t p = (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
-  return {image[p], image[p + 1], image[p + 2]};
-}
-
-int CountNonFinite(const std::vector<float>& image) {
-  int count = 0;
-  for (std::size_t p = 0; p + 3 < image.size(); p += 4) {
-    if (!std::isfinite(image[p]) || !std::isfinite(image[p + 1]) || !std::isfinite(image[p + 2])) ++count;
-  }
-  return count;
-}
-
-// The probes of the image, their terrain distances (from a render: the terrain does not depend on the
-// method) and their reference radiance.
-std::vector<Probe> MakeProbes(const core::Scene& scene, const ReportOptions& options, bool multiple_scattering,
-                              render::SkyRenderer& renderer, const CommandContext& context, std::string* reference_text) {
-  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
-  core::Scene geometry = scene;
-  geometry.render.view_samples = 1;
-  geometry.render.light_samples = 0;
-  renderer.Render(geometry, options.width, options.height, render::Projection::kPerspective);
-  const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
-  std::vector<Probe> probes;
-  for (int row = 0; row < kProbeRows; ++row) {
-    for (int column = 0; column < kProbeColumns; ++column) {
-      const int i = static_cast<int>((column + 0.5) * options.width / kProbeColumns);
-      const int j = static_cast<int>((row + 0.5) * options.height / kProbeRows);
-      const glm::dvec3 direction = render::PerspectiveDirection(scene.camera, i, j, options.width, options.height);
-      if (core::Degrees(std::acos(std::clamp(glm::dot(direction, sun), -1.0, 1.0))) < kSunExclusionDeg) continue;
-      const float d = distance[static_cast<std::size_t>(j) * static_cast<std::size_t>(options.width) +
-                               static_cast<std::size_t>(i)];
-      // The path tracer knows the planet's sphere but not the terrain: with multiple scattering the
-      // terrain's pixels are left out.
-      if (multiple_scattering && std::isfinite(d)) continue;
-      probes.push_back({i, j, direction, std::isfinite(d) ? std::optional<double>(d) : std::nullopt, {}, 0.0});
-    }
-  }
-  const auto start = std::chrono::steady_clock::now();
-  if (!multiple_scattering) {
-    const core::ReferenceIntegrator reference(scene.atmosphere);
-    const core::TerrainMesh mesh =
-        scene.terrain.enabled
-            ? core::BuildTerrainMesh(scene.terrain, scene.atmosphere.planet.radius_km, core::kTerrainMeshResolution)
-            : core::TerrainMesh{};
-    for (Probe& probe : probes) {
-      probe.reference = render::ExpectedRadiance(reference, scene, probe.direction, probe.terrain_km,
-                                                 scene.terrain.enabled ? &mesh : nullptr);
-    }
-    *reference_text =
-        "the deterministic single-scattering integrator (core::ReferenceIntegrator, adaptive Gauss-Kronrod, "
-        "relative tolerance 1e-8 per integral; agrees with a 1000x tighter tolerance within 1e-5) plus the "
-        "renderer's ground and terrain shading model on the same terrain mesh (renderer/expected_radiance.h)";
-  } else {
-    core::PathTracerOptions pt_options;
-    pt_options.paths = options.paths;
-    pt_options.threads = std::max(1u, std::thread::hardware_concurrency());
-    const core::PathTracer tracer(scene.atmosphere, pt_options);
-    const glm::dvec3 camera = render::RenderedCameraKm(scene);
-    std::vector<glm::dvec3> directions;
-    for (const Probe& probe : probes) directions.push_back(probe.direction);
-    const std::vector<core::RadianceEstimate> estimates = tracer.RadianceBatch(camera, directions, sun, scene.sun.irradiance);
-    std::vector<double> sigmas;
-    for (std::size_t k = 0; k < probes.size(); ++k) {
-      probes[k].reference = estimates[k].radiance;
-      const double norm = glm::length(estimates[k].radiance);
-      probes[k].reference_sigma = norm > 0.0 ? glm::length(estimates[k].standard_error) / norm : 0.0;
-      sigmas.push_back(probes[k].reference_sigma);
-    }
-    std::ostringstream text;
-    text << "the Monte Carlo path tracer (core::PathTracer, all orders, Lambertian ground, " << options.paths
-         << " paths per probe and channel, seed 1): relative standard error median "
-         << std::setprecision(3) << 100.0 * Median(sigmas) << " %, max "
-         << 100.0 * *std::max_element(sigmas.begin(), sigmas.end())
-         << " %; errors below about twice that are noise of the reference. Its ground is Lambertian lit by "
-            "the actual sky; the renderer's ground uses a constant ambient term, which shows as error there.";
-    *reference_text = text.str();
-  }
-  context.out << "reference: " << probes.size() << " probes in " << Seconds(start) << "\n";
-  return probes;
-}
-
-// Times `configuration` on `scene` (median of options.frames after options.warmup) and compares its
-// linear image at the probes with their reference.
-ReportRow Measure(render::SkyRenderer& renderer, const core::Scene& scene, const Configuration& configuration,
-                  const std::vector<Probe>& probes, const std::vector<glm::dvec3>& expected,
-                  const ReportOptions& options) {
-  core::Scene configured = scene;
-  configured.render.method = configuration.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
-  configured.render.view_samples = configuration.view_samples;
-  configured.render.light_samples = configuration.light_samples;
-  // Each timed frame moves the camera by a micrometre, so work that depends on the view reruns as it
-  // would while the user flies; the image is read from the unmoved camera.
-  const FrameTimes times = RunFrames(options.warmup, options.frames, renderer.timer(), [&](int frame) {
-    core::Scene moved = configured;
-    moved.camera.position_km.x += 1e-9 * (frame % 2);
-    renderer.Render(moved, options.width, options.height, render::Projection::kPerspective);
-  });
-  renderer.Render(configured, options.width, options.height, render::Projection::kPerspective);
-  const std::vector<float> image = renderer.ReadLinearRgba();
-  std::vector<glm::dvec3> actual;
-  for (const Probe& probe : probes) actual.push_back(PixelAt(image, options.width, probe.i, probe.j));
-  ReportRow row;
-  row.method = configuration.method;
-  row.label = configuration.label;
-  row.view_samples = configuration.view_samples;
-  row.light_samples = configuration.light_samples;
-  row.frame_ms = times.frame_ms;
-  row.wall_ms = times.wall_ms;
-  const double floor = kRadianceFloor * std::max(glm::length(scene.sun.irradiance), 1e-30);
-  row.error = ComputeErrorStats(actual, expected, floor);
-  row.non_finite_pixels = CountNonFinite(image);
-  return row;
-}
-
-std::vector<std::pair<double, double>> Points(const std::vector<ReportRow>& rows, const std::string& method) {
-  std::vector<std::pair<double, double>> points;
-  for (const ReportRow& row : rows) {
-    if (row.method == method) points.emplace_back(row.frame_ms * 1e-3, RankError(row));
-  }
-  return points;
-}
-
 std::string WritePlot(const std::string& path, const std::vector<ReportRow>& rows, const std::string& title) {
-  PlotSpec spec;
-  spec.title = title;
-  spec.x_label = "GPU time per frame";
-  spec.y_label = "relative RMSE against the reference";
-  int index = 0;
-  for (const std::string method : {"raymarch", "lut"}) {
-    std::vector<std::pair<double, double>> points = Points(rows, method);
-    if (points.empty()) continue;
-    std::sort(points.begin(), points.end());
-    PlotSeries series;
-    series.name = method;
-    series.points = points;
-    series.color = DefaultColor(index++);
-    series.connect = false;
-    spec.series.push_back(series);
-  }
-  for (const std::size_t i : ParetoFront(rows)) spec.front.emplace_back(rows[i].frame_ms * 1e-3, RankError(rows[i]));
-  spec.x_seconds = true;
-  spec.y_reference_lines = {0.01, 0.02, 0.05};
-  const std::vector<std::uint8_t> pixels = RenderPlot(spec);
-  const EncodedImage image = EncodePng(pixels, spec.width, spec.height);
+  const PlotImage plot = ErrorTimePlot(rows, title);
+  const EncodedImage image = EncodePng(plot.rgba, plot.width, plot.height);
   if (!image.Ok()) return path + ": " + image.error;
   const presets::WriteResult written = presets::WriteFileAtomically(path, image.bytes);
   return written.Ok() ? std::string() : written.error;
 }
 
+AccuracyOptions MeasurementOptions(const ReportOptions& options) {
+  AccuracyOptions accuracy;
+  accuracy.width = options.width;
+  accuracy.height = options.height;
+  accuracy.frames = options.frames;
+  accuracy.warmup = options.warmup;
+  accuracy.multiple_scattering = options.multiple_scattering == "on";
+  accuracy.paths = options.paths;
+  return accuracy;
+}
+
 // The configurations every stability case runs: the raymarch at its defaults and at high counts.
-std::vector<Configuration> StabilityConfigurations() {
+std::vector<AccuracyConfiguration> StabilityConfigurations() {
   return {{"raymarch", 32, 8, "raymarch 32x8"}, {"raymarch", 128, 32, "raymarch 128x32"}};
 }
 
 int RunStability(const ReportOptions& options, const CommandContext& context, gl::HeadlessContext& gl_context) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<StabilityCase> suite = StabilitySuite();
-  const std::vector<Configuration> configurations = StabilityConfigurations();
+  const std::vector<AccuracyConfiguration> configurations = StabilityConfigurations();
   std::ostringstream csv;
   csv << "case,method,label,frame_ms,probes,rmse_rel,median_rel,p95_rel,max_rel,non_finite_pixels,max_rmse_rel,"
          "limitation_rmse_rel,status\n";
@@ -270,13 +91,12 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
   std::vector<std::string> failures;
   int done = 0;
   render::SkyRenderer renderer;
+  AccuracyOptions accuracy = MeasurementOptions(options);
+  accuracy.multiple_scattering = false;
   for (const StabilityCase& stability_case : suite) {
-    std::string reference_text;
-    const std::vector<Probe> probes = MakeProbes(stability_case.scene, options, false, renderer, context, &reference_text);
-    std::vector<glm::dvec3> expected;
-    for (const Probe& probe : probes) expected.push_back(probe.reference);
-    for (const Configuration& configuration : configurations) {
-      const ReportRow row = Measure(renderer, stability_case.scene, configuration, probes, expected, options);
+    AccuracyMeasurement measurement(stability_case.scene, configurations, accuracy);
+    while (!measurement.Done()) measurement.Step(renderer);
+    for (const ReportRow& row : measurement.rows()) {
       const std::string status =
           StabilityStatus(stability_case, row.error.rmse, row.non_finite_pixels + row.error.non_finite);
       const bool ok = status == "ok";
@@ -369,26 +189,32 @@ int Run(const ReportOptions& options, const CommandContext& context) {
   if (!MakeContext("report", context, &gl_context)) return kExitFailure;
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<Configuration> configurations = Configurations(options);
+  const std::vector<AccuracyConfiguration> configurations = RaymarchSweep(options.view_samples, options.light_samples);
   std::vector<ReportRow> rows;
   ReportContext report;
   try {
     render::SkyRenderer renderer;
-    const std::vector<Probe> probes = MakeProbes(scene, options, multiple_scattering, renderer, context, &report.reference);
-    if (probes.empty()) return fail("no probe direction left (all within 5 degrees of the sun?)");
-    std::vector<glm::dvec3> expected;
-    for (const Probe& probe : probes) expected.push_back(probe.reference);
-    for (std::size_t k = 0; k < configurations.size(); ++k) {
-      const ReportRow row = Measure(renderer, scene, configurations[k], probes, expected, options);
-      rows.push_back(row);
-      context.out << "[" << k + 1 << "/" << configurations.size() << "] " << row.label << ": " << std::fixed
-                  << std::setprecision(2) << row.frame_ms << " ms, RMSE " << std::setprecision(3)
-                  << 100.0 * row.error.rmse << " % (elapsed " << Seconds(start) << ")" << std::endl;
+    AccuracyMeasurement measurement(scene, configurations, MeasurementOptions(options));
+    std::size_t printed = 0;
+    bool reference_printed = false;
+    while (!measurement.Done()) {
+      measurement.Step(renderer);
+      if (!reference_printed && measurement.Progress() >= 0.5) {
+        context.out << "reference: " << measurement.probe_count() << " probes (elapsed " << Seconds(start) << ")"
+                    << std::endl;
+        reference_printed = true;
+      }
+      for (; printed < measurement.rows().size(); ++printed) {
+        const ReportRow& row = measurement.rows()[printed];
+        context.out << "[" << printed + 1 << "/" << configurations.size() << "] " << row.label << ": " << std::fixed
+                    << std::setprecision(2) << row.frame_ms << " ms, RMSE " << std::setprecision(3)
+                    << 100.0 * row.error.rmse << " % (elapsed " << Seconds(start) << ")" << std::endl;
+      }
     }
-    report.probes = std::to_string(probes.size()) + " pixel centres of a " + std::to_string(kProbeColumns) + "x" +
-                    std::to_string(kProbeRows) + " grid over the image, none within " +
-                    std::to_string(static_cast<int>(kSunExclusionDeg)) + " degrees of the sun" +
-                    (multiple_scattering ? ", none on the terrain" : " (sky, ground and terrain)");
+    if (measurement.probe_count() == 0) return fail("no probe direction left (all within 5 degrees of the sun?)");
+    rows = measurement.rows();
+    report.probes = measurement.ProbeDescription();
+    report.reference = measurement.ReferenceDescription();
   } catch (const std::exception& exception) {
     return fail(std::string("failed: ") + exception.what());
   }
@@ -436,7 +262,7 @@ Command RegisterReportCommand(CLI::App& root) {
       ->required();
   command->add_option("--width", options->width, "Image width (default 320)")->check(CLI::Range(16, 8192));
   command->add_option("--height", options->height, "Image height (default 180)")->check(CLI::Range(16, 8192));
-  command->add_option("--frames", options->frames, "Timed frames per configuration (default 5)")
+  command->add_option("--frames", options->frames, "Timed frames per configuration (default 3)")
       ->check(CLI::Range(1, 1000));
   command->add_option("--multiple-scattering", options->multiple_scattering,
                       "off: single scattering against the deterministic integrator; on: multiple scattering against "
