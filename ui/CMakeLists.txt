@@ -1,5 +1,6 @@
 # sky::ui — the editor's panels and their pure logic (core + imgui; no GL calls, no file I/O).
 add_library(sky_ui
+  accuracy_panel.cpp
   camera_control.cpp
   coefficient_color.cpp
   document.cpp

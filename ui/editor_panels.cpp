@@ -98,6 +98,7 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
   if (ImGui::BeginMenu("View")) {
     if (state.show_inspector) ImGui::MenuItem("Inspector", "Tab", state.show_inspector);
     if (state.show_overlay) ImGui::MenuItem("Overlay", "F1", state.show_overlay);
+    if (state.show_accuracy) ImGui::MenuItem("Accuracy", nullptr, state.show_accuracy);
     if (ImGui::MenuItem("Preset camera", "Home")) intents.push_back({IntentType::kResetCamera, {}});
     if (state.render_scale) {
       ImGui::SetNextItemWidth(120.0f);

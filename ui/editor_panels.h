@@ -42,6 +42,7 @@ struct MenuState {
   std::vector<std::string> recent;    // recently used files, newest first
   bool* show_overlay = nullptr;
   bool* show_inspector = nullptr;
+  bool* show_accuracy = nullptr;
   float* render_scale = nullptr;  // the viewport's resolution factor while interacting
 };
 

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "app/accuracy.h"
 #include "app/capture.h"
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
@@ -32,7 +33,9 @@
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
 #include "renderer/gl/query.h"
+#include "renderer/gl/texture.h"
 #include "renderer/sky_renderer.h"
+#include "ui/accuracy_panel.h"
 #include "ui/camera_control.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
@@ -131,6 +134,9 @@ class Editor final : public EditorActions {
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
   void WindowScreenshot(const std::string& path) override { window_shot_ = path; }
+  std::string MeasureAccuracy() override;
+  bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
+  std::string ApplyCheapest(double budget) override;
 
  private:
   void Start();
@@ -143,6 +149,8 @@ class Editor final : public EditorActions {
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
   void WriteWindowShot(const std::string& path, int width, int height);
+  void AccuracyFrame();
+  void FinishAccuracy();
   void Commit(const core::Scene& scene, const std::string& merge_key);
   presets::Preset CurrentPreset() const;
   std::string DefaultSaveDirectory() const;
@@ -186,6 +194,15 @@ class Editor final : public EditorActions {
   std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
   double cpu_frame_ms_ = 0.0;
   std::string title_;
+
+  // The Accuracy panel: a measurement in progress (one slice per frame) on its own renderer, its plot.
+  std::unique_ptr<AccuracyMeasurement> accuracy_;
+  std::unique_ptr<render::SkyRenderer> accuracy_renderer_;
+  core::Scene accuracy_scene_;
+  gl::Texture accuracy_plot_;
+  ui::AccuracyView accuracy_view_;
+  ui::AccuracyPanelState accuracy_state_;
+  bool show_accuracy_ = false;
 
   std::string window_shot_;  // the next frame, UI included, goes to this PNG
   std::unique_ptr<EditorScript> script_;
@@ -239,6 +256,8 @@ void Editor::Shutdown() {
   if (imgui_ready_) {
     renderer_.reset();
     capture_renderer_.reset();
+    accuracy_renderer_.reset();
+    accuracy_plot_ = gl::Texture();
     frame_time_ = FrameTimestamps();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
@@ -592,6 +611,97 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   renderer_->BlitDisplayToDefault(fb_width, fb_height);
 }
 
+// The sweep the panel measures: the raymarch at counts whose frames stay short at the panel's size (a
+// slice is one configuration), and the scene's own settings, so the plot can mark them.
+std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
+  std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
+  const std::string method = scene.render.method == core::Method::kLut ? "lut" : "raymarch";
+  const std::string label = method + " " + std::to_string(scene.render.view_samples) + "x" +
+                            std::to_string(scene.render.light_samples) + " (current)";
+  sweep.push_back({method, scene.render.view_samples, scene.render.light_samples, label});
+  return sweep;
+}
+
+std::string Editor::MeasureAccuracy() {
+  AccuracyOptions options;
+  options.width = 160;
+  options.height = 90;
+  options.frames = 2;
+  options.warmup = 1;
+  options.probes_per_step = 6;
+  accuracy_scene_ = document_.scene();
+  accuracy_ = std::make_unique<AccuracyMeasurement>(accuracy_scene_, PanelSweep(accuracy_scene_), options);
+  if (!accuracy_renderer_) accuracy_renderer_ = std::make_unique<render::SkyRenderer>();
+  accuracy_view_.running = true;
+  accuracy_view_.rows.clear();
+  accuracy_view_.current_row = -1;
+  show_accuracy_ = true;
+  Status("measuring accuracy: " + std::to_string(accuracy_->configurations().size()) + " settings at 160x90");
+  return {};
+}
+
+void Editor::AccuracyFrame() {
+  if (!accuracy_) return;
+  // Slices until ~30 ms have passed, at least one: a slice is a few reference probes or one setting.
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    do {
+      if (accuracy_->Step(*accuracy_renderer_)) break;
+    } while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(30));
+  } catch (const std::exception& error) {
+    accuracy_.reset();
+    accuracy_view_.running = false;
+    Status(std::string("accuracy measurement failed: ") + error.what(), true);
+    return;
+  }
+  accuracy_view_.progress = accuracy_->Progress();
+  accuracy_view_.stage = accuracy_->Stage();
+  if (accuracy_->Done()) FinishAccuracy();
+}
+
+void Editor::FinishAccuracy() {
+  const std::vector<ReportRow>& rows = accuracy_->rows();
+  accuracy_view_.rows.clear();
+  std::optional<std::pair<double, double>> current;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const ReportRow& row = rows[i];
+    accuracy_view_.rows.push_back({row.label, row.method, row.view_samples, row.light_samples, row.frame_ms, RankError(row)});
+    if (i + 1 == rows.size()) {  // PanelSweep puts the current settings last
+      accuracy_view_.current_row = static_cast<int>(i);
+      current = std::make_pair(row.frame_ms, RankError(row));
+    }
+  }
+  const PlotImage plot = ErrorTimePlot(rows, document_.name() + ", 160x90", current, 720, 480);
+  std::vector<float> texels(plot.rgba.size());
+  // The image's top row first: texture coordinate v = 0, which ImGui::Image draws at the top.
+  for (std::size_t i = 0; i < plot.rgba.size(); ++i) texels[i] = static_cast<float>(plot.rgba[i]) / 255.0f;
+  accuracy_plot_ = gl::Texture::Create2D("accuracy plot", plot.width, plot.height, gl::TextureFormat::kRGBA8);
+  accuracy_plot_.Upload(texels);
+  accuracy_plot_.SetFilter(GL_LINEAR);
+  accuracy_view_.plot_texture = accuracy_plot_.id();
+  accuracy_view_.plot_width = plot.width;
+  accuracy_view_.plot_height = plot.height;
+  accuracy_view_.note = std::to_string(accuracy_->probe_count()) + " probes at 160x90; reference: " +
+                        (accuracy_->options().multiple_scattering ? "path tracer" : "deterministic single scattering") +
+                        "; timings on this machine (GL_TIMESTAMP)";
+  accuracy_view_.running = false;
+  Status("accuracy measured: " + std::to_string(rows.size()) + " settings");
+  accuracy_.reset();
+}
+
+std::string Editor::ApplyCheapest(double budget) {
+  const std::optional<int> best = ui::CheapestRowUnder(accuracy_view_.rows, budget);
+  if (!best) return "no measured setting reaches " + std::to_string(100.0 * budget) + " %";
+  const ui::AccuracyRow& row = accuracy_view_.rows[static_cast<std::size_t>(*best)];
+  core::Scene scene = document_.scene();
+  scene.render.method = row.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
+  scene.render.view_samples = row.view_samples;
+  scene.render.light_samples = row.light_samples;
+  Commit(scene, {});
+  Status("applied " + row.label);
+  return {};
+}
+
 void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -645,6 +755,7 @@ void Editor::Frame() {
   menu.show_overlay = &show_overlay_;
   menu.show_inspector = &show_inspector_;
   menu.render_scale = &render_scale_;
+  menu.show_accuracy = &show_accuracy_;
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
 
@@ -664,6 +775,22 @@ void Editor::Frame() {
       if (result.edit_finished) document_.EndEdit();
       if (!result.messages.empty()) Status(result.messages.back());
       if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
+    }
+    ImGui::End();
+  }
+
+  AccuracyFrame();
+  if (show_accuracy_) {
+    ImGui::SetNextWindowSize(ImVec2(560.0f, 560.0f), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Accuracy", &show_accuracy_)) {
+      const ui::AccuracyAction action = ui::DrawAccuracyPanel(accuracy_view_, accuracy_state_);
+      if (action.type == ui::AccuracyActionType::kMeasure) MeasureAccuracy();
+      if (action.type == ui::AccuracyActionType::kCancel) {
+        accuracy_.reset();
+        accuracy_view_.running = false;
+        Status("accuracy measurement cancelled");
+      }
+      if (action.type == ui::AccuracyActionType::kApply) ApplyCheapest(accuracy_state_.budget_percent / 100.0);
     }
     ImGui::End();
   }
@@ -760,7 +887,7 @@ int Editor::Run() {
   if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) recent_->Add(preset);
   while (!quit_) {
     Frame();
-    if (script_ && pending_frames_ == 0) {
+    if (script_ && pending_frames_ == 0 && !accuracy_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

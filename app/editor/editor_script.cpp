@@ -17,7 +17,8 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& Commands() {
       {"open", {1, 1}},        {"new", {0, 0}},         {"set", {2, 2}},        {"drag", {2, 64}},
       {"undo", {0, 0}},        {"redo", {0, 0}},        {"save", {0, 1}},       {"expect", {2, 2}},
       {"expect-dirty", {1, 1}}, {"mark", {0, 0}},       {"expect-marked", {0, 0}}, {"frames", {1, 1}},
-      {"screenshot", {1, 1}},  {"window-screenshot", {1, 1}},  {"export", {3, 3}},      {"expect-fail", {1, 64}},
+      {"screenshot", {1, 1}},  {"window-screenshot", {1, 1}}, {"measure-accuracy", {0, 0}},
+      {"apply-cheapest", {1, 1}},  {"export", {3, 3}},      {"expect-fail", {1, 64}},
   };
   return commands;
 }
@@ -132,6 +133,14 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   if (command == "screenshot") return editor.Screenshot(w[1]);
+  if (command == "measure-accuracy") return editor.MeasureAccuracy();
+  if (command == "apply-cheapest") {
+    try {
+      return editor.ApplyCheapest(std::stod(w[1]) / 100.0);
+    } catch (const std::exception&) {
+      return "apply-cheapest: not a percentage: " + w[1];
+    }
+  }
   if (command == "window-screenshot") {
     editor.WindowScreenshot(w[1]);
     editor.RenderFrames(1);

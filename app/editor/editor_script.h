@@ -30,6 +30,11 @@ class EditorActions {
   virtual const ui::Document& document() const = 0;
   virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command
   virtual void WindowScreenshot(const std::string& path) = 0;  // the next frame with its UI, as PNG
+  // The Accuracy panel's Measure (the script waits until it is done) and Apply of the cheapest measured
+  // setting under `budget` (a fraction).
+  virtual std::string MeasureAccuracy() = 0;
+  virtual bool MeasuringAccuracy() const = 0;
+  virtual std::string ApplyCheapest(double budget) = 0;
 };
 
 class EditorScript {

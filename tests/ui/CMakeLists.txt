@@ -1,4 +1,5 @@
 sky_add_gtest(ui_tests ui
+  accuracy_panel_test.cpp
   camera_control_test.cpp
   coefficient_color_test.cpp
   document_test.cpp

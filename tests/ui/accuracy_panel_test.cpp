@@ -1,0 +1,59 @@
+// The Accuracy panel's choice of the cheapest measured setting under an error budget, and a headless
+// ImGui frame of the panel with and without results.
+#include "ui/accuracy_panel.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <limits>
+
+namespace sky::ui {
+namespace {
+
+std::vector<AccuracyRow> Rows() {
+  return {{"raymarch 8x0", "raymarch", 8, 0, 2.0, 0.30},
+          {"raymarch 16x8", "raymarch", 16, 8, 20.0, 0.009},
+          {"raymarch 64x16", "raymarch", 64, 16, 150.0, 0.001},
+          {"broken", "raymarch", 1, 1, 0.5, std::numeric_limits<double>::infinity()}};
+}
+
+TEST(AccuracyPanel, CheapestRowUnderABudget) {
+  EXPECT_EQ(CheapestRowUnder(Rows(), 0.01), std::optional<int>(1));
+  EXPECT_EQ(CheapestRowUnder(Rows(), 0.005), std::optional<int>(2));
+  EXPECT_EQ(CheapestRowUnder(Rows(), 0.5), std::optional<int>(0));  // the infinite row never qualifies
+  EXPECT_EQ(CheapestRowUnder(Rows(), 1e-4), std::nullopt);
+  EXPECT_EQ(CheapestRowUnder({}, 1.0), std::nullopt);
+}
+
+TEST(AccuracyPanel, DrawsHeadlessWithAndWithoutResults) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(800.0f, 600.0f);
+  io.DeltaTime = 1.0f / 60.0f;
+  unsigned char* pixels = nullptr;
+  int width = 0;
+  int height = 0;
+  io.Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  AccuracyPanelState state;
+  for (const bool with_rows : {false, true}) {
+    AccuracyView view;
+    view.running = !with_rows;
+    view.progress = 0.4;
+    view.stage = "reference 40 of 142 probes";
+    if (with_rows) {
+      view.rows = Rows();
+      view.current_row = 1;
+    }
+    ImGui::NewFrame();
+    ImGui::Begin("Accuracy");
+    const AccuracyAction action = DrawAccuracyPanel(view, state);
+    ImGui::End();
+    ImGui::Render();
+    EXPECT_EQ(action.type, AccuracyActionType::kNone);  // nothing was clicked
+  }
+  ImGui::DestroyContext();
+}
+
+}  // namespace
+}  // namespace sky::ui
