@@ -35,7 +35,7 @@ struct ReportOptions : SceneOptions {
   std::string multiple_scattering = "off";
   std::vector<int> view_samples = {4, 8, 16, 32, 64, 128, 256};
   std::vector<int> light_samples = {0, 4, 8, 16, 32, 64};
-  long paths = 4096;
+  long paths = 16384;
   bool stability = false;
 };
 
@@ -274,7 +274,7 @@ Command RegisterReportCommand(CLI::App& root) {
   command->add_option("--light-samples", options->light_samples, "Light sample counts to sweep (default 0,4,...,64)")
       ->delimiter(',')
       ->check(CLI::Range(0, 1024));
-  command->add_option("--paths", options->paths, "Path tracer paths per probe and channel (default 4096)")
+  command->add_option("--paths", options->paths, "Path tracer paths per probe and channel (default 16384: about 1 % noise)")
       ->check(CLI::Range(16L, 100000000L));
   command->add_option("--set", options->overrides, "Override a preset field: /json/pointer=value (repeatable)")
       ->type_name("POINTER=VALUE");
