@@ -83,6 +83,7 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   params.camera_position_km = Vec4(from_center + core::PlanetCenter(radius), 0.0);
   params.ground_albedo = Vec4(atmosphere.planet.ground_albedo, kAmbientFraction);
   params.terrain_albedo = Vec4(scene.terrain.albedo, 0.0);
+  params.lut_params = glm::vec4(static_cast<float>(kAerialPerspectiveDepthKm), 0.0f, 0.0f, 0.0f);
   return params;
 }
 

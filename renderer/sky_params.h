@@ -31,8 +31,10 @@ struct alignas(16) SkyParams {
   glm::vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km)
   glm::vec4 ground_albedo;          // rgb: planet ground albedo; w: ambient fraction kAmbientFraction
   glm::vec4 terrain_albedo;         // rgb: terrain albedo; w: unused
+  glm::vec4 lut_params;             // x: aerial-perspective volume depth kAerialPerspectiveDepthKm (km);
+                                    // yzw: unused
 };
-static_assert(sizeof(SkyParams) == 16 * 16);
+static_assert(sizeof(SkyParams) == 17 * 16);
 static_assert(offsetof(SkyParams, camera_forward) == 16);
 static_assert(offsetof(SkyParams, sun_direction) == 64);
 static_assert(offsetof(SkyParams, rayleigh_scattering) == 96);
@@ -41,6 +43,11 @@ static_assert(offsetof(SkyParams, samples) == 176);
 static_assert(offsetof(SkyParams, viewport) == 192);
 static_assert(offsetof(SkyParams, camera_position_km) == 208);
 static_assert(offsetof(SkyParams, terrain_albedo) == 240);
+static_assert(offsetof(SkyParams, lut_params) == 256);
+
+// The LUT method's aerial-perspective volume reaches this far from the camera (km); terrain beyond it
+// marches its view ray instead (Hillaire 2020's demo: 32 slices of 4 km nominal).
+inline constexpr double kAerialPerspectiveDepthKm = 128.0;
 
 // The ambient term of the ground and terrain shading: the sky's irradiance on a horizontal surface
 // taken as this fraction of the sun's irradiance times the sun's transmittance to the point (a crude

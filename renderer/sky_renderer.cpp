@@ -1,31 +1,98 @@
-// SkyRenderer: shader variants from the scene, the uniform block, the two passes and readback.
+// SkyRenderer: shader variants from the scene, the uniform block, the LUT passes and what they were built
+// for, the terrain, sky and tone-map passes, and readback.
 #include "renderer/sky_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/geometric.hpp>
+
+#include "renderer/core/geometry.h"
 #include "renderer/gl/readback.h"
 
 namespace sky::render {
 namespace {
 
 constexpr GLuint kSkyParamsBinding = 0;
+// Texture units: 0 the HDR image (tone map), then one per LUT.
+constexpr GLuint kTransmittanceUnit = 1;
+constexpr GLuint kMultipleScatteringUnit = 2;
+constexpr GLuint kSkyViewUnit = 3;
+constexpr GLuint kAerialInscatterUnit = 4;
+constexpr GLuint kAerialTransmittanceUnit = 5;
 
-gl::ProgramKey SkyProgramKey(const core::Scene& scene) {
-  gl::ProgramKey key{{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "sky_raymarch.frag.glsl"}, {}};
-  if (scene.atmosphere.mie.phase == core::MiePhase::kHenyeyGreenstein) key.defines["MIE_PHASE_HG"] = "";
-  if (scene.render.light_samples > 0) key.defines["LIGHT_MARCH"] = "";
-  return key;
+bool IsZero(const core::Rgb& value) { return value == core::Rgb(0.0); }
+
+// The defines every pass of a scene shares: the Mie phase, and the terms a scene leaves out (unless the
+// overrides ask for the full shader). The LUT method adds TRANSMITTANCE_LUT (the sun's transmittance
+// from the LUT) and MULTIPLE_SCATTERING; the raymarch LIGHT_MARCH.
+gl::Defines SceneDefines(const core::Scene& scene, const RendererOverrides& overrides) {
+  gl::Defines defines;
+  const core::Atmosphere& atmosphere = scene.atmosphere;
+  if (atmosphere.mie.phase == core::MiePhase::kHenyeyGreenstein) defines["MIE_PHASE_HG"] = "";
+  if (!overrides.full_variants) {
+    if (IsZero(atmosphere.mie.scattering_per_km) && IsZero(atmosphere.mie.absorption_per_km)) {
+      defines["NO_MIE"] = "";
+    }
+    if (IsZero(atmosphere.ozone.absorption_per_km)) defines["NO_OZONE"] = "";
+  }
+  if (scene.render.method == core::Method::kLut) {
+    defines["TRANSMITTANCE_LUT"] = "";
+    if (scene.render.multiple_scattering) defines["MULTIPLE_SCATTERING"] = "";
+  } else if (scene.render.light_samples > 0) {
+    defines["LIGHT_MARCH"] = "";
+  }
+  return defines;
 }
 
-gl::ProgramKey TerrainProgramKey(const core::Scene& scene) {
-  gl::ProgramKey key{{"atmosphere_common.glsl", "terrain.vert.glsl"},
-                     {"atmosphere_common.glsl", "terrain.frag.glsl"},
-                     {{"TERRAIN", ""}}};
-  if (scene.atmosphere.mie.phase == core::MiePhase::kHenyeyGreenstein) key.defines["MIE_PHASE_HG"] = "";
-  if (scene.render.light_samples > 0) key.defines["LIGHT_MARCH"] = "";
-  return key;
+// True when the planet hides the whole sun disk from the camera: the sun's centre lies more than its
+// angular radius below the horizon, whose zenith angle is pi - asin(R / r).
+bool PlanetHidesSun(const core::Scene& scene, const SkyParams& params) {
+  const glm::dvec3 from_center(params.camera_from_center_km);
+  const double r0 = glm::length(from_center);
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  const double sun_zenith = std::acos(core::ClampCos(glm::dot(from_center / r0, sun)));
+  const double planet_radius = std::asin(std::min(scene.atmosphere.planet.radius_km / r0, 1.0));
+  return sun_zenith > core::kPi - planet_radius + core::Radians(scene.sun.angular_radius_deg);
+}
+
+// The sky pass: the raymarch, or the LUT method's (sky-view LUT or direct march).
+gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool sun_disk) {
+  if (sun_disk) defines["SUN_DISK"] = "";
+  if (lut && sky_view) defines["SKY_VIEW_LUT"] = "";
+  if (lut)
+    return {{"fullscreen.vert.glsl"},
+            {"atmosphere_common.glsl", "lut_common.glsl", "sky_lut.frag.glsl"},
+            defines};
+  return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "sky_raymarch.frag.glsl"}, defines};
+}
+
+gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut) {
+  defines["TERRAIN"] = "";
+  if (lut) {
+    defines["AERIAL_PERSPECTIVE"] = "";
+    return {{"atmosphere_common.glsl", "lut_common.glsl", "terrain.vert.glsl"},
+            {"atmosphere_common.glsl", "lut_common.glsl", "terrain.frag.glsl"},
+            defines};
+  }
+  return {{"atmosphere_common.glsl", "terrain.vert.glsl"},
+          {"atmosphere_common.glsl", "terrain.frag.glsl"},
+          defines};
+}
+
+// A LUT writer pass: the full-screen triangle and `fragment` after the common chunks.
+gl::ProgramKey LutPassKey(const char* fragment, gl::Defines defines) {
+  return {
+      {"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "lut_common.glsl", fragment}, std::move(defines)};
+}
+
+// "A B C" for a define set.
+std::string DefinesText(const gl::Defines& defines) {
+  std::string text;
+  for (const auto& [name, value] : defines)
+    text += (text.empty() ? "" : " ") + name + (value.empty() ? "" : "=" + value);
+  return text;
 }
 
 gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap) {
@@ -59,6 +126,8 @@ const char* ProjectionName(Projection projection) {
   return projection == Projection::kEquirect ? "equirect" : "perspective";
 }
 
+const char* MethodName(core::Method method) { return method == core::Method::kLut ? "lut" : "raymarch"; }
+
 SkyRenderer::SkyRenderer()
     : empty_(gl::VertexArray::Create("sky fullscreen")),
       params_(gl::UniformBuffer<SkyParams>::Create("SkyParams")) {}
@@ -78,31 +147,160 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   display_target_.CheckComplete();
 }
 
+void SkyRenderer::EnsureLutTargets() {
+  if (transmittance_lut_) return;
+  const auto make_2d = [](const char* label, int width, int height, gl::Texture* texture,
+                          gl::Framebuffer* target) {
+    *texture = gl::Texture::Create2D(label, width, height, gl::TextureFormat::kRGBA32F);
+    *target = gl::Framebuffer::Create(label);
+    target->AttachColor(0, *texture);
+    target->CheckComplete();
+  };
+  make_2d("transmittance lut", kTransmittanceLutWidth, kTransmittanceLutHeight, &transmittance_lut_,
+          &transmittance_target_);
+  make_2d("multiple scattering lut", kMultipleScatteringLutSize, kMultipleScatteringLutSize,
+          &multiple_scattering_lut_, &multiple_scattering_target_);
+  make_2d("sky view lut", kSkyViewLutWidth, kSkyViewLutHeight, &sky_view_lut_, &sky_view_target_);
+  constexpr int kN = kAerialPerspectiveSize;
+  aerial_inscatter_ = gl::Texture::Create3D("aerial inscatter", kN, kN, kN, gl::TextureFormat::kRGBA32F);
+  aerial_transmittance_ =
+      gl::Texture::Create3D("aerial transmittance", kN, kN, kN, gl::TextureFormat::kRGBA32F);
+  aerial_target_ = gl::Framebuffer::Create("aerial perspective");
+  aerial_target_.AttachColorLayer(0, aerial_inscatter_, 0);
+  aerial_target_.AttachColorLayer(1, aerial_transmittance_, 0);
+  aerial_target_.CheckComplete();
+}
+
+void SkyRenderer::InvalidateLuts() {
+  transmittance_key_.reset();
+  multiple_scattering_key_.reset();
+  sky_view_key_.reset();
+  aerial_key_.reset();
+}
+
+void SkyRenderer::BindLuts(const gl::Program& program) const {
+  const auto bind = [&](const gl::Texture& texture, GLuint unit, const char* sampler) {
+    if (!texture) return;
+    texture.Bind(unit);
+    program.SetInt(sampler, static_cast<GLint>(unit));
+  };
+  bind(transmittance_lut_, kTransmittanceUnit, "transmittance_lut");
+  bind(multiple_scattering_lut_, kMultipleScatteringUnit, "multiple_scattering_lut");
+  bind(sky_view_lut_, kSkyViewUnit, "sky_view_lut");
+  bind(aerial_inscatter_, kAerialInscatterUnit, "aerial_inscatter");
+  bind(aerial_transmittance_, kAerialTransmittanceUnit, "aerial_transmittance");
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, const gl::Framebuffer& target,
+                              int width, int height, int depth) {
+  const auto scope = timer_.Measure(pass);
+  program.Use();
+  gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
+  BindLuts(program);
+  program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
+                  static_cast<float>(depth), 0.0f);
+  glViewport(0, 0, width, height);
+  if (depth == 1) {
+    target.Bind();
+    gl::DrawFullscreenTriangle(empty_);
+  } else {
+    // One slice of each 3D texture attached per draw (glFramebufferTextureLayer): GL 3.3 without a
+    // geometry shader.
+    for (int slice = 0; slice < depth; ++slice) {
+      aerial_target_.AttachColorLayer(0, aerial_inscatter_, slice);
+      aerial_target_.AttachColorLayer(1, aerial_transmittance_, slice);
+      aerial_target_.Bind();
+      program.SetInt("lut_slice", slice);
+      gl::DrawFullscreenTriangle(empty_);
+    }
+  }
+  report_.ran.emplace_back(pass);
+}
+
 void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projection projection) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("SkyRenderer::Render: size must be positive");
   EnsureTargets(width, height);
   const SkyParams params = MakeSkyParams(scene, width, height, projection);
   params_.Update(params);
   const bool terrain = scene.terrain.enabled && projection == Projection::kPerspective;
-  info_ = {width, height, projection, params.samples.x, params.samples.y, terrain};
+  const bool lut = scene.render.method == core::Method::kLut;
+  info_ = {scene.render.method,        width,  height, projection, params.samples.x,
+           lut ? 0 : params.samples.y, terrain};
+  report_ = {};
+
+  // Variants. The sky-view LUT serves a camera inside the atmosphere below the switch altitude.
+  const gl::Defines defines = SceneDefines(scene, overrides_);
+  const double altitude = params.planet.w;
+  const bool sky_view = lut && !overrides_.direct_sky_march &&
+                        altitude < kSkyViewMaxAltitudeFraction * scene.atmosphere.planet.atmosphere_height_km;
+  const bool sun_disk = overrides_.full_variants || (params.samples.w != 0 && !PlanetHidesSun(scene, params));
+  const bool multiple_scattering = lut && scene.render.multiple_scattering;
 
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
-  glViewport(0, 0, width, height);
   // Programs and the mesh first: compiling a variant and building the mesh are CPU work that the GPU
   // timers should not straddle.
-  const gl::Program& sky = programs_.Get(SkyProgramKey(scene));
+  const gl::ProgramKey sky_key = SkyProgramKey(defines, lut, sky_view, sun_disk);
+  const gl::Program& sky = programs_.Get(sky_key);
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
   const gl::Program* terrain_program = nullptr;
+  std::optional<gl::ProgramKey> terrain_key;
   if (terrain) {
-    terrain_program = &programs_.Get(TerrainProgramKey(scene));
+    terrain_key = TerrainProgramKey(defines, lut);
+    terrain_program = &programs_.Get(*terrain_key);
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
   }
+  report_.variant_key =
+      std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";
+  if (terrain_key) report_.variant_key += " terrain[" + DefinesText(terrain_key->defines) + "]";
+
+  // Which LUTs are stale. The transmittance pass needs no LUT; the multiple-scattering pass reads the
+  // transmittance LUT; the view passes read both.
+  gl::Defines transmittance_defines = defines;
+  transmittance_defines.erase("TRANSMITTANCE_LUT");
+  transmittance_defines.erase("MULTIPLE_SCATTERING");
+  gl::Defines multiple_scattering_defines = defines;
+  multiple_scattering_defines.erase("MULTIPLE_SCATTERING");
+  const AtmosphereLutKey transmittance_key{scene.atmosphere, transmittance_defines};
+  const AtmosphereLutKey multiple_scattering_key{scene.atmosphere, multiple_scattering_defines};
+  const ViewLutKey sky_view_key{{scene.atmosphere, defines},
+                                params.camera_from_center_km,
+                                params.sun_direction,
+                                {},
+                                {},
+                                {},
+                                params.samples.x};
+  ViewLutKey aerial_key = sky_view_key;
+  aerial_key.camera_forward = params.camera_forward;
+  aerial_key.camera_right = params.camera_right;
+  aerial_key.camera_up = params.camera_up;
+  const bool build_transmittance = lut && transmittance_key_ != transmittance_key;
+  const bool build_multiple_scattering =
+      multiple_scattering && (build_transmittance || multiple_scattering_key_ != multiple_scattering_key);
+  const bool build_sky_view =
+      sky_view && (build_transmittance || build_multiple_scattering || sky_view_key_ != sky_view_key);
+  const bool build_aerial =
+      lut && terrain && (build_transmittance || build_multiple_scattering || aerial_key_ != aerial_key);
+  const gl::Program* transmittance_program =
+      build_transmittance ? &programs_.Get(LutPassKey("transmittance_lut.frag.glsl", transmittance_defines))
+                          : nullptr;
+  const gl::Program* multiple_scattering_program =
+      build_multiple_scattering
+          ? &programs_.Get(LutPassKey("multiple_scattering_lut.frag.glsl", multiple_scattering_defines))
+          : nullptr;
+  const gl::Program* sky_view_program =
+      build_sky_view ? &programs_.Get(LutPassKey("sky_view_lut.frag.glsl", defines)) : nullptr;
+  const gl::Program* aerial_program =
+      build_aerial ? &programs_.Get(LutPassKey("aerial_perspective.frag.glsl", defines)) : nullptr;
+  if (lut) EnsureLutTargets();
+
   // Clearing before the first timer starts also gives Mesa's llvmpipe a scene to date the query
   // from: its first GL_TIME_ELAPSED query of a context otherwise counts from time 0 (boot).
   hdr_target_.Bind();
+  glViewport(0, 0, width, height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   if (terrain) {
     glDepthMask(GL_TRUE);
@@ -110,7 +308,43 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     glClearDepth(1.0);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    const auto scope = timer_.Measure("terrain");
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+
+  // The LUT passes, each only when its inputs changed.
+  if (transmittance_program != nullptr) {
+    DrawLutPass(*transmittance_program, kTransmittancePass, transmittance_target_, kTransmittanceLutWidth,
+                kTransmittanceLutHeight, 1);
+    transmittance_key_ = transmittance_key;
+  } else {
+    report_.skipped.emplace_back(kTransmittancePass);
+  }
+  if (multiple_scattering_program != nullptr) {
+    DrawLutPass(*multiple_scattering_program, kMultipleScatteringPass, multiple_scattering_target_,
+                kMultipleScatteringLutSize, kMultipleScatteringLutSize, 1);
+    multiple_scattering_key_ = multiple_scattering_key;
+  } else {
+    report_.skipped.emplace_back(kMultipleScatteringPass);
+  }
+  if (sky_view_program != nullptr) {
+    DrawLutPass(*sky_view_program, kSkyViewPass, sky_view_target_, kSkyViewLutWidth, kSkyViewLutHeight, 1);
+    sky_view_key_ = sky_view_key;
+  } else {
+    report_.skipped.emplace_back(kSkyViewPass);
+  }
+  if (aerial_program != nullptr) {
+    DrawLutPass(*aerial_program, kAerialPerspectivePass, aerial_target_, kAerialPerspectiveSize,
+                kAerialPerspectiveSize, kAerialPerspectiveSize);
+    aerial_key_ = aerial_key;
+  } else {
+    report_.skipped.emplace_back(kAerialPerspectivePass);
+  }
+
+  hdr_target_.Bind();
+  glViewport(0, 0, width, height);
+  if (terrain) {
+    const auto scope = timer_.Measure(kTerrainPass);
     // Nearest surface wins (depth test on the fragment's log distance); every covered pixel gets stencil 1.
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -119,29 +353,34 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     terrain_program->Use();
     gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
+    if (lut) BindLuts(*terrain_program);
     terrain_mesh_.Draw();
     glDisable(GL_DEPTH_TEST);
     // The sky pass then draws only where stencil is still 0: it never overwrites terrain.
     glStencilFunc(GL_EQUAL, 0, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    report_.ran.emplace_back(kTerrainPass);
   } else {
-    glClear(GL_COLOR_BUFFER_BIT);
+    report_.skipped.emplace_back(kTerrainPass);
   }
   {
-    const auto scope = timer_.Measure("sky");
+    const auto scope = timer_.Measure(kSkyPass);
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
+    if (lut) BindLuts(sky);
     gl::DrawFullscreenTriangle(empty_);
+    report_.ran.emplace_back(kSkyPass);
   }
   glDisable(GL_STENCIL_TEST);
   {
-    const auto scope = timer_.Measure("tonemap");
+    const auto scope = timer_.Measure(kTonemapPass);
     display_target_.Bind();
     tonemap.Use();
     hdr_.Bind(0);
     tonemap.SetInt("hdr_image", 0);
     tonemap.SetFloat("exposure_scale", static_cast<float>(std::exp2(scene.camera.exposure_ev)));
     gl::DrawFullscreenTriangle(empty_);
+    report_.ran.emplace_back(kTonemapPass);
   }
   gl::Framebuffer::BindDefault();
   timer_.Poll();

@@ -1,9 +1,10 @@
-// SkyRenderer: draws a scene's terrain (lit, with aerial perspective) and its sky by raymarched single
-// scattering (with the shaded planet ground) into an RGBA32F HDR target (linear radiance), then tone-maps
-// it into an RGBA8 display target. Needs a current GL 3.3 core context.
+// SkyRenderer: draws a scene's terrain (lit, with aerial perspective) and its sky (with the shaded planet
+// ground) by raymarched single scattering or by Hillaire 2020's LUT pipeline into an RGBA32F HDR target
+// (linear radiance), then tone-maps it into an RGBA8 display target. Needs a current GL 3.3 core context.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,28 +22,77 @@ namespace sky::render {
 
 // The method and samples a render used, for reports.
 struct RenderInfo {
+  core::Method method = core::Method::kRaymarch;
   int width = 0;
   int height = 0;
   Projection projection = Projection::kPerspective;
   int view_samples = 0;
-  int light_samples = 0;  // 0: light march off (sun path treated as unattenuated)
+  int light_samples = 0;  // 0: light march off (raymarch: sun path treated as unattenuated) or lut
   bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
 };
 
 const char* ProjectionName(Projection projection);
+const char* MethodName(core::Method method);  // "raymarch", "lut"
+
+// The passes a Render may run, in order, by the names the timers and reports use.
+inline constexpr const char* kTransmittancePass = "transmittance_lut";
+inline constexpr const char* kMultipleScatteringPass = "multiple_scattering_lut";
+inline constexpr const char* kSkyViewPass = "sky_view_lut";
+inline constexpr const char* kAerialPerspectivePass = "aerial_perspective";
+inline constexpr const char* kTerrainPass = "terrain";
+inline constexpr const char* kSkyPass = "sky";
+inline constexpr const char* kTonemapPass = "tonemap";
+
+// LUT sizes (texels): Hillaire 2020 section 5 (transmittance as Bruneton 2017, RGBA32F: "16F gives
+// artifacts").
+inline constexpr int kTransmittanceLutWidth = 256;  // x_mu
+inline constexpr int kTransmittanceLutHeight = 64;  // x_r
+inline constexpr int kMultipleScatteringLutSize = 32;
+inline constexpr int kSkyViewLutWidth = 192;       // longitude from the sun's side
+inline constexpr int kSkyViewLutHeight = 108;      // latitude, split at the horizon
+inline constexpr int kAerialPerspectiveSize = 32;  // froxels per axis
+
+// The LUT method samples the sky-view LUT while the camera's altitude is below this fraction of the
+// atmosphere's height; above it (and outside the atmosphere) each sky pixel marches its view ray with
+// the transmittance and multiple-scattering LUTs. Higher up the bright limb shrinks to a band a few
+// degrees wide above the horizon, which the 54 rows above the horizon resolve ever worse: measured on the
+// default Earth (64 x 32 equirect, sun 1 and 10 degrees), the LUT differs from the direct march by a 95th
+// percentile of <= 0.46 % (max 0.9 %) up to 30 km, 1.1 % at 40 km, 1.5 % at 80 km and 6.7 % at 99 km.
+inline constexpr double kSkyViewMaxAltitudeFraction = 0.3;
+
+// What the last Render ran: every pass of the list above either ran or was skipped (not needed by the
+// method or the scene, or its inputs did not change), and the shader variants of the drawn passes.
+struct FrameReport {
+  std::vector<std::string> ran;
+  std::vector<std::string> skipped;
+  std::string variant_key;  // "lut sky[DEFINES...] terrain[DEFINES...]"
+};
+
+// Test hooks that override the renderer's choices.
+struct RendererOverrides {
+  bool full_variants = false;     // never prune: no NO_MIE / NO_OZONE, SUN_DISK always compiled in
+  bool direct_sky_march = false;  // lut: march every sky pixel even where the sky-view LUT would serve
+};
 
 class SkyRenderer {
  public:
   // Builds nothing yet: programs are compiled on first use, targets sized on the first Render.
   SkyRenderer();
 
-  // Terrain pass ("terrain", when terrain.enabled and the projection is perspective), sky pass ("sky")
-  // on the pixels the terrain left uncovered (stencil), then tone-map pass ("tonemap"), each timed. The
-  // targets are re-created only when the size changes, the terrain mesh only when the terrain or the
-  // planet radius change. render.method "lut" draws the raymarch. Equirect images draw no terrain (its
-  // triangles would need splitting at the seam and poles), only the planet's ground.
+  // Method "lut" first fills the LUTs it needs: transmittance and multiple scattering (this one only with
+  // render.multiple_scattering) when the atmosphere changed, the sky-view LUT (camera inside the
+  // atmosphere) and the aerial-perspective volume (terrain drawn) when the atmosphere, sun or camera
+  // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective), the
+  // sky pass ("sky") on the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"),
+  // each timed. The targets are re-created only when the size changes, the terrain mesh only when the
+  // terrain or the planet radius change. Equirect images draw no terrain (its triangles would need
+  // splitting at the seam and poles), only the planet's ground.
   // Throws std::invalid_argument for a non-positive size.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
+
+  // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).
+  void InvalidateLuts();
+  void set_overrides(const RendererOverrides& overrides) { overrides_ = overrides; }
 
   // Linear radiance RGBA (alpha 1), width * height * 4 floats, row 0 at the top. Finite everywhere.
   std::vector<float> ReadLinearRgba() const;
@@ -50,12 +100,35 @@ class SkyRenderer {
   std::vector<std::uint8_t> ReadDisplayRgba8() const;
 
   const RenderInfo& info() const noexcept { return info_; }
+  const FrameReport& report() const noexcept { return report_; }
   const gl::GpuTimer& timer() const noexcept { return timer_; }
   const TerrainMeshBuffers& terrain_mesh() const noexcept { return terrain_mesh_; }
   gl::GpuTimer& timer() noexcept { return timer_; }
 
  private:
+  // What a LUT's content depends on: the atmosphere, the variant, and for the view LUTs the geometry.
+  struct AtmosphereLutKey {
+    core::Atmosphere atmosphere;
+    gl::Defines defines;
+    bool operator==(const AtmosphereLutKey&) const = default;
+  };
+  struct ViewLutKey {
+    AtmosphereLutKey atmosphere;
+    glm::vec4 camera_from_center_km;
+    glm::vec4 sun_direction;
+    glm::vec4 camera_forward;  // the aerial-perspective volume only: orientation, field of view, aspect
+    glm::vec4 camera_right;
+    glm::vec4 camera_up;
+    int view_samples = 0;
+    bool operator==(const ViewLutKey&) const = default;
+  };
+
   void EnsureTargets(int width, int height);
+  void EnsureLutTargets();
+  // Binds every LUT texture that exists to its unit and points `program`'s samplers at them.
+  void BindLuts(const gl::Program& program) const;
+  void DrawLutPass(const gl::Program& program, const char* pass, const gl::Framebuffer& target, int width,
+                   int height, int depth);
 
   gl::ProgramCache programs_;
   gl::VertexArray empty_;
@@ -68,6 +141,23 @@ class SkyRenderer {
   gl::Framebuffer display_target_;
   gl::GpuTimer timer_;
   RenderInfo info_;
+  FrameReport report_;
+  RendererOverrides overrides_;
+
+  // The LUTs (created on the first LUT render) and what each was last built for.
+  gl::Texture transmittance_lut_;
+  gl::Framebuffer transmittance_target_;
+  gl::Texture multiple_scattering_lut_;
+  gl::Framebuffer multiple_scattering_target_;
+  gl::Texture sky_view_lut_;
+  gl::Framebuffer sky_view_target_;
+  gl::Texture aerial_inscatter_;
+  gl::Texture aerial_transmittance_;
+  gl::Framebuffer aerial_target_;
+  std::optional<AtmosphereLutKey> transmittance_key_;
+  std::optional<AtmosphereLutKey> multiple_scattering_key_;
+  std::optional<ViewLutKey> sky_view_key_;
+  std::optional<ViewLutKey> aerial_key_;
 };
 
 }  // namespace sky::render

@@ -1,6 +1,7 @@
 // Atmosphere parameters (the SkyParams block, mirrored by sky::render::SkyParams in
 // renderer/sky_params.h), densities, phase functions, stable ray–sphere roots, and the view-ray
-// integrator and ground shading that the sky and terrain passes share.
+// integrator and ground shading that the sky, terrain and LUT passes share. Variant defines: NO_MIE,
+// NO_OZONE (terms left out), LIGHT_MARCH, TRANSMITTANCE_LUT and MULTIPLE_SCATTERING (lut_common.glsl).
 layout(std140) uniform SkyParams {
   vec4 camera_from_center_km;  // xyz: camera minus planet centre (km), clamped above ground; w: its length (km)
   vec4 camera_forward;         // xyz: unit view direction at the image centre; w: unused
@@ -20,6 +21,7 @@ layout(std140) uniform SkyParams {
   vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km); w: unused
   vec4 ground_albedo;          // rgb: the planet's ground albedo (unitless); w: ambient fraction (unitless)
   vec4 terrain_albedo;         // rgb: the terrain's albedo (unitless); w: unused
+  vec4 lut_params;             // x: aerial-perspective volume depth (km); yzw: unused
 };
 
 const float kPi = 3.14159265358979;
@@ -52,8 +54,16 @@ float AltitudeAlong(float h0, float r0, float b, float t) {
 vec3 Densities(float h) {
   h = clamp(h, 0.0, planet.y);
   float rayleigh = exp(-h / max(rayleigh_scattering.w, 1e-30));
+#ifdef NO_MIE
+  float mie = 0.0;  // Mie scattering and absorption are zero: its density is never needed
+#else
   float mie = exp(-h / max(mie_scattering.w, 1e-30));
+#endif
+#ifdef NO_OZONE
+  float ozone = 0.0;  // ozone absorption is zero
+#else
   float ozone = max(0.0, 1.0 - abs(h - ozone_absorption.w) / max(planet.z, 1e-30));
+#endif
   return vec3(rayleigh, mie, ozone);
 }
 
@@ -77,13 +87,24 @@ float MiePhase(float c, float g) {
 #endif
 }
 
+#ifdef TRANSMITTANCE_LUT
+// Defined in lut_common.glsl, which follows this chunk in every program of the LUT method.
+vec3 TransmittanceToTopLut(float h, float mu);
+#endif
+#ifdef MULTIPLE_SCATTERING
+vec3 MultipleScatteringLut(float h, float mu_s);
+#endif
+
 // Transmittance from a point at altitude h and radius r toward the sun, b = dot(point - centre, sun);
 // 0 in the planet's shadow.
 vec3 SunTransmittance(float h, float r, float b) {
   float ground_t0;
   float ground_t1;
   if (b < 0.0 && SolveSphere(b, h * (r + planet.x), ground_t0, ground_t1)) return vec3(0.0);
-#ifdef LIGHT_MARCH
+#if defined(TRANSMITTANCE_LUT)
+  // The LUT method: the transmittance LUT's value for the ray to the top (Bruneton 2017, section 4).
+  return TransmittanceToTopLut(h, clamp(b / max(r, 1e-30), -1.0, 1.0));
+#elif defined(LIGHT_MARCH)
   float top_t0;
   float top_t1;
   SolveSphere(b, (h - planet.y) * (r + planet.x + planet.y), top_t0, top_t1);
@@ -144,7 +165,11 @@ ViewMarch MarchView(vec3 d, float t_limit) {
   float cos_theta = clamp(d_dot_s, -1.0, 1.0);
   float g = mie_extinction.w;
   vec3 rayleigh = rayleigh_scattering.rgb * RayleighPhase(cos_theta);
+#ifdef NO_MIE
+  vec3 mie = vec3(0.0);
+#else
   vec3 mie = mie_scattering.rgb * MiePhase(cos_theta, g);
+#endif
 
   ViewMarch march;
   march.inscatter = vec3(0.0);
@@ -181,8 +206,15 @@ ViewMarch MarchView(vec3 d, float t_limit) {
         float h = max(h0 + w / max(r + r0, 1e-30), 0.0);
         vec3 densities = Densities(h);
         vec3 sigma = Extinction(densities);
-        vec3 sun = SunTransmittance(h, max(r, ground_radius), b_sun0 + t * d_dot_s);
+        float b_sun = b_sun0 + t * d_dot_s;
+        vec3 sun = SunTransmittance(h, max(r, ground_radius), b_sun);
         vec3 source = (rayleigh * densities.x + mie * densities.y) * sun;
+#ifdef MULTIPLE_SCATTERING
+        // Hillaire 2020, section 5.5: every higher order as sigma_s x Psi_ms(h, mu_s) of the MS LUT.
+        float mu_s = clamp(b_sun / max(r, ground_radius), -1.0, 1.0);
+        source += (rayleigh_scattering.rgb * densities.x + mie_scattering.rgb * densities.y) *
+                  MultipleScatteringLut(h, mu_s);
+#endif
         march.inscatter += exp(-depth) * source * SegmentIntegral(sigma, dt);
         depth += sigma * dt;
       }
@@ -203,6 +235,22 @@ vec3 SurfaceRadiance(vec3 albedo, float h, float r, float b_sun, vec3 n, vec3 up
   float direct = max(dot(n, sun_direction.xyz), 0.0);
   float ambient = ground_albedo.w * 0.5 * (1.0 + clamp(dot(n, up), -1.0, 1.0));
   return albedo / kPi * sun_irradiance.rgb * sun * (direct + ambient);
+}
+
+// A view ray the march does not cut short: it ends at the top of the atmosphere or the ground.
+const float kNoLimit = 3.0e38;
+
+// The view direction of the pixel at gl_FragCoord `frag`, equirect (samples.z == 1) or perspective.
+vec3 ViewDirection(vec2 frag) {
+  if (samples.z == 1) {
+    // Equirect: column i azimuth -180 + 360 (i + 0.5) / W; row j from the top elevation
+    // 90 - 180 (j + 0.5) / H, i.e. -90 + 180 y / H for gl_FragCoord.y counted from the bottom.
+    float azimuth = radians(-180.0 + 360.0 * frag.x / viewport.x);
+    float elevation = radians(-90.0 + 180.0 * frag.y / viewport.y);
+    return vec3(cos(elevation) * sin(azimuth), sin(elevation), -cos(elevation) * cos(azimuth));
+  }
+  vec2 ndc = 2.0 * frag / viewport.xy - 1.0;
+  return normalize(camera_forward.xyz + ndc.x * camera_right.xyz + ndc.y * camera_up.xyz);
 }
 
 // Radiance above this is clamped; non-finite and negative values become 0, so every pixel is finite.

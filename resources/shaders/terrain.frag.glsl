@@ -1,6 +1,8 @@
 // Terrain pass fragment stage: the lit terrain surface (SurfaceRadiance with the terrain's albedo)
 // seen through the air in front of it — aerial perspective: surface x T(camera -> point) + the
-// single scattering MarchView integrates from the camera up to the point. Linear radiance out.
+// single scattering MarchView integrates from the camera up to the point. With AERIAL_PERSPECTIVE (the
+// LUT method) the air in front comes from the froxel volume up to its depth, and from MarchView beyond it.
+// Linear radiance out.
 in vec3 from_camera_km;
 in vec3 surface_normal;
 
@@ -13,7 +15,25 @@ const float kFarDepthKm = 1e5;
 void main() {
   float t = length(from_camera_km);
   vec3 d = from_camera_km / max(t, 1e-30);
+#ifdef AERIAL_PERSPECTIVE
+  ViewMarch march;
+  if (t < lut_params.x) {
+    // Froxel coordinates: the pixel's screen position (texel centres at the edges), slice from
+    // t = D ((k + 1) / n)^2; in front of the first slice, blend from the camera (nothing in between).
+    vec3 size = vec3(textureSize(aerial_inscatter, 0));
+    vec2 unit = gl_FragCoord.xy / viewport.xy;
+    float slice = sqrt(t / lut_params.x) * size.z - 1.0;
+    float weight = clamp(slice + 1.0, 0.0, 1.0);
+    vec3 uvw = vec3(TextureCoordFromUnitRange(unit.x, size.x), TextureCoordFromUnitRange(unit.y, size.y),
+                    (max(slice, 0.0) + 0.5) / size.z);
+    march.inscatter = weight * texture(aerial_inscatter, uvw).rgb;
+    march.transmittance = mix(vec3(1.0), texture(aerial_transmittance, uvw).rgb, weight);
+  } else {
+    march = MarchView(d, t);
+  }
+#else
   ViewMarch march = MarchView(d, t);
+#endif
   vec3 oc = camera_from_center_km.xyz;
   float r0 = camera_from_center_km.w;
   float b = dot(oc, d);

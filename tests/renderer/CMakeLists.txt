@@ -1,7 +1,9 @@
-# Renderer tests (label gl): the GPU raymarch against the CPU reference, convergence, robustness,
-# image properties, the terrain pass and the shaded ground, on the headless context of tests/gl (exit 77,
+# Renderer tests (label gl): the GPU raymarch and the LUT method against the CPU reference, convergence,
+# robustness, image properties, LUT caching and variants, the terrain pass and the shaded ground, on the headless context of tests/gl (exit 77,
 # skipped, when none can be made).
 add_executable(sky_renderer_tests
+  lut_test.cpp
+  reference_support.cpp
   sky_renderer_test.cpp
   terrain_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gl/gl_test_main.cpp

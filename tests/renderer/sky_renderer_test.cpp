@@ -17,148 +17,26 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/renderer/reference_support.h"
 
 namespace sky::render {
 namespace {
 
 using gl::test::GlTest;
 
-// A built-in preset with its terrain turned off: the reference has no terrain (tests/renderer/
-// terrain_test.cpp covers it).
-core::Scene Builtin(const std::string& name) {
-  const presets::LoadResult result = presets::LoadBuiltinPreset(name);
-  EXPECT_TRUE(result.Ok()) << name;
-  core::Scene scene = result.Ok() ? result.preset->scene : core::Scene{};
-  scene.terrain.enabled = false;
-  return scene;
-}
+using test::AllFinite;
+using test::Builtin;
+using test::CompareWithReference;
+using test::ErrorStats;
+using test::ExpectedRadiance;
+using test::HighSamples;
+using test::kHeight;
+using test::kWidth;
+using test::NamedScene;
+using test::Percentile;
+using test::SkyOnly;
 
-// The default scene without terrain.
-core::Scene SkyOnly() {
-  core::Scene scene;
-  scene.terrain.enabled = false;
-  return scene;
-}
-
-// What the renderer should show in a direction, in double: the reference's single scattering plus,
-// where the ray ends on the ground, the shaded ground seen through the air —
-// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction) x T(camera -> p), the model of
-// SurfaceRadiance in atmosphere_common.glsl (on the sphere N = up, so the sky-view weight is 1).
-glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                            const glm::dvec3& direction, const glm::dvec3& sun) {
-  glm::dvec3 radiance =
-      reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance);
-  core::ReferenceIntegrator::Segment segment{};
-  if (!reference.ViewSegment(scene.camera.position_km, direction, &segment) || !segment.hits_ground) {
-    return radiance;
-  }
-  const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
-  const glm::dvec3 ground = segment.origin + segment.t_end * direction;
-  const glm::dvec3 up = glm::normalize(ground - core::PlanetCenter(scene.atmosphere.planet.radius_km));
-  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(ground, sun);
-  const double lit = std::max(glm::dot(up, sun), 0.0) + kAmbientFraction;
-  radiance += scene.atmosphere.planet.ground_albedo / core::kPi * scene.sun.irradiance * sun_transmittance *
-              lit * reference.Transmittance(begin, ground);
-  return radiance;
-}
-
-// 64 x 32 equirect: every probe pixel below is one the shader draws; a small image keeps the
-// GPU cost on llvmpipe (2 cores) to a fraction of a second at 256 x 64 samples.
-constexpr int kWidth = 64;
-constexpr int kHeight = 32;
-constexpr int kProbeStride = 4;  // probes at every 4th column and row: 16 x 8 = 128 directions
-
-struct ErrorStats {
-  double median = 0.0;
-  double p95 = 0.0;
-  int probes = 0;
-};
-
-double Percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t index =
-      std::min(values.size() - 1, static_cast<std::size_t>(std::ceil(fraction * values.size())) - 1);
-  return values[index];
-}
-
-// Renders `scene` as a linear equirect image and compares it at the probe pixels with the
-// reference (ExpectedRadiance: ground pixels include the ground term). Relative error per probe: |gpu - ref|
-// / |ref| over the RGB vector. Skipped: probes within 5 degrees of the sun (the disk and the Mie peak, where
-// the phase function is steep) and probes whose reference is below 1e-3 of the median reference over the
-// probes (the night side, ground in the planet's shadow: a relative error there means nothing).
-ErrorStats CompareWithReference(const core::Scene& scene) {
-  SkyRenderer renderer;
-  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
-  const std::vector<float> image = renderer.ReadLinearRgba();
-
-  const core::ReferenceIntegrator reference(scene.atmosphere);
-  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
-  const double cos_skip = std::cos(core::Radians(5.0));
-  std::vector<glm::dvec3> gpu;
-  std::vector<glm::dvec3> ref;
-  for (int j = kProbeStride / 2; j < kHeight; j += kProbeStride) {
-    for (int i = kProbeStride / 2; i < kWidth; i += kProbeStride) {
-      const glm::dvec3 direction = EquirectDirection(i, j, kWidth, kHeight);
-      if (glm::dot(direction, sun) > cos_skip) continue;
-      const std::size_t p = (static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4;
-      gpu.emplace_back(image[p], image[p + 1], image[p + 2]);
-      ref.push_back(ExpectedRadiance(reference, scene, direction, sun));
-    }
-  }
-  std::vector<double> norms;
-  for (const glm::dvec3& r : ref) norms.push_back(glm::length(r));
-  const double floor = 1e-3 * Percentile(norms, 0.5);
-  std::vector<double> errors;
-  for (std::size_t k = 0; k < ref.size(); ++k) {
-    if (norms[k] <= floor || norms[k] == 0.0) continue;
-    errors.push_back(glm::length(gpu[k] - ref[k]) / norms[k]);
-  }
-  return {Percentile(errors, 0.5), Percentile(errors, 0.95), static_cast<int>(errors.size())};
-}
-
-core::Scene HighSamples(core::Scene scene) {
-  scene.render.view_samples = 256;
-  scene.render.light_samples = 64;
-  scene.sun.show_disk = false;
-  return scene;
-}
-
-struct ReferenceCase {
-  std::string name;
-  core::Scene scene;
-};
-
-std::vector<ReferenceCase> ReferenceCases() {
-  std::vector<ReferenceCase> cases;
-  for (const char* name : {"earth-clear", "earth-sunset", "earth-hazy", "mars"}) {
-    cases.push_back({name, Builtin(name)});
-  }
-  core::Scene sun_1 = SkyOnly();
-  sun_1.sun.elevation_deg = 1.0;
-  cases.push_back({"sun_at_1deg", sun_1});
-  core::Scene sun_minus_2 = SkyOnly();
-  sun_minus_2.sun.elevation_deg = -2.0;
-  cases.push_back({"sun_at_minus_2deg", sun_minus_2});
-  core::Scene at_80km = SkyOnly();
-  at_80km.camera.position_km = {0.0, 80.0, 0.0};
-  cases.push_back({"camera_at_80km", at_80km});
-  core::Scene at_1000km = SkyOnly();
-  at_1000km.camera.position_km = {0.0, 1000.0, 0.0};
-  cases.push_back({"camera_at_1000km", at_1000km});
-  core::Scene mie_only = SkyOnly();
-  mie_only.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
-  mie_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  cases.push_back({"mie_only", mie_only});
-  core::Scene rayleigh_only = SkyOnly();
-  rayleigh_only.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
-  rayleigh_only.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
-  rayleigh_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  cases.push_back({"rayleigh_only", rayleigh_only});
-  return cases;
-}
-
-class ReferenceTest : public GlTest, public ::testing::WithParamInterface<ReferenceCase> {};
+class ReferenceTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
 
 // Tolerances: median relative error <= 1%, 95th percentile <= 3%. The GPU computes in float32
 // (altitudes ~1e-4 km, sums of 256 segments) and with a finite number of segments (256 along the
@@ -174,16 +52,14 @@ TEST_P(ReferenceTest, MatchesCpuReference) {
   EXPECT_LE(stats.p95, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(ReferenceCases()), [](const auto& info) {
-  std::string name = info.param.name;
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
-});
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
+                         [](const auto& info) { return test::TestName(info.param.name); });
 
 // Error against the reference falls as the sample counts grow (earth-sunset: the light march
 // matters at a low sun).
 TEST_F(GlTest, ErrorFallsWithSamples) {
   core::Scene scene = Builtin("earth-sunset");
+  scene.render.method = core::Method::kRaymarch;
   scene.sun.show_disk = false;
   std::vector<double> medians;
   for (const auto& [view, light] : {std::pair{8, 2}, std::pair{32, 8}, std::pair{128, 32}}) {
@@ -198,64 +74,13 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
   EXPECT_GT(medians[1], medians[2]);
 }
 
-bool AllFinite(const std::vector<float>& pixels) {
-  return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
-}
-
-struct StiffCase {
-  std::string name;
-  core::Scene scene;
-};
-
-std::vector<StiffCase> StiffCases() {
-  std::vector<StiffCase> cases;
-  core::Scene thin;
-  thin.atmosphere.rayleigh.scale_height_km = 0.001;
-  thin.atmosphere.mie.scale_height_km = 0.001;
-  cases.push_back({"scale_height_1m", thin});
-  core::Scene dense;
-  dense.atmosphere.rayleigh.scattering_per_km = core::Rgb(10.0);
-  dense.atmosphere.mie.scattering_per_km = core::Rgb(10.0);
-  dense.atmosphere.mie.absorption_per_km = core::Rgb(10.0);
-  dense.atmosphere.ozone.absorption_per_km = core::Rgb(10.0);
-  cases.push_back({"coefficients_10_per_km", dense});
-  for (const double g : {0.999, -0.999}) {
-    for (const core::MiePhase phase : {core::MiePhase::kCornetteShanks, core::MiePhase::kHenyeyGreenstein}) {
-      core::Scene scene;
-      scene.atmosphere.mie.g = g;
-      scene.atmosphere.mie.phase = phase;
-      cases.push_back({std::string(g > 0 ? "g_plus" : "g_minus") +
-                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"),
-                       scene});
-    }
-  }
-  core::Scene on_ground;
-  on_ground.camera.position_km = {0.0, 0.0, 0.0};
-  cases.push_back({"camera_on_ground", on_ground});
-  core::Scene below_ground;
-  below_ground.camera.position_km = {0.0, -5.0, 0.0};
-  cases.push_back({"camera_below_ground", below_ground});
-  core::Scene limb;
-  limb.camera.position_km = {0.0, 10000.0, 0.0};
-  limb.camera.pitch_deg = -35.0;
-  cases.push_back({"camera_at_10000km_limb", limb});
-  core::Scene tiny;
-  tiny.atmosphere.planet.radius_km = 1.0;
-  tiny.atmosphere.planet.atmosphere_height_km = 0.1;
-  tiny.camera.position_km = {0.0, 0.01, 0.0};
-  cases.push_back({"planet_1km", tiny});
-  core::Scene huge;
-  huge.atmosphere.planet.radius_km = 1e6;
-  cases.push_back({"planet_1e6km", huge});
-  return cases;
-}
-
-class StiffTest : public GlTest, public ::testing::WithParamInterface<StiffCase> {};
+class StiffTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
 
 // No NaN or Inf reaches a pixel, in either projection, with and without the light march. These scenes
 // keep the default terrain on, so the perspective renders draw it too.
 TEST_P(StiffTest, EveryPixelIsFinite) {
   core::Scene scene = GetParam().scene;
+  scene.render.method = core::Method::kRaymarch;
   SkyRenderer renderer;
   for (const int light_samples : {0, 8}) {
     scene.render.light_samples = light_samples;
@@ -267,7 +92,7 @@ TEST_P(StiffTest, EveryPixelIsFinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, StiffTest, ::testing::ValuesIn(StiffCases()),
+INSTANTIATE_TEST_SUITE_P(Scenes, StiffTest, ::testing::ValuesIn(test::StiffCases()),
                          [](const auto& info) { return info.param.name; });
 
 // Mirroring the sun's azimuth (a -> -a) mirrors the equirect image left to right: column i looks

@@ -1,0 +1,13 @@
+// Aerial-perspective pass (Hillaire 2020, section 5.4): one slice (lut_slice) of the froxel volume per
+// draw, in-scattered radiance and transmittance from the camera to the froxel's distance along its
+// direction (MarchView cut short there), into two 3D textures (one layer of each attached).
+layout(location = 0) out vec4 inscatter_out;
+layout(location = 1) out vec4 transmittance_out;
+
+void main() {
+  vec2 ndc = 2.0 * UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy) - 1.0;
+  vec3 d = normalize(camera_forward.xyz + ndc.x * camera_right.xyz + ndc.y * camera_up.xyz);
+  ViewMarch march = MarchView(d, AerialSliceDistance(float(lut_slice), lut_size.z));
+  inscatter_out = vec4(march.inscatter, 1.0);
+  transmittance_out = vec4(march.transmittance, 1.0);
+}

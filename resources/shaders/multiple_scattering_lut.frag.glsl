@@ -1,0 +1,74 @@
+// Multiple-scattering LUT pass (Hillaire 2020, section 5.5): per texel (altitude, cos sun zenith), the
+// second-order light L_2 arriving at the point from 64 directions (isotropic phase, sun light through the
+// transmittance LUT, the lit Lambertian ground) and the transfer f_ms of an isotropic unit light, and
+// Psi_ms = L_2 / (1 - f_ms): the sum of every order as a geometric series.
+out vec4 frag_color;
+
+const int kDirectionsPerAxis = 8;  // 8 x 8 = 64 directions, uniform over the sphere
+const int kSteps = 20;             // segments per direction
+// f_ms is clamped to this per channel so 1 / (1 - f_ms) stays <= 100 under extreme coefficients
+// (references.md pitfalls).
+const float kMaxTransfer = 0.99;
+
+void main() {
+  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy);
+  float mu_s = 2.0 * unit.x - 1.0;
+  float h = unit.y * planet.y;
+  float ground = planet.x;
+  float top = planet.y;
+  float r = ground + h;
+  vec3 sun = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), mu_s, 0.0);
+  const float kIsotropicPhase = 1.0 / (4.0 * kPi);
+
+  vec3 light_sum = vec3(0.0);
+  vec3 transfer_sum = vec3(0.0);
+  for (int i = 0; i < kDirectionsPerAxis; ++i) {
+    for (int j = 0; j < kDirectionsPerAxis; ++j) {
+      // Stratified uniform directions: azimuth uniform, cos zenith uniform in [-1, 1].
+      float phi = 2.0 * kPi * (float(i) + 0.5) / float(kDirectionsPerAxis);
+      float cos_z = 1.0 - 2.0 * (float(j) + 0.5) / float(kDirectionsPerAxis);
+      float sin_z = sqrt(max(1.0 - cos_z * cos_z, 0.0));
+      vec3 d = vec3(sin_z * cos(phi), cos_z, sin_z * sin(phi));
+      float b = r * cos_z;
+      float d_dot_s = dot(d, sun);
+      float t0;
+      float t1;
+      SolveSphere(b, (h - top) * (r + ground + top), t0, t1);
+      float t_end = max(t1, 0.0);
+      float g0;
+      float g1;
+      bool hits_ground = b < 0.0 && SolveSphere(b, h * (r + ground), g0, g1);
+      if (hits_ground) t_end = min(t_end, max(g0, 0.0));
+      float dt = t_end / float(kSteps);
+      vec3 depth = vec3(0.0);
+      vec3 light = vec3(0.0);
+      vec3 transfer = vec3(0.0);
+      for (int k = 0; k < kSteps; ++k) {
+        float t = (float(k) + 0.5) * dt;
+        float h_t = max(AltitudeAlong(h, r, b, t), 0.0);
+        vec3 densities = Densities(h_t);
+        vec3 sigma_t = Extinction(densities);
+        vec3 sigma_s = rayleigh_scattering.rgb * densities.x + mie_scattering.rgb * densities.y;
+        vec3 sun_t = SunTransmittance(h_t, ground + h_t, r * mu_s + t * d_dot_s);
+        // Each segment integrated analytically (Hillaire 2015), bounded for any optical depth.
+        vec3 segment = exp(-depth) * SegmentIntegral(sigma_t, dt);
+        light += segment * sigma_s * sun_t * kIsotropicPhase;
+        transfer += segment * sigma_s;
+        depth += sigma_t * dt;
+      }
+      if (hits_ground) {
+        // The ground point's normal is its radial direction; Lambertian, lit by the sun through the LUT.
+        float b_sun = r * mu_s + t_end * d_dot_s;
+        float n_dot_l = clamp(b_sun / ground, 0.0, 1.0);
+        light += exp(-depth) * SunTransmittance(0.0, ground, b_sun) * n_dot_l * ground_albedo.rgb / kPi;
+      }
+      light_sum += light;
+      transfer_sum += transfer;
+    }
+  }
+  // Integrals over the sphere with the isotropic phase: (4 pi / 64) x sum x 1 / (4 pi) = the mean.
+  float count = float(kDirectionsPerAxis * kDirectionsPerAxis);
+  vec3 second_order = light_sum / count;
+  vec3 f_ms = min(transfer_sum / count, vec3(kMaxTransfer));
+  frag_color = vec4(second_order / (1.0 - f_ms), 1.0);
+}

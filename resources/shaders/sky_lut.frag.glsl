@@ -1,0 +1,43 @@
+// Sky pass of the LUT method: with SKY_VIEW_LUT (camera inside the atmosphere, below the switch
+// altitude) the in-scattering comes from the sky-view LUT and the transmittances from the transmittance
+// LUT; otherwise each pixel marches its view ray (MarchView with the transmittance and multiple-scattering
+// LUTs, no light march). Then the sun disk (SUN_DISK) and the planet's shaded ground. Linear radiance out.
+out vec4 frag_color;
+
+void main() {
+  vec3 d = ViewDirection(gl_FragCoord.xy);
+  vec3 oc = camera_from_center_km.xyz;
+  float r0 = camera_from_center_km.w;
+  float h0 = planet.w;
+  float b = dot(oc, d);
+  float mu = clamp(b / r0, -1.0, 1.0);
+  float d_dot_s = dot(d, sun_direction.xyz);
+#ifdef SKY_VIEW_LUT
+  // The same ground test as MarchView's.
+  float g0;
+  float g1;
+  bool hits_ground = b < 0.0 && SolveSphere(b, h0 * (r0 + planet.x), g0, g1);
+  float t_ground = max(g0, 0.0);
+  vec3 inscatter = texture(sky_view_lut, SkyViewUv(MakeSkyViewFrame(), d, hits_ground)).rgb;
+  vec3 transmittance = hits_ground ? TransmittanceAlongLut(h0, r0, mu, t_ground, true) : TransmittanceToTopLut(h0, mu);
+#else
+  ViewMarch march = MarchView(d, kNoLimit);
+  bool hits_ground = march.hits_ground;
+  float t_ground = march.t_end;
+  vec3 inscatter = march.inscatter;
+  vec3 transmittance = march.transmittance;
+#endif
+  vec3 radiance = inscatter * sun_irradiance.rgb;
+  if (hits_ground) {
+    // The ground point on the sphere: altitude 0, normal = radial direction.
+    vec3 up = normalize(oc + t_ground * d);
+    float b_sun = dot(oc, sun_direction.xyz) + t_ground * d_dot_s;
+    radiance += transmittance * SurfaceRadiance(ground_albedo.rgb, 0.0, planet.x, b_sun, up, up);
+  }
+#ifdef SUN_DISK
+  else if (samples.w != 0 && d_dot_s >= sun_direction.w) {
+    radiance += sun_irradiance.rgb * sun_irradiance.w * transmittance;
+  }
+#endif
+  frag_color = SanitizedColor(radiance);
+}

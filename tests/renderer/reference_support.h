@@ -1,0 +1,73 @@
+// Shared by the renderer tests: scenes without terrain, the reference's expected radiance per direction,
+// the equirect probe comparison with its error statistics, and the reference and stiff scene lists.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/core/reference_integrator.h"
+#include "renderer/core/scene.h"
+#include "renderer/sky_renderer.h"
+
+namespace sky::render::test {
+
+// A built-in preset with its terrain turned off: the reference has no terrain (tests/renderer/
+// terrain_test.cpp covers it).
+core::Scene Builtin(const std::string& name);
+// The default scene without terrain.
+core::Scene SkyOnly();
+
+// What the renderer should show in a direction, in double: the reference's single scattering plus,
+// where the ray ends on the ground, the shaded ground seen through the air —
+// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction) x T(camera -> p), the model of
+// SurfaceRadiance in atmosphere_common.glsl (on the sphere N = up, so the sky-view weight is 1).
+glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
+                            const glm::dvec3& direction, const glm::dvec3& sun);
+
+// 64 x 32 equirect: every probe pixel below is one the shader draws; a small image keeps the
+// GPU cost on llvmpipe (2 cores) to a fraction of a second at 256 x 64 samples.
+inline constexpr int kWidth = 64;
+inline constexpr int kHeight = 32;
+inline constexpr int kProbeStride = 4;  // probes at every 4th column and row: 16 x 8 = 128 directions
+
+struct ErrorStats {
+  double median = 0.0;
+  double p95 = 0.0;
+  int probes = 0;
+};
+
+double Percentile(std::vector<double> values, double fraction);
+
+// Compares a linear equirect image of `scene` (kWidth x kHeight) at the probe pixels with the reference
+// (ExpectedRadiance: ground pixels include the ground term). Relative error per probe: |gpu - ref| / |ref|
+// over the RGB vector. Skipped: probes within 5 degrees of the sun (the disk and the Mie peak, where the
+// phase function is steep) and probes whose reference is below 1e-3 of the median reference over the
+// probes (the night side, ground in the planet's shadow: a relative error there means nothing).
+ErrorStats CompareImageWithReference(const std::vector<float>& image, const core::Scene& scene);
+// Renders `scene` with a fresh renderer (and `overrides`) and compares it.
+ErrorStats CompareWithReference(const core::Scene& scene, const RendererOverrides& overrides = {});
+
+// 256 view and 64 light samples, no sun disk, the given method.
+core::Scene HighSamples(core::Scene scene, core::Method method = core::Method::kRaymarch);
+
+struct NamedScene {
+  std::string name;
+  core::Scene scene;
+};
+
+// The built-in presets (terrain off) and the extra cases: sun at 1 and -2 degrees, camera at 80 and
+// 1000 km, Mie only, Rayleigh only.
+std::vector<NamedScene> ReferenceCases();
+// Stiff and extreme scenes (default terrain on): 1 m scale heights, coefficients of 10/km, |g| = 0.999
+// with both phases, cameras on and below the ground and at 10000 km, 1 km and 1e6 km planets.
+std::vector<NamedScene> StiffCases();
+
+// Every value finite and >= 0.
+bool AllFinite(const std::vector<float>& pixels);
+
+// A test name from a case name: '-' becomes '_'.
+std::string TestName(std::string name);
+
+}  // namespace sky::render::test
