@@ -1,5 +1,6 @@
 // `skyeditor bench PRESET`: renders warm-up frames then N timed frames headless and prints the median GPU
-// time of each pass and of the frame, and the wall time per frame; --floor times a bare full-screen pass.
+// time of each pass and of the frame, the wall time per frame, and which passes ran; --floor times a bare
+// full-screen pass; --cold rebuilds every LUT each frame (the cost of a frame after an atmosphere change).
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -34,13 +35,16 @@ struct BenchOptions : SceneOptions {
   int warmup = 3;
   bool json = false;
   bool floor = false;
+  bool cold = false;
 };
 
-// Medians of every timed frame: GPU time of the frame and of each pass, wall time of the frame.
+// Medians of every timed frame: GPU time of the frame and of each pass (over the frames it ran in), wall
+// time of the frame; and the renderer's report of each timed frame.
 struct BenchResult {
   double frame_ms = 0.0;
   double wall_ms = 0.0;
   std::map<std::string, double> passes_ms;
+  std::vector<render::FrameReport> reports;
 };
 
 double Median(std::vector<double> values) {
@@ -57,12 +61,15 @@ double Median(std::vector<double> values) {
 // GL_TIME_ELAPSED queries of `pass_timer` are waited for every frame, so each frame's values are exact. (A
 // TIME_ELAPSED query cannot enclose the per-pass ones: GL allows one active query per target, hence the
 // timestamps.)
-BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void()>& draw) {
+// `report` says which passes the frame ran (only theirs are read from the timer).
+BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void()>& draw,
+                      const std::function<render::FrameReport()>& report) {
   const gl::Query frame_begin = gl::Query::Create("bench frame begin", GL_TIMESTAMP);
   const gl::Query frame_end = gl::Query::Create("bench frame end", GL_TIMESTAMP);
   std::vector<double> frame_ms;
   std::vector<double> wall_ms;
   std::map<std::string, std::vector<double>> passes_ms;
+  std::vector<render::FrameReport> reports;
   for (int frame = 0; frame < warmup + frames; ++frame) {
     glFinish();
     const auto wall_begin = std::chrono::steady_clock::now();
@@ -80,9 +87,14 @@ BenchResult RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const st
     constexpr double kMsPerNs = 1e-6;
     frame_ms.push_back(end_ns > begin_ns ? static_cast<double>(end_ns - begin_ns) * kMsPerNs : 0.0);
     wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_begin).count());
-    for (const auto& [pass, ms] : pass_timer.LatestMsByPass()) passes_ms[pass].push_back(ms);
+    render::FrameReport frame_report = report();
+    const std::map<std::string, double> latest = pass_timer.LatestMsByPass();
+    for (const std::string& pass : frame_report.ran) {
+      if (const auto it = latest.find(pass); it != latest.end()) passes_ms[pass].push_back(it->second);
+    }
+    reports.push_back(std::move(frame_report));
   }
-  BenchResult result{Median(frame_ms), Median(wall_ms), {}};
+  BenchResult result{Median(frame_ms), Median(wall_ms), {}, std::move(reports)};
   for (const auto& [pass, values] : passes_ms) result.passes_ms[pass] = Median(values);
   return result;
 }
@@ -99,19 +111,34 @@ BenchResult RunFloor(const BenchOptions& options) {
   target.AttachColor(0, target_texture);
   target.CheckComplete();
   gl::GpuTimer timer;
-  return RunFrames(options.warmup, options.frames, timer, [&] {
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glViewport(0, 0, options.width, options.height);
-    target.Bind();
-    program.Use();
-    {
-      const auto scope = timer.Measure("floor");
-      program.SetVec4("color", 0.25f, 0.5f, 1.0f, 1.0f);
-      gl::DrawFullscreenTriangle(empty);
-    }
-    gl::Framebuffer::BindDefault();
-  });
+  return RunFrames(
+      options.warmup, options.frames, timer,
+      [&] {
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        glViewport(0, 0, options.width, options.height);
+        target.Bind();
+        program.Use();
+        {
+          const auto scope = timer.Measure("floor");
+          program.SetVec4("color", 0.25f, 0.5f, 1.0f, 1.0f);
+          gl::DrawFullscreenTriangle(empty);
+        }
+        gl::Framebuffer::BindDefault();
+      },
+      [] {
+        return render::FrameReport{{"floor"}, {}, "floor"};
+      });
+}
+
+nlohmann::json ReportJson(const render::FrameReport& report) {
+  return {{"ran", report.ran}, {"skipped", report.skipped}, {"variant_key", report.variant_key}};
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : " ") + name;
+  return text.empty() ? "none" : text;
 }
 
 std::string Ms(double ms) {
@@ -149,8 +176,13 @@ int Run(const BenchOptions& options, const CommandContext& context) {
       result = RunFloor(options);
     } else {
       render::SkyRenderer renderer;
-      result = RunFrames(options.warmup, options.frames, renderer.timer(),
-                         [&] { renderer.Render(*scene, options.width, options.height, projection); });
+      result = RunFrames(
+          options.warmup, options.frames, renderer.timer(),
+          [&] {
+            if (options.cold) renderer.InvalidateLuts();
+            renderer.Render(*scene, options.width, options.height, projection);
+          },
+          [&] { return renderer.report(); });
       view_samples = renderer.info().view_samples;
       light_samples = renderer.info().light_samples;
     }
@@ -158,7 +190,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     return fail(std::string("benchmark failed: ") + error.what());
   }
 
-  const std::string method = options.floor ? "floor" : "raymarch";
+  const std::string method = options.floor ? "floor" : render::MethodName(scene->render.method);
   const char* const timing =
       "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: GL_TIME_ELAPSED per pass; "
       "wall_ms: steady clock over the same span; medians";
@@ -178,7 +210,11 @@ int Run(const BenchOptions& options, const CommandContext& context) {
         {"wall_ms", result.wall_ms},
         {"passes", result.passes_ms},
         {"timing", timing},
+        {"cold", options.cold},
     };
+    nlohmann::json reports = nlohmann::json::array();
+    for (const render::FrameReport& report : result.reports) reports.push_back(ReportJson(report));
+    report["frame_reports"] = std::move(reports);
     context.out << report.dump(2) << "\n";
     return kExitOk;
   }
@@ -188,8 +224,9 @@ int Run(const BenchOptions& options, const CommandContext& context) {
                 << " full-screen pass writing one colour into RGBA32F";
   } else {
     context.out << "bench " << options.preset << ": " << options.width << "x" << options.height << " "
-                << render::ProjectionName(projection) << ", method raymarch, " << view_samples
-                << " view samples, " << light_samples << " light samples";
+                << render::ProjectionName(projection) << ", method " << method << ", " << view_samples
+                << " view samples, " << light_samples << " light samples"
+                << (options.cold ? ", cold LUTs" : "");
   }
   context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
   context.out << "frame (GPU, median): " << Ms(result.frame_ms)
@@ -197,8 +234,10 @@ int Run(const BenchOptions& options, const CommandContext& context) {
   context.out << "passes (GPU, median):";
   for (const auto& [pass, ms] : result.passes_ms) context.out << " " << pass << " " << Ms(ms);
   context.out << "\n";
-  if (scene && scene->terrain.enabled && !options.floor) {
-    context.out << "note: terrain is not rendered yet; terrain.enabled is ignored\n";
+  if (!options.floor && !result.reports.empty()) {
+    const render::FrameReport& last = result.reports.back();
+    context.out << "last frame: ran " << Joined(last.ran) << "; skipped " << Joined(last.skipped)
+                << "; variant " << last.variant_key << "\n";
   }
   context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
   return kExitOk;
@@ -220,6 +259,8 @@ Command RegisterBenchCommand(CLI::App& root) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON object instead of text");
+  command->add_flag("--cold", options->cold,
+                    "Rebuild every LUT of the LUT method each frame, as after an atmosphere change");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
   command->footer(

@@ -51,7 +51,9 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   std::string sky_ms;
   std::string tonemap_ms;
   std::string terrain_ms;
+  std::string lut_ms;
   render::RenderInfo renderer_info;
+  render::FrameReport report;
   try {
     render::SkyRenderer renderer;
     renderer.Render(scene, options.width, options.height, projection);
@@ -60,6 +62,12 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     tonemap_ms = FormatMs(renderer.timer(), "tonemap");
     terrain_ms = FormatMs(renderer.timer(), "terrain");
     renderer_info = renderer.info();
+    report = renderer.report();
+    for (const std::string& pass : report.ran) {
+      if (pass != render::kTerrainPass && pass != render::kSkyPass && pass != render::kTonemapPass) {
+        lut_ms += ", " + FormatMs(renderer.timer(), pass.c_str());
+      }
+    }
     if (IsLinear(*format)) {
       const std::vector<float> pixels = renderer.ReadLinearRgba();
       image = *format == ImageFormat::kHdr ? EncodeHdr(pixels, options.width, options.height)
@@ -76,18 +84,29 @@ int Run(const RenderOptions& options, const CommandContext& context) {
 
   const int light_samples = scene.render.light_samples;
   context.out << "rendered " << options.preset << ": " << options.width << "x" << options.height << " "
-              << render::ProjectionName(projection) << ", method raymarch (single scattering), "
-              << scene.render.view_samples << " view samples, " << light_samples << " light samples"
-              << (light_samples == 0 ? " (light march off: sun path treated as unattenuated)" : "") << "\n";
+              << render::ProjectionName(projection);
   if (scene.render.method == core::Method::kLut) {
-    context.out << "note: render.method \"lut\" is not implemented yet; rendered with the raymarch\n";
+    context.out << ", method lut (Hillaire 2020, multiple scattering "
+                << (scene.render.multiple_scattering ? "on" : "off") << "), " << scene.render.view_samples
+                << " view samples\n";
+  } else {
+    context.out << ", method raymarch (single scattering), " << scene.render.view_samples << " view samples, "
+                << light_samples << " light samples"
+                << (light_samples == 0 ? " (light march off: sun path treated as unattenuated)" : "") << "\n";
   }
   if (scene.terrain.enabled && !renderer_info.terrain) {
     context.out
         << "note: equirect images draw no terrain (only the planet's ground); terrain.enabled is ignored\n";
   }
   context.out << "GPU: " << (renderer_info.terrain ? terrain_ms + ", " : std::string()) << sky_ms << ", "
-              << tonemap_ms << "\n";
+              << tonemap_ms << lut_ms << "\n";
+  const auto joined = [](const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names) text += (text.empty() ? "" : " ") + name;
+    return text.empty() ? std::string("none") : text;
+  };
+  context.out << "passes: ran " << joined(report.ran) << "; skipped " << joined(report.skipped)
+              << "; variant " << report.variant_key << "\n";
   context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
   context.out << "wrote " << options.output << " (" << ImageFormatName(*format)
               << (IsLinear(*format) ? ", linear radiance" : ", tone-mapped sRGB") << ")\n";

@@ -99,14 +99,19 @@ sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such 
   -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
 set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
-  "render.method \"lut\" is not implemented yet" "^GPU: terrain .*, sky .*, tonemap" "^GL_RENDERER: "
-  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
+  "^GPU: terrain .*, sky .*, tonemap" "^passes: ran terrain sky tonemap. skipped transmittance_lut" "^GL_RENDERER: "
+  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=raymarch)
 set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+sky_cli_test(render_reports_the_lut_passes 0 "^rendered builtin:earth-clear: 8x4 perspective, method lut"
+  "^GPU: terrain .*, sky .*, tonemap .*, transmittance_lut "
+  "^passes: ran transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective terrain sky tonemap. skipped none. variant lut sky.*SKY_VIEW_LUT"
+  -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
+set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 # Equirect images draw no terrain, and say so; with terrain off there is no terrain timing.
 sky_cli_test(render_equirect_notes_no_terrain 0 "note: equirect images draw no terrain" "^GPU: sky .*, tonemap"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --projection equirect)
 set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
-sky_cli_test(render_terrain_off_has_no_terrain_pass 0 "^GPU: sky .*, tonemap" "!terrain"
+sky_cli_test(render_terrain_off_has_no_terrain_pass 0 "^GPU: sky .*, tonemap" "!^GPU:.*terrain"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /terrain/enabled=false)
 set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 # --set takes one value per use, anywhere on the line, and every use applies.
@@ -124,6 +129,14 @@ sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames
 sky_bench_test(json_light_off raymarch builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0
   --set /render/light_samples=0)
 sky_bench_test(floor floor --floor --width 32 --height 16 --frames 3)
+sky_bench_test(json_lut lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 1 --set /render/method=lut)
+sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0 --cold
+  --set /render/method=lut)
+# A lut frame with nothing changed runs no LUT pass (bench_check.sh checks --cold frames run them).
+sky_cli_test(bench_text_reports_the_last_frame 0 "^bench builtin:earth-clear: 16x8 perspective, method lut"
+  "^last frame: ran terrain sky tonemap. skipped transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective. variant lut "
+  -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --warmup 1 --set /render/method=lut)
+set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --json
   --set /render/view_samples=16 --set /render/light_samples=4)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs `skyeditor bench ARGS... --json` and checks the JSON: the keys, positive times, the sizes asked for.
+# Runs `skyeditor bench ARGS... --json` and checks the JSON: the keys, positive times, the sizes asked for,
+# one frame report per timed frame (a --cold lut frame rebuilds the transmittance LUT).
 #   bench_check.sh SKYEDITOR EXPECTED_METHOD [BENCH ARGS...]
 # The command's stderr is printed, so ctest can skip on "no OpenGL context".
 set -u
@@ -25,5 +26,12 @@ for name, ms in d["passes"].items():
     assert isinstance(ms, (int, float)) and ms > 0, "pass " + name + " is not positive: " + repr(ms)
 assert d["method"] == os.environ["BENCH_METHOD"], "method " + d["method"]
 assert isinstance(d["renderer"], str) and d["renderer"], "empty renderer"
+reports = d["frame_reports"]
+assert len(reports) == d["frames"], "%d frame reports for %d frames" % (len(reports), d["frames"])
+for report in reports:
+    assert set(report) == {"ran", "skipped", "variant_key"}, "frame report keys " + repr(sorted(report))
+    assert "sky" in report["ran"] or d["method"] == "floor", "no sky pass in " + repr(report["ran"])
+    if d["method"] == "lut" and d["cold"]:
+        assert "transmittance_lut" in report["ran"], "a cold frame without the transmittance LUT"
 print("ok")
 ' <<<"$json" || { echo "FAIL: bad JSON report"; exit 1; }
