@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "renderer/core/geometry.h"
+#include "renderer/core/reference_integrator.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -88,6 +91,40 @@ TEST_P(LutReferenceTest, MatchesCpuReference) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
                          [](const auto& info) { return test::TestName(info.param.name); });
+
+// The perspective projection through the sky-view LUT (camera 1.5 km up, yaw, pitch and a wide field):
+// every 4th pixel of a 64 x 36 view against the reference. Measured on llvmpipe: median 0.035 %,
+// p95 0.093 %.
+TEST_F(GlTest, LutPerspectiveMatchesCpuReference) {
+  core::Scene scene = LutSingleScattering(SkyOnly());
+  scene.camera.yaw_deg = 120.0;
+  scene.camera.pitch_deg = 20.0;
+  scene.camera.fov_y_deg = 90.0;
+  scene.sun.azimuth_deg = -60.0;
+  constexpr int kW = 64;
+  constexpr int kH = 36;
+  SkyRenderer renderer;
+  renderer.Render(scene, kW, kH, Projection::kPerspective);
+  EXPECT_TRUE(Ran(renderer, kSkyViewPass));
+  const std::vector<float> image = renderer.ReadLinearRgba();
+  const core::ReferenceIntegrator reference(scene.atmosphere);
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  std::vector<double> errors;
+  for (int j = 2; j < kH; j += 4) {
+    for (int i = 2; i < kW; i += 4) {
+      const glm::dvec3 ref =
+          test::ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH), sun);
+      const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
+      ASSERT_GT(glm::length(ref), 0.0);
+      errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /
+                       glm::length(ref));
+    }
+  }
+  std::printf("lut perspective: %zu probes, median %.4f%%, p95 %.4f%%\n", errors.size(),
+              100.0 * Percentile(errors, 0.5), 100.0 * Percentile(errors, 0.95));
+  EXPECT_LE(Percentile(errors, 0.5), 0.01);
+  EXPECT_LE(Percentile(errors, 0.95), 0.03);
+}
 
 // The sky-view LUT just below the switch altitude against the direct march there (forced): the
 // switch is seamless. Measured on llvmpipe at 29.99 km, sun at 10 degrees: median 0.046 %, p95 0.27 %.
