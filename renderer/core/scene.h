@@ -72,7 +72,7 @@ struct Terrain {
 };
 
 struct RenderSettings {
-  Method method = Method::kRaymarch;  // "lut" becomes the default with the LUT pipeline
+  Method method = Method::kLut;  // Hillaire 2020's LUT pipeline; "raymarch" the per-pixel reference march
   int view_samples = 32;
   int light_samples = 8;  // 0: no light march (approximation: sun transmittance not sampled)
   bool multiple_scattering = true;

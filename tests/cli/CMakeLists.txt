@@ -125,11 +125,12 @@ function(sky_bench_test name)
   add_test(NAME cli.bench_${name} COMMAND bash "${SKY_BENCH_CHECK}" ${SKY_BIN} ${ARGN})
   set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 endfunction()
-sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames 3 --warmup 1)
+sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames 3 --warmup 1
+  --set /render/method=raymarch)
 sky_bench_test(json_light_off raymarch builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0
-  --set /render/light_samples=0)
+  --set /render/method=raymarch --set /render/light_samples=0)
 sky_bench_test(floor floor --floor --width 32 --height 16 --frames 3)
-sky_bench_test(json_lut lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 1 --set /render/method=lut)
+sky_bench_test(json_lut lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 1)
 sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0 --cold
   --set /render/method=lut)
 # A lut frame with nothing changed runs no LUT pass (bench_check.sh checks --cold frames run them).
@@ -139,11 +140,11 @@ sky_cli_test(bench_text_reports_the_last_frame 0 "^bench builtin:earth-clear: 16
 set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --json
-  --set /render/view_samples=16 --set /render/light_samples=4)
+  --set /render/method=raymarch --set /render/view_samples=16 --set /render/light_samples=4)
 set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(bench_text 0 "^bench builtin:earth-clear: 16x8 perspective, method raymarch" "^frame \\(GPU, median\\): "
   "^passes \\(GPU, median\\): sky .*tonemap" "^GL_RENDERER: "
-  -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 2)
+  -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 2 --set /render/method=raymarch)
 set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
 sky_cli_test(bench_help 0 "^Usage: skyeditor bench" "--frames" "--floor" "--json" -- ${SKY_BIN} bench --help)
 sky_cli_test(bench_zero_frames 2 "frames" -- ${SKY_BIN} bench builtin:earth-clear --frames 0)
