@@ -92,6 +92,28 @@ TEST_P(LutReferenceTest, MatchesCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
                          [](const auto& info) { return test::TestName(info.param.name); });
 
+// The error against the reference falls as render.view_samples (the sky-view LUT's march) grows
+// (earth-sunset, single scattering); the 95th percentile, since the median is already at the LUTs'
+// floor with 8 samples (no light march to converge). Measured on llvmpipe, median (p95): 8 samples
+// 0.084 % (2.74 %), 32 (the default) 0.088 % (0.157 %), 128 0.043 % (0.111 %).
+TEST_F(GlTest, LutErrorFallsWithViewSamples) {
+  core::Scene scene = LutSingleScattering(test::Builtin("earth-sunset"));
+  std::vector<double> p95s;
+  for (const int view_samples : {8, 32, 128}) {
+    scene.render.view_samples = view_samples;
+    const ErrorStats stats = CompareWithReference(scene);
+    std::printf("lut, %d view samples: median %.4f%%, p95 %.4f%%\n", view_samples, 100.0 * stats.median,
+                100.0 * stats.p95);
+    p95s.push_back(stats.p95);
+    if (view_samples == 32) {
+      EXPECT_LE(stats.median, 0.01);
+      EXPECT_LE(stats.p95, 0.03);
+    }
+  }
+  EXPECT_GT(p95s[0], p95s[1]);
+  EXPECT_GT(p95s[1], p95s[2]);
+}
+
 // The perspective projection through the sky-view LUT (camera 1.5 km up, yaw, pitch and a wide field):
 // every 4th pixel of a 64 x 36 view against the reference. Measured on llvmpipe: median 0.035 %,
 // p95 0.093 %.
