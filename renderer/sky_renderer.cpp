@@ -61,10 +61,11 @@ bool PlanetHidesSun(const core::Scene& scene, const SkyParams& params) {
 gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool sun_disk) {
   if (sun_disk) defines["SUN_DISK"] = "";
   if (lut && sky_view) defines["SKY_VIEW_LUT"] = "";
-  if (lut)
+  if (lut) {
     return {{"fullscreen.vert.glsl"},
             {"atmosphere_common.glsl", "lut_common.glsl", "sky_lut.frag.glsl"},
             defines};
+  }
   return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "sky_raymarch.frag.glsl"}, defines};
 }
 
@@ -90,8 +91,9 @@ gl::ProgramKey LutPassKey(const char* fragment, gl::Defines defines) {
 // "A B C" for a define set.
 std::string DefinesText(const gl::Defines& defines) {
   std::string text;
-  for (const auto& [name, value] : defines)
+  for (const auto& [name, value] : defines) {
     text += (text.empty() ? "" : " ") + name + (value.empty() ? "" : "=" + value);
+  }
   return text;
 }
 
@@ -218,45 +220,8 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, cons
   report_.ran.emplace_back(pass);
 }
 
-void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projection projection) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("SkyRenderer::Render: size must be positive");
-  EnsureTargets(width, height);
-  const SkyParams params = MakeSkyParams(scene, width, height, projection);
-  params_.Update(params);
-  const bool terrain = scene.terrain.enabled && projection == Projection::kPerspective;
-  const bool lut = scene.render.method == core::Method::kLut;
-  info_ = {scene.render.method,        width,  height, projection, params.samples.x,
-           lut ? 0 : params.samples.y, terrain};
-  report_ = {};
-
-  // Variants. The sky-view LUT serves a camera inside the atmosphere below the switch altitude.
-  const gl::Defines defines = SceneDefines(scene, overrides_);
-  const double altitude = params.planet.w;
-  const bool sky_view = lut && !overrides_.direct_sky_march &&
-                        altitude < kSkyViewMaxAltitudeFraction * scene.atmosphere.planet.atmosphere_height_km;
-  const bool sun_disk = overrides_.full_variants || (params.samples.w != 0 && !PlanetHidesSun(scene, params));
-  const bool multiple_scattering = lut && scene.render.multiple_scattering;
-
-  glDisable(GL_BLEND);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_CULL_FACE);
-  // Programs and the mesh first: compiling a variant and building the mesh are CPU work that the GPU
-  // timers should not straddle.
-  const gl::ProgramKey sky_key = SkyProgramKey(defines, lut, sky_view, sun_disk);
-  const gl::Program& sky = programs_.Get(sky_key);
-  const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
-  const gl::Program* terrain_program = nullptr;
-  std::optional<gl::ProgramKey> terrain_key;
-  if (terrain) {
-    terrain_key = TerrainProgramKey(defines, lut);
-    terrain_program = &programs_.Get(*terrain_key);
-    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
-  }
-  report_.variant_key =
-      std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";
-  if (terrain_key) report_.variant_key += " terrain[" + DefinesText(terrain_key->defines) + "]";
-
+void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
+                             bool sky_view, bool terrain) {
   // Which LUTs are stale. The transmittance pass needs no LUT; the multiple-scattering pass reads the
   // transmittance LUT; the view passes read both.
   gl::Defines transmittance_defines = defines;
@@ -277,13 +242,14 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   aerial_key.camera_forward = params.camera_forward;
   aerial_key.camera_right = params.camera_right;
   aerial_key.camera_up = params.camera_up;
-  const bool build_transmittance = lut && transmittance_key_ != transmittance_key;
+  const bool build_transmittance = transmittance_key_ != transmittance_key;
   const bool build_multiple_scattering =
-      multiple_scattering && (build_transmittance || multiple_scattering_key_ != multiple_scattering_key);
+      scene.render.multiple_scattering &&
+      (build_transmittance || multiple_scattering_key_ != multiple_scattering_key);
   const bool build_sky_view =
       sky_view && (build_transmittance || build_multiple_scattering || sky_view_key_ != sky_view_key);
   const bool build_aerial =
-      lut && terrain && (build_transmittance || build_multiple_scattering || aerial_key_ != aerial_key);
+      terrain && (build_transmittance || build_multiple_scattering || aerial_key_ != aerial_key);
   const gl::Program* transmittance_program =
       build_transmittance ? &programs_.Get(LutPassKey("transmittance_lut.frag.glsl", transmittance_defines))
                           : nullptr;
@@ -295,22 +261,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       build_sky_view ? &programs_.Get(LutPassKey("sky_view_lut.frag.glsl", defines)) : nullptr;
   const gl::Program* aerial_program =
       build_aerial ? &programs_.Get(LutPassKey("aerial_perspective.frag.glsl", defines)) : nullptr;
-  if (lut) EnsureLutTargets();
-
-  // Clearing before the first timer starts also gives Mesa's llvmpipe a scene to date the query
-  // from: its first GL_TIME_ELAPSED query of a context otherwise counts from time 0 (boot).
-  hdr_target_.Bind();
-  glViewport(0, 0, width, height);
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  if (terrain) {
-    glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  } else {
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
+  EnsureLutTargets();
 
   // The LUT passes, each only when its inputs changed.
   if (transmittance_program != nullptr) {
@@ -339,6 +290,69 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     aerial_key_ = aerial_key;
   } else {
     report_.skipped.emplace_back(kAerialPerspectivePass);
+  }
+}
+
+void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projection projection) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("SkyRenderer::Render: size must be positive");
+  EnsureTargets(width, height);
+  const SkyParams params = MakeSkyParams(scene, width, height, projection);
+  params_.Update(params);
+  const bool terrain = scene.terrain.enabled && projection == Projection::kPerspective;
+  const bool lut = scene.render.method == core::Method::kLut;
+  info_ = {scene.render.method,        width,  height, projection, params.samples.x,
+           lut ? 0 : params.samples.y, terrain};
+  report_ = {};
+
+  // Variants. The sky-view LUT serves a camera inside the atmosphere below the switch altitude.
+  const gl::Defines defines = SceneDefines(scene, overrides_);
+  const double altitude = params.planet.w;
+  const bool sky_view = lut && !overrides_.direct_sky_march &&
+                        altitude < kSkyViewMaxAltitudeFraction * scene.atmosphere.planet.atmosphere_height_km;
+  const bool sun_disk = overrides_.full_variants || (params.samples.w != 0 && !PlanetHidesSun(scene, params));
+
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  // Programs and the mesh first: compiling a variant and building the mesh are CPU work that the GPU
+  // timers should not straddle (UpdateLuts gets its programs before its first timer too).
+  const gl::ProgramKey sky_key = SkyProgramKey(defines, lut, sky_view, sun_disk);
+  const gl::Program& sky = programs_.Get(sky_key);
+  const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
+  const gl::Program* terrain_program = nullptr;
+  std::optional<gl::ProgramKey> terrain_key;
+  if (terrain) {
+    terrain_key = TerrainProgramKey(defines, lut);
+    terrain_program = &programs_.Get(*terrain_key);
+    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
+  }
+  report_.variant_key =
+      std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";
+  if (terrain_key) report_.variant_key += " terrain[" + DefinesText(terrain_key->defines) + "]";
+
+  // Clearing before the first timer starts also gives Mesa's llvmpipe a scene to date the query
+  // from: its first GL_TIME_ELAPSED query of a context otherwise counts from time 0 (boot).
+  hdr_target_.Bind();
+  glViewport(0, 0, width, height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  if (terrain) {
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+
+  if (lut) {
+    UpdateLuts(scene, params, defines, sky_view, terrain);
+  } else {
+    for (const char* pass :
+         {kTransmittancePass, kMultipleScatteringPass, kSkyViewPass, kAerialPerspectivePass}) {
+      report_.skipped.emplace_back(pass);
+    }
   }
 
   hdr_target_.Bind();

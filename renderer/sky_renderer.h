@@ -125,6 +125,10 @@ class SkyRenderer {
 
   void EnsureTargets(int width, int height);
   void EnsureLutTargets();
+  // The LUT method's passes: each LUT is rebuilt when what it was built for differs, in dependency order
+  // (transmittance, multiple scattering, sky view when `sky_view`, aerial perspective when `terrain`).
+  void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
+                  bool sky_view, bool terrain);
   // Binds every LUT texture that exists to its unit and points `program`'s samplers at them.
   void BindLuts(const gl::Program& program) const;
   void DrawLutPass(const gl::Program& program, const char* pass, const gl::Framebuffer& target, int width,
