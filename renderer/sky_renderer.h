@@ -96,8 +96,15 @@ class SkyRenderer {
 
   // Linear radiance RGBA (alpha 1), width * height * 4 floats, row 0 at the top. Finite everywhere.
   std::vector<float> ReadLinearRgba() const;
+  // Distance (km) from the camera to the terrain along each pixel's ray, row 0 at the top; +infinity
+  // where no terrain covers the pixel (or the terrain pass did not run).
+  std::vector<float> ReadTerrainDistanceKm() const;
   // Exposed, tone-mapped, sRGB-encoded, dithered RGBA8, row 0 at the top.
   std::vector<std::uint8_t> ReadDisplayRgba8() const;
+
+  // Draws the display image over the default framebuffer's rectangle (0, 0, width, height), scaled
+  // with linear filtering (the editor's viewport; the image may be rendered at a lower resolution).
+  void BlitDisplayToDefault(int width, int height) const;
 
   const RenderInfo& info() const noexcept { return info_; }
   const FrameReport& report() const noexcept { return report_; }

@@ -14,6 +14,7 @@
 
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -130,12 +131,11 @@ TEST_F(GlTest, LutPerspectiveMatchesCpuReference) {
   EXPECT_TRUE(Ran(renderer, kSkyViewPass));
   const std::vector<float> image = renderer.ReadLinearRgba();
   const core::ReferenceIntegrator reference(scene.atmosphere);
-  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
   std::vector<double> errors;
   for (int j = 2; j < kH; j += 4) {
     for (int i = 2; i < kW; i += 4) {
       const glm::dvec3 ref =
-          test::ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH), sun);
+          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH));
       const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
       ASSERT_GT(glm::length(ref), 0.0);
       errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /
@@ -370,6 +370,7 @@ TEST_F(GlTest, LutSunDiskAndBlackSky) {
   scene.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
   scene.sun.angular_radius_deg = 5.0;
   scene.sun.elevation_deg = 45.0;
+  scene.camera.yaw_deg = scene.sun.azimuth_deg;  // looking straight at the sun
   scene.camera.pitch_deg = 45.0;
   scene.camera.fov_y_deg = 2.0;
   SkyRenderer renderer;

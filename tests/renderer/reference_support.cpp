@@ -10,6 +10,7 @@
 
 #include "presets/builtin_presets.h"
 #include "renderer/core/geometry.h"
+#include "renderer/expected_radiance.h"
 
 namespace sky::render::test {
 
@@ -25,24 +26,6 @@ core::Scene SkyOnly() {
   core::Scene scene;
   scene.terrain.enabled = false;
   return scene;
-}
-
-glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                            const glm::dvec3& direction, const glm::dvec3& sun) {
-  glm::dvec3 radiance =
-      reference.SingleScattering(scene.camera.position_km, direction, sun, scene.sun.irradiance);
-  core::ReferenceIntegrator::Segment segment{};
-  if (!reference.ViewSegment(scene.camera.position_km, direction, &segment) || !segment.hits_ground) {
-    return radiance;
-  }
-  const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
-  const glm::dvec3 ground = segment.origin + segment.t_end * direction;
-  const glm::dvec3 up = glm::normalize(ground - core::PlanetCenter(scene.atmosphere.planet.radius_km));
-  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(ground, sun);
-  const double lit = std::max(glm::dot(up, sun), 0.0) + kAmbientFraction;
-  radiance += scene.atmosphere.planet.ground_albedo / core::kPi * scene.sun.irradiance * sun_transmittance *
-              lit * reference.Transmittance(begin, ground);
-  return radiance;
 }
 
 double Percentile(std::vector<double> values, double fraction) {
@@ -65,7 +48,7 @@ ErrorStats CompareImageWithReference(const std::vector<float>& image, const core
       if (glm::dot(direction, sun) > cos_skip) continue;
       const std::size_t p = (static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4;
       gpu.emplace_back(image[p], image[p + 1], image[p + 2]);
-      ref.push_back(ExpectedRadiance(reference, scene, direction, sun));
+      ref.push_back(ExpectedRadiance(reference, scene, direction));
     }
   }
   std::vector<double> norms;

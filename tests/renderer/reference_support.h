@@ -1,5 +1,5 @@
-// Shared by the renderer tests: scenes without terrain, the reference's expected radiance per direction,
-// the equirect probe comparison with its error statistics, and the reference and stiff scene lists.
+// Shared by the renderer tests: scenes without terrain, the equirect probe comparison with the CPU oracle
+// with its error statistics, and the reference and stiff scene lists.
 #pragma once
 
 #include <string>
@@ -19,13 +19,6 @@ core::Scene Builtin(const std::string& name);
 // The default scene without terrain.
 core::Scene SkyOnly();
 
-// What the renderer should show in a direction, in double: the reference's single scattering plus,
-// where the ray ends on the ground, the shaded ground seen through the air —
-// albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction) x T(camera -> p), the model of
-// SurfaceRadiance in atmosphere_common.glsl (on the sphere N = up, so the sky-view weight is 1).
-glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                            const glm::dvec3& direction, const glm::dvec3& sun);
-
 // 64 x 32 equirect: every probe pixel below is one the shader draws; a small image keeps the
 // GPU cost on llvmpipe (2 cores) to a fraction of a second at 256 x 64 samples.
 inline constexpr int kWidth = 64;
@@ -41,10 +34,11 @@ struct ErrorStats {
 double Percentile(std::vector<double> values, double fraction);
 
 // Compares a linear equirect image of `scene` (kWidth x kHeight) at the probe pixels with the reference
-// (ExpectedRadiance: ground pixels include the ground term). Relative error per probe: |gpu - ref| / |ref|
-// over the RGB vector. Skipped: probes within 5 degrees of the sun (the disk and the Mie peak, where the
-// phase function is steep) and probes whose reference is below 1e-3 of the median reference over the
-// probes (the night side, ground in the planet's shadow: a relative error there means nothing).
+// (render::ExpectedRadiance, renderer/expected_radiance.h: ground pixels include the ground term). Relative
+// error per probe: |gpu - ref| / |ref| over the RGB vector. Skipped: probes within 5 degrees of the sun (the
+// disk and the Mie peak, where the phase function is steep) and probes whose reference is below 1e-3 of the
+// median reference over the probes (the night side, ground in the planet's shadow: a relative error there
+// means nothing).
 ErrorStats CompareImageWithReference(const std::vector<float>& image, const core::Scene& scene);
 // Renders `scene` with a fresh renderer (and `overrides`) and compares it.
 ErrorStats CompareWithReference(const core::Scene& scene, const RendererOverrides& overrides = {});

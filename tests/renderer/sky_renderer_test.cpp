@@ -16,6 +16,7 @@
 #include "presets/builtin_presets.h"
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/expected_radiance.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
 
@@ -28,7 +29,6 @@ using test::AllFinite;
 using test::Builtin;
 using test::CompareWithReference;
 using test::ErrorStats;
-using test::ExpectedRadiance;
 using test::HighSamples;
 using test::kHeight;
 using test::kWidth;
@@ -150,6 +150,7 @@ TEST_F(GlTest, SunDiskHasTheDiskRadiance) {
   scene.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
   scene.sun.angular_radius_deg = 5.0;
   scene.sun.elevation_deg = 45.0;
+  scene.camera.yaw_deg = scene.sun.azimuth_deg;  // looking straight at the sun
   scene.camera.pitch_deg = 45.0;
   scene.camera.fov_y_deg = 2.0;
   SkyRenderer renderer;
@@ -214,12 +215,11 @@ TEST_F(GlTest, PerspectiveMatchesCpuReference) {
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   const std::vector<float> image = renderer.ReadLinearRgba();
   const core::ReferenceIntegrator reference(scene.atmosphere);
-  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
   std::vector<double> errors;
   for (int j = 2; j < kH; j += 4) {
     for (int i = 2; i < kW; i += 4) {
       const glm::dvec3 ref =
-          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH), sun);
+          ExpectedRadiance(reference, scene, PerspectiveDirection(scene.camera, i, j, kW, kH));
       const std::size_t p = (static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)) * 4;
       ASSERT_GT(glm::length(ref), 0.0);  // every probe sees sky or the lit ground
       errors.push_back(glm::length(glm::dvec3(image[p], image[p + 1], image[p + 2]) - ref) /
