@@ -37,4 +37,9 @@ struct TerrainMesh {
 // A (resolution x resolution) grid over the terrain square, resolution >= 2.
 TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, int resolution);
 
+// The normal a rasterizer interpolates across `mesh` (built from `terrain`) at grid position (x, z):
+// the barycentric blend of the vertex normals of the triangle holding (x, z), normalized. Outside the
+// square, the nearest edge cell's.
+glm::dvec3 InterpolatedMeshNormal(const TerrainMesh& mesh, const Terrain& terrain, double x_km, double z_km);
+
 }  // namespace sky::core

@@ -253,12 +253,12 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 
 // Terrain pixels against the CPU oracle: the distance the terrain pass wrote (depth buffer, log
 // encoded) gives the surface point; ExpectedRadiance integrates the in-scattering up to it in double and
-// adds the surface's shading through the air. The GPU interpolates vertex normals across 156 m cells
-// where the oracle takes the normal at the point, and the mesh's facets lie up to metres off the smooth
-// height, so the errors are larger than the sky's (0.01 %): measured median 0.43 %, p95 1.5 %, max 3.2 %
-// (128 x 32 samples, 147 probes). Tolerances as for the sky in the issue: median 1 %, p95 3 %.
-// The LUT method (single scattering, the terrain through the aerial-perspective volume and the
-// transmittance LUT): measured median 0.45 %, p95 1.5 %, max 3.2 % (the mesh dominates both).
+// adds the surface's shading through the air, with the normal interpolated across the same mesh.
+// Measured (128 x 32 samples, 147 probes): median 0.064 %, p95 0.071 %, max 0.10 %; with the smooth
+// surface's normals instead the error is median 0.43 %, p95 1.5 % — the mesh's facets, not the air.
+// Tolerances: median 0.3 %, p95 0.5 % (float rounding of other drivers, a few times the measured).
+// The LUT method (single scattering; the terrain through the aerial-perspective volume, sunlight from
+// the transmittance LUT): measured median 0.131 %, p95 0.234 %, max 0.268 %.
 void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
   constexpr int kW = 64;
   constexpr int kH = 36;
@@ -274,7 +274,10 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
   const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
   ASSERT_EQ(distance.size(), static_cast<std::size_t>(kW * kH));
   const core::ReferenceIntegrator reference(scene.atmosphere);
+  const core::TerrainMesh mesh =
+      core::BuildTerrainMesh(scene.terrain, scene.atmosphere.planet.radius_km, core::kTerrainMeshResolution);
   std::vector<double> errors;
+  std::vector<double> smooth_errors;
   int sky = 0;
   for (int j = 1; j < kH; j += 3) {
     for (int i = 1; i < kW; i += 3) {
@@ -284,9 +287,11 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
         ++sky;
         continue;
       }
-      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, distance[p]);
+      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, distance[p], &mesh);
+      const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, distance[p]);
       const glm::dvec3 actual = Pixel(image, kW, i, j);
       errors.push_back(glm::length(actual - expected) / glm::length(expected));
+      smooth_errors.push_back(glm::length(actual - smooth) / glm::length(smooth));
     }
   }
   std::sort(errors.begin(), errors.end());
@@ -294,10 +299,15 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
   EXPECT_GT(sky, 20);
   const double median = errors[errors.size() / 2];
   const double p95 = errors[errors.size() * 95 / 100];
-  std::printf("%s terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%%\n", MethodName(method),
-              errors.size(), sky, 100.0 * median, 100.0 * p95, 100.0 * errors.back());
-  EXPECT_LT(median, 0.01);
-  EXPECT_LT(p95, 0.03);
+  std::sort(smooth_errors.begin(), smooth_errors.end());
+  std::printf(
+      "%s terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%% (smooth-surface normals: "
+      "median %.3f%%, p95 %.3f%%)\n",
+      MethodName(method), errors.size(), sky, 100.0 * median, 100.0 * p95, 100.0 * errors.back(),
+      100.0 * smooth_errors[smooth_errors.size() / 2],
+      100.0 * smooth_errors[smooth_errors.size() * 95 / 100]);
+  EXPECT_LT(median, 0.003);
+  EXPECT_LT(p95, 0.005);
 }
 
 TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
