@@ -93,6 +93,22 @@ TEST_P(LutReferenceTest, MatchesCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
                          [](const auto& info) { return test::TestName(info.param.name); });
 
+// Civil twilight (sun 6 degrees below the horizon): the sun's light reaches only air above the shadow, along
+// rays that graze the planet, where the transmittance LUT's values change fastest. Same tolerances.
+// Measured on llvmpipe: median 0.093 %, p95 1.33 % (the raymarch: 0.052 %, 0.149 %); deeper the
+// errors of both grow with the dark (sun at -10 degrees, 35 probes: lut 0.88 % / 9.8 %, raymarch
+// 0.30 % / 10.5 %), which this test leaves out.
+TEST_F(GlTest, LutTwilightMatchesCpuReference) {
+  core::Scene scene = LutSingleScattering(SkyOnly());
+  scene.sun.elevation_deg = -6.0;
+  const ErrorStats stats = CompareWithReference(scene);
+  std::printf("lut, sun at -6 degrees: %d probes, median %.4f%%, p95 %.4f%%\n", stats.probes,
+              100.0 * stats.median, 100.0 * stats.p95);
+  EXPECT_GT(stats.probes, 20);
+  EXPECT_LE(stats.median, 0.01);
+  EXPECT_LE(stats.p95, 0.03);
+}
+
 // The error against the reference falls as render.view_samples (the sky-view LUT's march) grows
 // (earth-sunset, single scattering); the 95th percentile, since the median is already at the LUTs'
 // floor with 8 samples (no light march to converge). Measured on llvmpipe, median (p95): 8 samples
