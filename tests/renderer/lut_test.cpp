@@ -95,7 +95,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::Ref
 
 // Civil twilight (sun 6 degrees below the horizon): the sun's light reaches only air above the shadow, along
 // rays that graze the planet, where the transmittance LUT's values change fastest. Same tolerances.
-// Measured on llvmpipe: median 0.093 %, p95 1.33 % (the raymarch: 0.052 %, 0.149 %); deeper the
+// Measured on llvmpipe: median 0.093 %, p95 1.33 % (the raymarch: 0.052 %, 0.149 %; the LUT method's
+// direct march 0.069 %, 0.151 %): the sky-view LUT's longitude steps (1.9 degrees opposite the sun)
+// blur the edge of the planet's shadow, where a few anti-solar probes 8 degrees up see 1e-6..1e-9 of
+// the day sky's radiance (errors of 1-3 %, and 44 % and 258 % on the two darkest). Deeper the
 // errors of both grow with the dark (sun at -10 degrees, 35 probes: lut 0.88 % / 9.8 %, raymarch
 // 0.30 % / 10.5 %), which this test leaves out.
 TEST_F(GlTest, LutTwilightMatchesCpuReference) {
