@@ -35,8 +35,8 @@ testing::GoldenTolerance Tolerance() {
   return tolerance;
 }
 
-void ExpectMatchesGolden(const std::string& name, const core::Scene& scene, Projection projection, int width,
-                         int height) {
+void ExpectMatchesGolden(const std::string& name, const core::Scene& scene, Projection projection,
+                         int width, int height) {
   SkyRenderer renderer;
   renderer.Render(scene, width, height, projection);
   const testing::Rgba8Image image{width, height, renderer.ReadDisplayRgba8()};
