@@ -1,5 +1,6 @@
 // `skyeditor bench PRESET`: renders warm-up frames then N timed frames headless and prints the median GPU
-// time of each pass and of the frame, and the wall time per frame; --floor times a bare full-screen pass.
+// time of each pass and of the frame, the wall time per frame, and which passes ran; --floor times a bare
+// full-screen pass; --cold rebuilds every LUT each frame (the cost of a frame after an atmosphere change).
 #include <algorithm>
 #include <iomanip>
 #include <map>
@@ -32,6 +33,7 @@ struct BenchOptions : SceneOptions {
   int warmup = 3;
   bool json = false;
   bool floor = false;
+  bool cold = false;
 };
 
 // The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
@@ -46,19 +48,34 @@ FrameTimes RunFloor(const BenchOptions& options) {
   target.AttachColor(0, target_texture);
   target.CheckComplete();
   gl::GpuTimer timer;
-  return RunFrames(options.warmup, options.frames, timer, [&](int) {
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glViewport(0, 0, options.width, options.height);
-    target.Bind();
-    program.Use();
-    {
-      const auto scope = timer.Measure("floor");
-      program.SetVec4("color", 0.25f, 0.5f, 1.0f, 1.0f);
-      gl::DrawFullscreenTriangle(empty);
-    }
-    gl::Framebuffer::BindDefault();
-  });
+  return RunFrames(
+      options.warmup, options.frames, timer,
+      [&](int) {
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        glViewport(0, 0, options.width, options.height);
+        target.Bind();
+        program.Use();
+        {
+          const auto scope = timer.Measure("floor");
+          program.SetVec4("color", 0.25f, 0.5f, 1.0f, 1.0f);
+          gl::DrawFullscreenTriangle(empty);
+        }
+        gl::Framebuffer::BindDefault();
+      },
+      [] {
+        return render::FrameReport{{"floor"}, {}, "floor"};
+      });
+}
+
+nlohmann::json ReportJson(const render::FrameReport& report) {
+  return {{"ran", report.ran}, {"skipped", report.skipped}, {"variant_key", report.variant_key}};
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : " ") + name;
+  return text.empty() ? "none" : text;
 }
 
 std::string Ms(double ms) {
@@ -96,8 +113,13 @@ int Run(const BenchOptions& options, const CommandContext& context) {
       result = RunFloor(options);
     } else {
       render::SkyRenderer renderer;
-      result = RunFrames(options.warmup, options.frames, renderer.timer(),
-                         [&](int) { renderer.Render(*scene, options.width, options.height, projection); });
+      result = RunFrames(
+          options.warmup, options.frames, renderer.timer(),
+          [&](int) {
+            if (options.cold) renderer.InvalidateLuts();
+            renderer.Render(*scene, options.width, options.height, projection);
+          },
+          [&] { return renderer.report(); });
       view_samples = renderer.info().view_samples;
       light_samples = renderer.info().light_samples;
     }
@@ -105,7 +127,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     return fail(std::string("benchmark failed: ") + error.what());
   }
 
-  const std::string method = options.floor ? "floor" : "raymarch";
+  const std::string method = options.floor ? "floor" : render::MethodName(scene->render.method);
   const char* const timing =
       "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: GL_TIME_ELAPSED per pass; "
       "wall_ms: steady clock over the same span; medians";
@@ -125,7 +147,11 @@ int Run(const BenchOptions& options, const CommandContext& context) {
         {"wall_ms", result.wall_ms},
         {"passes", result.passes_ms},
         {"timing", timing},
+        {"cold", options.cold},
     };
+    nlohmann::json reports = nlohmann::json::array();
+    for (const render::FrameReport& report : result.reports) reports.push_back(ReportJson(report));
+    report["frame_reports"] = std::move(reports);
     context.out << report.dump(2) << "\n";
     return kExitOk;
   }
@@ -135,8 +161,9 @@ int Run(const BenchOptions& options, const CommandContext& context) {
                 << " full-screen pass writing one colour into RGBA32F";
   } else {
     context.out << "bench " << options.preset << ": " << options.width << "x" << options.height << " "
-                << render::ProjectionName(projection) << ", method raymarch, " << view_samples
-                << " view samples, " << light_samples << " light samples";
+                << render::ProjectionName(projection) << ", method " << method << ", " << view_samples
+                << " view samples, " << light_samples << " light samples"
+                << (options.cold ? ", cold LUTs" : "");
   }
   context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
   context.out << "frame (GPU, median): " << Ms(result.frame_ms)
@@ -144,8 +171,10 @@ int Run(const BenchOptions& options, const CommandContext& context) {
   context.out << "passes (GPU, median):";
   for (const auto& [pass, ms] : result.passes_ms) context.out << " " << pass << " " << Ms(ms);
   context.out << "\n";
-  if (scene && scene->terrain.enabled && !options.floor) {
-    context.out << "note: terrain is not rendered yet; terrain.enabled is ignored\n";
+  if (!options.floor && !result.reports.empty()) {
+    const render::FrameReport& last = result.reports.back();
+    context.out << "last frame: ran " << Joined(last.ran) << "; skipped " << Joined(last.skipped)
+                << "; variant " << last.variant_key << "\n";
   }
   context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
   return kExitOk;
@@ -167,6 +196,8 @@ Command RegisterBenchCommand(CLI::App& root) {
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON object instead of text");
+  command->add_flag("--cold", options->cold,
+                    "Rebuild every LUT of the LUT method each frame, as after an atmosphere change");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
   command->footer(

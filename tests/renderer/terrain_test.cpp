@@ -257,10 +257,14 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 // Measured (128 x 32 samples, 147 probes): median 0.064 %, p95 0.071 %, max 0.10 %; with the smooth
 // surface's normals instead the error is median 0.43 %, p95 1.5 % — the mesh's facets, not the air.
 // Tolerances: median 0.3 %, p95 0.5 % (float rounding of other drivers, a few times the measured).
-TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
+// The LUT method (single scattering; the terrain through the aerial-perspective volume, sunlight from
+// the transmittance LUT): measured median 0.131 %, p95 0.234 %, max 0.268 %.
+void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
   constexpr int kW = 64;
   constexpr int kH = 36;
   core::Scene scene = DefaultScene();
+  scene.render.method = method;
+  scene.render.multiple_scattering = false;
   scene.render.view_samples = 128;
   scene.render.light_samples = 32;
   scene.camera.pitch_deg = -8.0;
@@ -296,12 +300,22 @@ TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
   const double median = errors[errors.size() / 2];
   const double p95 = errors[errors.size() * 95 / 100];
   std::sort(smooth_errors.begin(), smooth_errors.end());
-  std::printf("terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%% (smooth-surface normals: "
-              "median %.3f%%, p95 %.3f%%)\n",
-              errors.size(), sky, 100.0 * median, 100.0 * p95, 100.0 * errors.back(),
-              100.0 * smooth_errors[smooth_errors.size() / 2], 100.0 * smooth_errors[smooth_errors.size() * 95 / 100]);
+  std::printf(
+      "%s terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%% (smooth-surface normals: "
+      "median %.3f%%, p95 %.3f%%)\n",
+      MethodName(method), errors.size(), sky, 100.0 * median, 100.0 * p95, 100.0 * errors.back(),
+      100.0 * smooth_errors[smooth_errors.size() / 2],
+      100.0 * smooth_errors[smooth_errors.size() * 95 / 100]);
   EXPECT_LT(median, 0.003);
   EXPECT_LT(p95, 0.005);
+}
+
+TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch);
+}
+
+TEST_F(GlTest, LutTerrainPixelsMatchTheCpuOracle) {
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut);
 }
 
 }  // namespace
