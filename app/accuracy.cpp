@@ -50,6 +50,21 @@ std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_sa
   return configurations;
 }
 
+std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples, const std::vector<double>& lut_scales) {
+  std::vector<AccuracyConfiguration> configurations;
+  const int default_samples = core::RenderSettings{}.view_samples;
+  for (const int view : view_samples) {
+    configurations.push_back({"lut", view, 0, "lut " + std::to_string(view), 1.0});
+  }
+  for (const double scale : lut_scales) {
+    if (scale == 1.0) continue;
+    std::ostringstream label;
+    label << "lut " << default_samples << " (LUTs x" << scale << ")";
+    configurations.push_back({"lut", default_samples, 0, label.str(), scale});
+  }
+  return configurations;
+}
+
 AccuracyMeasurement::AccuracyMeasurement(const core::Scene& scene, std::vector<AccuracyConfiguration> configurations,
                                          AccuracyOptions options)
     : scene_(scene), configurations_(std::move(configurations)), options_(options) {
@@ -157,15 +172,22 @@ ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const Accu
   configured.render.method = configuration.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
   configured.render.view_samples = configuration.view_samples;
   configured.render.light_samples = configuration.light_samples;
-  // Each timed frame moves the camera by a micrometre, so work that depends on the view reruns as it
-  // would while the user flies; the image is read from the unmoved camera.
-  const FrameTimes times = RunFrames(options_.warmup, options_.frames, renderer.timer(), [&](int frame) {
-    core::Scene moved = configured;
-    moved.camera.position_km.x += 1e-9 * (frame % 2);
-    renderer.Render(moved, options_.width, options_.height, render::Projection::kPerspective);
-  });
+  renderer.SetLutSizes(render::LutSizes{}.Scaled(configuration.lut_scale));
+  // Each timed frame moves the camera by a millionth of its distance from the origin (at least 1 mm,
+  // which float still resolves), so work that depends on the view reruns as it would while the user
+  // flies; the image is read from the unmoved camera.
+  const double nudge_km = 1e-6 * std::max(1.0, glm::length(configured.camera.position_km));
+  const FrameTimes times = RunFrames(
+      options_.warmup, options_.frames, renderer.timer(),
+      [&](int frame) {
+        core::Scene moved = configured;
+        moved.camera.position_km.x += nudge_km * (frame % 2);
+        renderer.Render(moved, options_.width, options_.height, render::Projection::kPerspective);
+      },
+      [&] { return renderer.report(); });
   renderer.Render(configured, options_.width, options_.height, render::Projection::kPerspective);
   const std::vector<float> image = renderer.ReadLinearRgba();
+  renderer.SetLutSizes(render::LutSizes{});
   std::vector<glm::dvec3> actual;
   std::vector<glm::dvec3> expected;
   for (const Probe& probe : probes_) {
@@ -177,6 +199,14 @@ ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const Accu
   row.label = configuration.label;
   row.view_samples = configuration.view_samples;
   row.light_samples = configuration.light_samples;
+  if (configuration.method == "lut") {
+    const render::LutSizes sizes = render::LutSizes{}.Scaled(configuration.lut_scale);
+    std::ostringstream settings;
+    settings << "transmittance " << sizes.transmittance_width << "x" << sizes.transmittance_height << "; multiple scattering "
+             << sizes.multiple_scattering << "x" << sizes.multiple_scattering << "; sky view " << sizes.sky_view_width
+             << "x" << sizes.sky_view_height << "; aerial perspective " << sizes.aerial_perspective << "^3";
+    row.settings = settings.str();
+  }
   row.frame_ms = times.frame_ms;
   row.wall_ms = times.wall_ms;
   const double floor = kRadianceFloor * std::max(glm::length(scene_.sun.irradiance), 1e-30);

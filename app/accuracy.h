@@ -30,12 +30,16 @@ struct AccuracyConfiguration {
   std::string method;  // "raymarch", "lut"
   int view_samples;
   int light_samples;
-  std::string label;  // unique within a sweep
+  std::string label;       // unique within a sweep
+  double lut_scale = 1.0;  // lut: every LUT's resolution times this (render::LutSizes::Scaled)
 };
 
 // Every (view, light) pair of the raymarch.
 std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_samples,
                                                  const std::vector<int>& light_samples);
+// The LUT method at each of `view_samples` (the sky-view LUT's march) with the default LUT sizes, and at
+// the default samples with every LUT at each of `lut_scales` (reduced and raised resolutions).
+std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples, const std::vector<double>& lut_scales);
 
 struct AccuracyOptions {
   int width = 320;

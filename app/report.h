@@ -34,7 +34,7 @@ struct ReportRow {
   std::string label;      // "raymarch 16x8", unique within a report
   int view_samples = 0;
   int light_samples = 0;  // raymarch: 0 = no light march
-  std::string settings;   // further settings of the configuration ("lut transmittance 256x64 ..."), may be empty
+  std::string settings;   // further settings ("transmittance 256x64; ..."), may be empty; never a comma or quote
   double frame_ms = 0.0;  // median GPU time of a frame
   double wall_ms = 0.0;   // median wall time of a frame
   ErrorStats error;

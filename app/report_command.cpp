@@ -37,6 +37,9 @@ struct ReportOptions : SceneOptions {
   std::vector<int> light_samples = {0, 4, 8, 16, 32, 64};
   long paths = 16384;
   bool stability = false;
+  bool lut = true;
+  std::vector<int> lut_view_samples = {4, 8, 16, 32, 64, 128};
+  std::vector<double> lut_scales = {0.25, 0.5, 2.0};
 };
 
 std::string UtcNow() {
@@ -76,7 +79,7 @@ AccuracyOptions MeasurementOptions(const ReportOptions& options) {
 
 // The configurations every stability case runs: the raymarch at its defaults and at high counts.
 std::vector<AccuracyConfiguration> StabilityConfigurations() {
-  return {{"raymarch", 32, 8, "raymarch 32x8"}, {"raymarch", 128, 32, "raymarch 128x32"}};
+  return {{"raymarch", 32, 8, "raymarch 32x8"}, {"raymarch", 128, 32, "raymarch 128x32"}, {"lut", 32, 0, "lut 32"}};
 }
 
 int RunStability(const ReportOptions& options, const CommandContext& context, gl::HeadlessContext& gl_context) {
@@ -189,7 +192,11 @@ int Run(const ReportOptions& options, const CommandContext& context) {
   if (!MakeContext("report", context, &gl_context)) return kExitFailure;
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<AccuracyConfiguration> configurations = RaymarchSweep(options.view_samples, options.light_samples);
+  std::vector<AccuracyConfiguration> configurations = RaymarchSweep(options.view_samples, options.light_samples);
+  if (options.lut) {
+    const std::vector<AccuracyConfiguration> lut = LutSweep(options.lut_view_samples, options.lut_scales);
+    configurations.insert(configurations.end(), lut.begin(), lut.end());
+  }
   std::vector<ReportRow> rows;
   ReportContext report;
   try {
@@ -274,6 +281,15 @@ Command RegisterReportCommand(CLI::App& root) {
   command->add_option("--light-samples", options->light_samples, "Light sample counts to sweep (default 0,4,...,64)")
       ->delimiter(',')
       ->check(CLI::Range(0, 1024));
+  command->add_option("--lut-view-samples", options->lut_view_samples,
+                      "The LUT method's sky-view march counts to sweep (default 4,8,...,128)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--lut-scales", options->lut_scales,
+                      "LUT resolution factors to sweep at the default samples (default 0.25,0.5,2)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.05, 4.0));
+  command->add_flag("!--no-lut", options->lut, "Sweep the raymarch only");
   command->add_option("--paths", options->paths, "Path tracer paths per probe and channel (default 16384: about 1 % noise)")
       ->check(CLI::Range(16L, 100000000L));
   command->add_option("--set", options->overrides, "Override a preset field: /json/pointer=value (repeatable)")

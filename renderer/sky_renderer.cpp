@@ -159,12 +159,13 @@ void SkyRenderer::EnsureLutTargets() {
     target->AttachColor(0, *texture);
     target->CheckComplete();
   };
-  make_2d("transmittance lut", kTransmittanceLutWidth, kTransmittanceLutHeight, &transmittance_lut_,
+  const LutSizes& sizes = lut_sizes_;
+  make_2d("transmittance lut", sizes.transmittance_width, sizes.transmittance_height, &transmittance_lut_,
           &transmittance_target_);
-  make_2d("multiple scattering lut", kMultipleScatteringLutSize, kMultipleScatteringLutSize,
+  make_2d("multiple scattering lut", sizes.multiple_scattering, sizes.multiple_scattering,
           &multiple_scattering_lut_, &multiple_scattering_target_);
-  make_2d("sky view lut", kSkyViewLutWidth, kSkyViewLutHeight, &sky_view_lut_, &sky_view_target_);
-  constexpr int kN = kAerialPerspectiveSize;
+  make_2d("sky view lut", sizes.sky_view_width, sizes.sky_view_height, &sky_view_lut_, &sky_view_target_);
+  const int kN = sizes.aerial_perspective;
   aerial_inscatter_ = gl::Texture::Create3D("aerial inscatter", kN, kN, kN, gl::TextureFormat::kRGBA32F);
   aerial_transmittance_ =
       gl::Texture::Create3D("aerial transmittance", kN, kN, kN, gl::TextureFormat::kRGBA32F);
@@ -172,6 +173,21 @@ void SkyRenderer::EnsureLutTargets() {
   aerial_target_.AttachColorLayer(0, aerial_inscatter_, 0);
   aerial_target_.AttachColorLayer(1, aerial_transmittance_, 0);
   aerial_target_.CheckComplete();
+}
+
+LutSizes LutSizes::Scaled(double factor) const {
+  const auto scale = [factor](int size) { return std::max(4, static_cast<int>(std::lround(size * factor))); };
+  // The sky-view LUT's rows split evenly at the horizon: an even height.
+  const int sky_view_height = 2 * std::max(2, static_cast<int>(std::lround(sky_view_height_half() * factor)));
+  return {scale(transmittance_width), scale(transmittance_height), scale(multiple_scattering),
+          scale(sky_view_width),      sky_view_height,             scale(aerial_perspective)};
+}
+
+void SkyRenderer::SetLutSizes(const LutSizes& sizes) {
+  if (sizes == lut_sizes_) return;
+  lut_sizes_ = sizes;
+  transmittance_lut_ = gl::Texture();  // EnsureLutTargets re-creates every LUT at the new sizes
+  InvalidateLuts();
 }
 
 void SkyRenderer::InvalidateLuts() {
@@ -266,28 +282,29 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
 
   // The LUT passes, each only when its inputs changed.
   if (transmittance_program != nullptr) {
-    DrawLutPass(*transmittance_program, kTransmittancePass, transmittance_target_, kTransmittanceLutWidth,
-                kTransmittanceLutHeight, 1);
+    DrawLutPass(*transmittance_program, kTransmittancePass, transmittance_target_, lut_sizes_.transmittance_width,
+                lut_sizes_.transmittance_height, 1);
     transmittance_key_ = transmittance_key;
   } else {
     report_.skipped.emplace_back(kTransmittancePass);
   }
   if (multiple_scattering_program != nullptr) {
     DrawLutPass(*multiple_scattering_program, kMultipleScatteringPass, multiple_scattering_target_,
-                kMultipleScatteringLutSize, kMultipleScatteringLutSize, 1);
+                lut_sizes_.multiple_scattering, lut_sizes_.multiple_scattering, 1);
     multiple_scattering_key_ = multiple_scattering_key;
   } else {
     report_.skipped.emplace_back(kMultipleScatteringPass);
   }
   if (sky_view_program != nullptr) {
-    DrawLutPass(*sky_view_program, kSkyViewPass, sky_view_target_, kSkyViewLutWidth, kSkyViewLutHeight, 1);
+    DrawLutPass(*sky_view_program, kSkyViewPass, sky_view_target_, lut_sizes_.sky_view_width,
+                lut_sizes_.sky_view_height, 1);
     sky_view_key_ = sky_view_key;
   } else {
     report_.skipped.emplace_back(kSkyViewPass);
   }
   if (aerial_program != nullptr) {
-    DrawLutPass(*aerial_program, kAerialPerspectivePass, aerial_target_, kAerialPerspectiveSize,
-                kAerialPerspectiveSize, kAerialPerspectiveSize);
+    DrawLutPass(*aerial_program, kAerialPerspectivePass, aerial_target_, lut_sizes_.aerial_perspective,
+                lut_sizes_.aerial_perspective, lut_sizes_.aerial_perspective);
     aerial_key_ = aerial_key;
   } else {
     report_.skipped.emplace_back(kAerialPerspectivePass);

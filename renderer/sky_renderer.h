@@ -68,6 +68,21 @@ struct FrameReport {
   std::string variant_key;  // "lut sky[DEFINES...] terrain[DEFINES...]"
 };
 
+// The LUTs' resolutions: the defaults above (Hillaire 2020's), or reduced and raised ones for the
+// error-against-time report. The shaders read each LUT's size from the texture.
+struct LutSizes {
+  int transmittance_width = kTransmittanceLutWidth;
+  int transmittance_height = kTransmittanceLutHeight;
+  int multiple_scattering = kMultipleScatteringLutSize;
+  int sky_view_width = kSkyViewLutWidth;
+  int sky_view_height = kSkyViewLutHeight;
+  int aerial_perspective = kAerialPerspectiveSize;
+  bool operator==(const LutSizes&) const = default;
+  // Every size multiplied by `factor` (at least 4 texels per axis; the sky view's height stays even).
+  LutSizes Scaled(double factor) const;
+  int sky_view_height_half() const { return sky_view_height / 2; }
+};
+
 // Test hooks that override the renderer's choices.
 struct RendererOverrides {
   bool full_variants = false;     // never prune: no NO_MIE / NO_OZONE, SUN_DISK always compiled in
@@ -93,6 +108,9 @@ class SkyRenderer {
   // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).
   void InvalidateLuts();
   void set_overrides(const RendererOverrides& overrides) { overrides_ = overrides; }
+  // New LUT sizes: the LUTs are re-created and rebuilt by the next Render (nothing when unchanged).
+  void SetLutSizes(const LutSizes& sizes);
+  const LutSizes& lut_sizes() const noexcept { return lut_sizes_; }
 
   // Linear radiance RGBA (alpha 1), width * height * 4 floats, row 0 at the top. Finite everywhere.
   std::vector<float> ReadLinearRgba() const;
@@ -132,6 +150,7 @@ class SkyRenderer {
 
   void EnsureTargets(int width, int height);
   void EnsureLutTargets();
+  LutSizes lut_sizes_;
   // The LUT method's passes: each LUT is rebuilt when what it was built for differs, in dependency order
   // (transmittance, multiple scattering, sky view when `sky_view`, aerial perspective when `terrain`).
   void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,

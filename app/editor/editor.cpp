@@ -615,6 +615,8 @@ void Editor::RenderScene(int fb_width, int fb_height) {
 // slice is one configuration), and the scene's own settings, so the plot can mark them.
 std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
   std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
+  const std::vector<AccuracyConfiguration> lut = LutSweep({4, 8, 16, 32, 64}, {0.5, 2.0});
+  sweep.insert(sweep.end(), lut.begin(), lut.end());
   const std::string method = scene.render.method == core::Method::kLut ? "lut" : "raymarch";
   const std::string label = method + " " + std::to_string(scene.render.view_samples) + "x" +
                             std::to_string(scene.render.light_samples) + " (current)";

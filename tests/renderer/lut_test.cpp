@@ -134,6 +134,34 @@ TEST_F(GlTest, LutErrorFallsWithViewSamples) {
   EXPECT_GT(p95s[1], p95s[2]);
 }
 
+// LUT sizes (the report's reduced and raised resolutions): new sizes rebuild every LUT once, the same sizes
+// again rebuild nothing, and the image stays close to the default one — half-size LUTs within a few
+// percent (measured p95 0.30 %), double-size ones within 1 % (measured 0.058 %).
+TEST_F(GlTest, LutSizesRebuildOnceAndStayClose) {
+  core::Scene scene = LutSingleScattering(SkyOnly());
+  SkyRenderer renderer;
+  renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+  const std::vector<float> reference = renderer.ReadLinearRgba();
+  for (const double factor : {0.5, 2.0}) {
+    renderer.SetLutSizes(LutSizes{}.Scaled(factor));
+    EXPECT_EQ(renderer.lut_sizes().sky_view_height % 2, 0);
+    renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+    EXPECT_TRUE(Ran(renderer, kTransmittancePass));
+    EXPECT_TRUE(Ran(renderer, kSkyViewPass));
+    const std::vector<float> image = renderer.ReadLinearRgba();
+    EXPECT_TRUE(AllFinite(image));
+    const double p95 = Percentile(RelativeDifferences(image, reference), 0.95);
+    std::printf("LUTs x%.1f: p95 difference from the default sizes %.3f%%\n", factor, 100.0 * p95);
+    EXPECT_LT(p95, factor < 1.0 ? 0.03 : 0.01);
+    renderer.SetLutSizes(LutSizes{}.Scaled(factor));
+    renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
+    EXPECT_FALSE(Ran(renderer, kTransmittancePass));
+    EXPECT_FALSE(Ran(renderer, kSkyViewPass));
+  }
+  EXPECT_EQ(LutSizes{}.Scaled(1.0), LutSizes{});
+  EXPECT_EQ(LutSizes{}.Scaled(0.01).transmittance_height, 4);
+}
+
 // The perspective projection through the sky-view LUT (camera 1.5 km up, yaw, pitch and a wide field):
 // every 4th pixel of a 64 x 36 view against the reference. Measured on llvmpipe: median 0.035 %,
 // p95 0.093 %.
