@@ -3,6 +3,7 @@
 # images of the built-ins, on the headless context of tests/gl (exit 77, skipped, when none can be made).
 add_executable(sky_renderer_tests
   lut_test.cpp
+  multiple_scattering_test.cpp
   reference_support.cpp
   sky_renderer_test.cpp
   terrain_test.cpp
