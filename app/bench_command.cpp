@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
@@ -34,6 +35,7 @@ struct BenchOptions : SceneOptions {
   bool json = false;
   bool floor = false;
   bool cold = false;
+  bool moving = false;
 };
 
 // The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
@@ -115,9 +117,15 @@ int Run(const BenchOptions& options, const CommandContext& context) {
       render::SkyRenderer renderer;
       result = RunFrames(
           options.warmup, options.frames, renderer.timer(),
-          [&](int) {
+          [&](int frame) {
             if (options.cold) renderer.InvalidateLuts();
-            renderer.Render(*scene, options.width, options.height, projection);
+            core::Scene frame_scene = *scene;
+            // --moving: the camera moves by a millionth of its distance from the origin (at least 1 mm)
+            // every other frame, so the view-dependent LUTs are rebuilt as while the user flies.
+            if (options.moving && frame % 2 == 1) {
+              frame_scene.camera.position_km.x += 1e-6 * std::max(1.0, glm::length(frame_scene.camera.position_km));
+            }
+            renderer.Render(frame_scene, options.width, options.height, projection);
           },
           [&] { return renderer.report(); });
       view_samples = renderer.info().view_samples;
@@ -148,6 +156,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
         {"passes", result.passes_ms},
         {"timing", timing},
         {"cold", options.cold},
+        {"moving", options.moving},
     };
     nlohmann::json reports = nlohmann::json::array();
     for (const render::FrameReport& report : result.reports) reports.push_back(ReportJson(report));
@@ -163,7 +172,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     context.out << "bench " << options.preset << ": " << options.width << "x" << options.height << " "
                 << render::ProjectionName(projection) << ", method " << method << ", " << view_samples
                 << " view samples, " << light_samples << " light samples"
-                << (options.cold ? ", cold LUTs" : "");
+                << (options.cold ? ", cold LUTs" : "") << (options.moving ? ", moving camera" : "");
   }
   context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
   context.out << "frame (GPU, median): " << Ms(result.frame_ms)
@@ -198,6 +207,8 @@ Command RegisterBenchCommand(CLI::App& root) {
   command->add_flag("--json", options->json, "Print one JSON object instead of text");
   command->add_flag("--cold", options->cold,
                     "Rebuild every LUT of the LUT method each frame, as after an atmosphere change");
+  command->add_flag("--moving", options->moving,
+                    "Move the camera every frame (by a millimetre), as while flying: view-dependent LUTs rebuild");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
   command->footer(
