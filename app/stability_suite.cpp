@@ -42,9 +42,9 @@ std::vector<StabilityCase> StabilitySuite() {
     s.atmosphere.mie.scale_height_km = 0.001;
     s.camera.position_km = {0.0, 0.0005, 0.0};
     s.camera.pitch_deg = 0.0;
-    // The march's first segments (ray length / N^2) are metres long, longer than the scale height:
-    // measured RMSE 67 % at 32 x 8 samples, 41 % at 128 x 32 (docs/limitations.md).
-    suite.push_back(Case("scale-height-1m", "Rayleigh and Mie scale heights of 0.001 km, camera at 0.5 m", s, 1.0));
+    // Was RMSE 67 % (32 x 8) and 41 % (128 x 32) while the view march spread its samples over the whole
+    // ray; since it marches the scattering layer only (30 scale heights): 0.30 %, 0.021 %, lut 0.26 %.
+    suite.push_back(Case("scale-height-1m", "Rayleigh and Mie scale heights of 0.001 km, camera at 0.5 m", s));
   }
   {
     core::Scene s = Base();

@@ -137,6 +137,35 @@ vec3 SegmentIntegral(vec3 sigma, float dt) {
   return mix(exact, series, lessThan(x, vec3(1e-2)));
 }
 
+// The top (km) of the scattering layer: kScatteringLayerScaleHeights scale heights of the thickest
+// scattering constituent, above which Rayleigh and Mie densities are below e^-30 of the ground's, so the
+// light scattered there is nothing. For Earth it is far above the atmosphere (240 km); for stiff media
+// (a scale height of metres) it keeps the view march's samples where the light comes from
+// (docs/limitations.md).
+const float kScatteringLayerScaleHeights = 30.0;
+
+float ScatteringLayerTop() {
+  float thickest = 0.0;
+  if (any(greaterThan(rayleigh_scattering.rgb, vec3(0.0)))) thickest = rayleigh_scattering.w;
+#ifndef NO_MIE
+  if (any(greaterThan(mie_scattering.rgb, vec3(0.0)))) thickest = max(thickest, mie_scattering.w);
+#endif
+  return kScatteringLayerScaleHeights * thickest;
+}
+
+// Optical depth along the view ray from t0 to t1 (km), outside the scattering layer: the ozone's and the
+// negligible tails of the others, by 8 midpoint samples (the ozone tent spans tens of km).
+vec3 OpticalDepthAlong(float h0, float r0, float b, float t0, float t1) {
+  vec3 depth = vec3(0.0);
+  if (!(t1 > t0)) return depth;
+  float dt = (t1 - t0) / 8.0;
+  for (int i = 0; i < 8; ++i) {
+    float t = t0 + (float(i) + 0.5) * dt;
+    depth += Extinction(Densities(max(AltitudeAlong(h0, r0, b, t), 0.0))) * dt;
+  }
+  return depth;
+}
+
 // What the view march returns: in-scattered radiance per unit of sun irradiance, the transmittance
 // from the camera to the segment's end, whether the ray ends on the planet's sphere, and where the
 // segment ends (km along the ray; 0 when the ray misses the atmosphere).
@@ -190,16 +219,36 @@ ViewMarch MarchView(vec3 d, float t_limit) {
     }
     t_end = min(t_end, t_limit);
     march.t_end = max(t_end, 0.0);
-    if (t_end > t_begin) {
-      float length_km = t_end - t_begin;
+    // The samples go where the light is scattered: within the scattering layer (ScatteringLayerTop)
+    // when it is thinner than the atmosphere; the ray's parts outside it only attenuate (ozone).
+    float march_begin = t_begin;
+    float march_end = t_end;
+    bool quadratic = top_t0 <= 0.0;
+    vec3 depth_after = vec3(0.0);
+    float layer = ScatteringLayerTop();
+    if (layer < top_height && t_end > t_begin) {
+      float layer_t0;
+      float layer_t1;
+      if (SolveSphere(b, (h0 - layer) * (r0 + ground_radius + layer), layer_t0, layer_t1) && layer_t1 > t_begin) {
+        march_begin = clamp(layer_t0, t_begin, t_end);
+        march_end = clamp(layer_t1, march_begin, t_end);
+      } else {
+        march_begin = t_end;
+        march_end = t_end;
+      }
+      depth = OpticalDepthAlong(h0, r0, b, t_begin, march_begin);
+      depth_after = OpticalDepthAlong(h0, r0, b, march_end, t_end);
+      quadratic = march_begin <= 0.0;
+    }
+    if (march_end > march_begin) {
+      float length_km = march_end - march_begin;
       float n = float(samples.x);
-      bool quadratic = top_t0 <= 0.0;
       float previous = 0.0;
       for (int i = 0; i < samples.x; ++i) {
         float u = float(i + 1) / n;
         float next = length_km * (quadratic ? u * u : u);
         float dt = next - previous;
-        float t = t_begin + 0.5 * (previous + next);
+        float t = march_begin + 0.5 * (previous + next);
         previous = next;
         float w = t * (t + 2.0 * b);
         float r = sqrt(max(r0 * r0 + w, 0.0));
@@ -219,6 +268,7 @@ ViewMarch MarchView(vec3 d, float t_limit) {
         depth += sigma * dt;
       }
     }
+    depth += depth_after;
   }
   march.transmittance = exp(-depth);
   return march;
