@@ -42,6 +42,14 @@ struct ReportOptions : SceneOptions {
   std::vector<double> lut_scales = {0.25, 0.5, 2.0};
 };
 
+// Creates the output folder (and its parents); an error message naming it, empty on success.
+std::string MakeOutputFolder(const std::string& path) {
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (!error && std::filesystem::is_directory(path)) return {};
+  return path + ": cannot create the output folder" + (error ? ": " + error.message() : "");
+}
+
 std::string UtcNow() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -160,11 +168,7 @@ int Run(const ReportOptions& options, const CommandContext& context) {
       context.err << "skyeditor report: --stability runs its own suite; give no PRESET\n";
       return kExitUsage;
     }
-    std::error_code error;
-    std::filesystem::create_directories(options.output, error);
-    if (error || !std::filesystem::is_directory(options.output)) {
-      return fail(options.output + ": cannot create the output folder" + (error ? ": " + error.message() : ""));
-    }
+    if (const std::string error = MakeOutputFolder(options.output); !error.empty()) return fail(error);
     std::optional<gl::HeadlessContext> gl_context;
     if (!MakeContext("report", context, &gl_context)) return kExitFailure;
     try {
@@ -183,11 +187,7 @@ int Run(const ReportOptions& options, const CommandContext& context) {
   core::Scene scene = *loaded;
   scene.render.multiple_scattering = multiple_scattering;
 
-  std::error_code error;
-  std::filesystem::create_directories(options.output, error);
-  if (error || !std::filesystem::is_directory(options.output)) {
-    return fail(options.output + ": cannot create the output folder" + (error ? ": " + error.message() : ""));
-  }
+  if (const std::string error = MakeOutputFolder(options.output); !error.empty()) return fail(error);
   std::optional<gl::HeadlessContext> gl_context;
   if (!MakeContext("report", context, &gl_context)) return kExitFailure;
 

@@ -142,7 +142,7 @@ class Editor final : public EditorActions {
   void Start();
   void Shutdown();
   void Frame();
-  void HandleViewportInput(int fb_width, int fb_height);
+  void HandleViewportInput();
   void HandleShortcuts();
   void Handle(const std::vector<ui::Intent>& intents);
   void RunGuarded(ui::GuardedAction action, const std::string& argument);
@@ -527,7 +527,7 @@ void Editor::HandleShortcuts() {
   Handle(intents);
 }
 
-void Editor::HandleViewportInput(int fb_width, int fb_height) {
+void Editor::HandleViewportInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const auto now = std::chrono::steady_clock::now();
   const double dt = std::chrono::duration<double>(now - last_frame_).count();
@@ -581,8 +581,6 @@ void Editor::HandleViewportInput(int fb_width, int fb_height) {
     document_.EndEdit();
     flying_ = false;
   }
-  (void)fb_width;
-  (void)fb_height;
 }
 
 void Editor::RenderScene(int fb_width, int fb_height) {
@@ -745,7 +743,7 @@ void Editor::Frame() {
   ImGui::NewFrame();
 
   HandleShortcuts();
-  HandleViewportInput(fb_width, fb_height);
+  HandleViewportInput();
 
   std::vector<ui::Intent> intents;
   ui::MenuState menu;
