@@ -811,7 +811,9 @@ void Editor::Frame() {
   }
   const std::vector<ui::Intent> dialog_intents = ui::DrawFileDialog(dialog_);
   intents.insert(intents.end(), dialog_intents.begin(), dialog_intents.end());
-  const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(guard_.Waiting(), document_.name());
+  // The question waits while its Save goes through Save As (the file dialog); Cancel there asks again.
+  const bool ask = guard_.Waiting() && dialog_.mode == ui::FileDialogMode::kClosed;
+  const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(ask, document_.name());
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 
   if (!load_errors_.empty()) {
