@@ -113,16 +113,6 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap) {
   return key;
 }
 
-// Reverses the row order of an image of `row_bytes`-long rows (GL reads bottom up).
-template <typename T>
-void FlipRows(std::vector<T>& pixels, std::size_t row_length, int height) {
-  for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(top * row_length),
-                     pixels.begin() + static_cast<std::ptrdiff_t>((top + 1) * row_length),
-                     pixels.begin() + static_cast<std::ptrdiff_t>(bottom * row_length));
-  }
-}
-
 }  // namespace
 
 const char* ProjectionName(Projection projection) {
@@ -440,7 +430,7 @@ std::vector<float> SkyRenderer::ReadTerrainDistanceKm() const {
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (depth[i] < 1.0f) distance[i] = static_cast<float>(kNearDepthKm * std::exp2(depth[i] * log_range));
   }
-  FlipRows(distance, static_cast<std::size_t>(width), height);
+  gl::FlipRows(distance, static_cast<std::size_t>(width), height);
   return distance;
 }
 
@@ -458,7 +448,7 @@ void SkyRenderer::BlitDisplayToDefault(int width, int height) const {
 std::vector<float> SkyRenderer::ReadLinearRgba() const {
   if (!hdr_) return {};
   std::vector<float> pixels = gl::ReadPixelsRgba(hdr_target_, 0, 0, 0, hdr_.width(), hdr_.height());
-  FlipRows(pixels, static_cast<std::size_t>(hdr_.width()) * 4, hdr_.height());
+  gl::FlipRows(pixels, static_cast<std::size_t>(hdr_.width()) * 4, hdr_.height());
   return pixels;
 }
 
@@ -477,7 +467,7 @@ std::vector<std::uint8_t> SkyRenderer::ReadDisplayRgba8() const {
   gl::Framebuffer::BindDefault();
   glPixelStorei(GL_PACK_ALIGNMENT, alignment);
   gl::CheckErrors("SkyRenderer::ReadDisplayRgba8");
-  FlipRows(pixels, static_cast<std::size_t>(width) * 4, height);
+  gl::FlipRows(pixels, static_cast<std::size_t>(width) * 4, height);
   return pixels;
 }
 

@@ -33,6 +33,7 @@
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
 #include "renderer/gl/query.h"
+#include "renderer/gl/readback.h"
 #include "renderer/gl/texture.h"
 #include "renderer/sky_renderer.h"
 #include "ui/accuracy_panel.h"
@@ -149,6 +150,7 @@ class Editor final : public EditorActions {
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
   void WriteWindowShot(const std::string& path, int width, int height);
+  render::SkyRenderer& CaptureRenderer();
   void AccuracyFrame();
   void FinishAccuracy();
   void Commit(const core::Scene& scene, const std::string& merge_key);
@@ -162,7 +164,9 @@ class Editor final : public EditorActions {
   std::string ini_path_;
   std::unique_ptr<RecentFiles> recent_;
   std::unique_ptr<render::SkyRenderer> renderer_;
-  std::unique_ptr<render::SkyRenderer> capture_renderer_;
+  std::unique_ptr<render::SkyRenderer> capture_renderer_;  // screenshots and exports: CaptureRenderer()
+  std::string gl_renderer_;                 // GL_RENDERER, read once
+  std::vector<std::string> builtin_names_;  // the menu's built-in presets, listed once (each is parsed)
   FrameTimestamps frame_time_;
 
   ui::Document document_;
@@ -250,6 +254,8 @@ void Editor::Start() {
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ready_ = true;
   renderer_ = std::make_unique<render::SkyRenderer>();
+  gl_renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) builtin_names_.push_back(info.name);
 }
 
 void Editor::Shutdown() {
@@ -386,9 +392,8 @@ std::string Editor::Screenshot(const std::string& path) {
     target = stem + ".png";
     preset_copy = stem + ".json";
   }
-  if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
   const std::string error =
-      RenderImageFile(*capture_renderer_, document_.scene(), width, height, render::Projection::kPerspective, target);
+      RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kPerspective, target);
   if (!error.empty()) {
     Status("screenshot failed: " + error, true);
     return error;
@@ -402,10 +407,15 @@ std::string Editor::Screenshot(const std::string& path) {
   return {};
 }
 
-std::string Editor::ExportEnvironment(const std::string& path, int width, int height) {
+// Captures render on their own renderer, so the viewport's targets and LUTs stay as they are.
+render::SkyRenderer& Editor::CaptureRenderer() {
   if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
+  return *capture_renderer_;
+}
+
+std::string Editor::ExportEnvironment(const std::string& path, int width, int height) {
   const std::string error =
-      RenderImageFile(*capture_renderer_, document_.scene(), width, height, render::Projection::kEquirect, path);
+      RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kEquirect, path);
   if (!error.empty()) {
     Status("export failed: " + error, true);
     return error;
@@ -707,12 +717,7 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(top * row),
-                     pixels.begin() + static_cast<std::ptrdiff_t>((top + 1) * row),
-                     pixels.begin() + static_cast<std::ptrdiff_t>(bottom * row));
-  }
+  gl::FlipRows(pixels, static_cast<std::size_t>(width) * 4, height);
   for (std::size_t i = 3; i < pixels.size(); i += 4) pixels[i] = 255;
   const EncodedImage image = EncodePng(pixels, width, height);
   const presets::WriteResult written =
@@ -750,7 +755,7 @@ void Editor::Frame() {
   menu.can_undo = document_.CanUndo();
   menu.can_redo = document_.CanRedo();
   menu.has_path = !document_.path().empty();
-  for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) menu.builtins.push_back(info.name);
+  menu.builtins = builtin_names_;
   if (recent_) menu.recent = recent_->paths();
   menu.show_overlay = &show_overlay_;
   menu.show_inspector = &show_inspector_;
@@ -836,7 +841,7 @@ void Editor::Frame() {
     overlay.width = renderer_->info().width;
     overlay.height = renderer_->info().height;
     overlay.method = document_.scene().render.method == core::Method::kLut ? "lut" : "raymarch";
-    overlay.renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    overlay.renderer = gl_renderer_;
     overlay.rendering_idle = idle_;
     ui::DrawOverlay(overlay);
   }
