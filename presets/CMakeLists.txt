@@ -12,6 +12,7 @@ add_library(sky_presets
   atomic_file.cpp
   builtin_presets.cpp
   diagnostic.cpp
+  file_reader.cpp
   json_reader.cpp
   overrides.cpp
   preset.cpp

@@ -2,10 +2,6 @@
 // The format: docs/presets.md.
 #include "presets/preset.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
@@ -14,6 +10,7 @@
 #include <system_error>
 
 #include "presets/atomic_file.h"
+#include "presets/file_reader.h"
 #include "presets/json_reader.h"
 #include "renderer/core/scene_fields.h"
 
@@ -324,46 +321,13 @@ LoadResult ParsePresetText(std::string_view text, std::size_t max_bytes) {
 LoadResult ParsePreset(std::string_view text) { return ParsePresetText(text, internal::kMaxTextBytes); }
 
 LoadResult LoadPresetFile(const std::filesystem::path& path) {
-  const auto failure = [&](const std::string& what) {
+  ReadResult read = ReadRegularFile(path, internal::kMaxTextBytes, "a preset");
+  if (!read.Ok()) {
     LoadResult result;
-    result.diagnostics.push_back({Severity::kError, "", what});
+    result.diagnostics.push_back({Severity::kError, "", std::move(read.error)});
     return result;
-  };
-  // O_NONBLOCK: opening a FIFO without a writer must not hang; only regular files are read.
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) return failure("cannot open " + path.string() + ": " + ErrnoText(errno));
-  struct stat info{};
-  if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
-    const int error = S_ISDIR(info.st_mode) ? EISDIR : EINVAL;
-    close(fd);
-    return failure("cannot read " + path.string() + ": " +
-                   (error == EISDIR ? ErrnoText(EISDIR) : std::string("not a regular file")));
   }
-  if (static_cast<std::uintmax_t>(info.st_size) > internal::kMaxTextBytes) {
-    close(fd);
-    return failure(path.string() + " is larger than " + std::to_string(internal::kMaxTextBytes) +
-                   " bytes; it is not a preset");
-  }
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t got = read(fd, buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0) {
-      const int error = errno;
-      close(fd);
-      return failure("cannot read " + path.string() + ": " + ErrnoText(error));
-    }
-    if (got == 0) break;
-    text.append(buffer, static_cast<std::size_t>(got));
-    if (text.size() > internal::kMaxTextBytes) {
-      close(fd);
-      return failure(path.string() + " is larger than " + std::to_string(internal::kMaxTextBytes) +
-                     " bytes; it is not a preset");
-    }
-  }
-  close(fd);
-  return ParsePreset(text);
+  return ParsePreset(read.text);
 }
 
 std::string ToJson(const Preset& preset) {
