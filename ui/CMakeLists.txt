@@ -8,7 +8,6 @@ add_library(sky_ui
   field_edit.cpp
   inspector.cpp
   sun_arc.cpp
-  undo_stack.cpp
 )
 add_library(sky::ui ALIAS sky_ui)
 target_include_directories(sky_ui PUBLIC "${PROJECT_SOURCE_DIR}")

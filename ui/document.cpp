@@ -6,25 +6,40 @@
 namespace sky::ui {
 
 Document::Document(const core::Scene& scene, std::string name)
-    : undo_(scene), saved_(scene), name_(std::move(name)) {}
+    : undo_(DocumentState{scene, name, {}}), saved_(undo_.Current()) {}
 
-bool Document::Edit(const core::Scene& scene, const std::string& merge_key) { return undo_.Commit(scene, merge_key); }
+bool Document::Edit(const core::Scene& scene, const std::string& merge_key) {
+  DocumentState state = undo_.Current();
+  state.scene = scene;
+  return undo_.Commit(state, merge_key);
+}
 
-void Document::Opened(const core::Scene& scene, std::string name, std::string path) {
-  undo_.Reset(scene);
-  saved_ = scene;
-  name_ = std::move(name);
+bool Document::Rename(std::string name, const std::string& merge_key) {
+  DocumentState state = undo_.Current();
+  state.name = std::move(name);
+  return undo_.Commit(state, merge_key);
+}
+
+bool Document::Describe(std::string description, const std::string& merge_key) {
+  DocumentState state = undo_.Current();
+  state.description = std::move(description);
+  return undo_.Commit(state, merge_key);
+}
+
+void Document::Opened(const core::Scene& scene, std::string name, std::string path, std::string description) {
+  undo_.Reset(DocumentState{scene, std::move(name), std::move(description)});
+  saved_ = undo_.Current();
   path_ = std::move(path);
 }
 
 void Document::Saved(std::string path) {
-  saved_ = scene();
+  saved_ = undo_.Current();
   path_ = std::move(path);
   undo_.EndMerge();
 }
 
 std::string Document::Title() const {
-  std::string title = name_.empty() ? "Untitled" : name_;
+  std::string title = name().empty() ? "Untitled" : name();
   if (Dirty()) title += "*";
   if (!path_.empty()) title += " \xE2\x80\x94 " + path_;
   return title + " \xE2\x80\x94 skyeditor";

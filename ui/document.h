@@ -10,16 +10,25 @@
 
 namespace sky::ui {
 
+// What the history holds and Dirty() compares: the scene with the preset's name and description.
+struct DocumentState {
+  core::Scene scene;
+  std::string name;
+  std::string description;
+  bool operator==(const DocumentState&) const = default;
+};
+
 class Document {
  public:
   // An untitled document of `scene` (New): unsaved, so closing it asks only once it was edited.
   explicit Document(const core::Scene& scene = {}, std::string name = "Untitled");
 
-  const core::Scene& scene() const { return undo_.Current(); }
-  const std::string& name() const { return name_; }
+  const core::Scene& scene() const { return undo_.Current().scene; }
+  const std::string& name() const { return undo_.Current().name; }
+  const std::string& description() const { return undo_.Current().description; }
   const std::string& path() const { return path_; }  // empty when the document has no file yet
   // The state differs from the one last saved or opened (undoing back to it makes it clean again).
-  bool Dirty() const { return scene() != saved_; }
+  bool Dirty() const { return undo_.Current() != saved_; }
 
   // One edit; edits with the same non-empty merge key in a row are one undo step (a slider drag).
   bool Edit(const core::Scene& scene, const std::string& merge_key = {});
@@ -29,19 +38,21 @@ class Document {
   void Undo() { undo_.Undo(); }
   void Redo() { undo_.Redo(); }
 
+  // Name and description edits: one undo step each (merged like Edit), and they make the document dirty.
+  bool Rename(std::string name, const std::string& merge_key = {});
+  bool Describe(std::string description, const std::string& merge_key = {});
+
   // A preset was opened: new history, clean. `path` empty for a built-in (Save then asks for a file).
-  void Opened(const core::Scene& scene, std::string name, std::string path);
+  void Opened(const core::Scene& scene, std::string name, std::string path, std::string description = {});
   // The scene was written to `path`: clean from here, and Save writes there again.
   void Saved(std::string path);
-  void Rename(std::string name) { name_ = std::move(name); }
 
   // "Earth, sunset* — /home/me/sunset.json", the window title.
   std::string Title() const;
 
  private:
-  UndoStack undo_;
-  core::Scene saved_;
-  std::string name_;
+  BasicUndoStack<DocumentState> undo_;
+  DocumentState saved_;
   std::string path_;
 };
 

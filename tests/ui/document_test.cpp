@@ -23,6 +23,28 @@ TEST(Document, EditsMakeItDirtyAndUndoingBackMakesItClean) {
   EXPECT_EQ(document.scene().atmosphere.mie.g, 0.7);
 }
 
+TEST(Document, RenameAndDescribeAreUndoStepsThatMakeItDirty) {
+  Document document(WithG(0.8), "Earth");
+  document.Opened(WithG(0.8), "Earth", "/p.json", "clear");
+  EXPECT_TRUE(document.Rename("Mars"));
+  EXPECT_EQ(document.name(), "Mars");
+  EXPECT_TRUE(document.Dirty());
+  EXPECT_TRUE(document.Describe("dusty"));
+  EXPECT_EQ(document.description(), "dusty");
+  document.Undo();
+  EXPECT_EQ(document.description(), "clear");
+  EXPECT_EQ(document.name(), "Mars");
+  document.Undo();
+  EXPECT_EQ(document.name(), "Earth");
+  EXPECT_FALSE(document.Dirty());
+  EXPECT_FALSE(document.CanUndo());
+  document.Redo();
+  EXPECT_EQ(document.name(), "Mars");
+  document.Saved("/p.json");
+  EXPECT_FALSE(document.Dirty());
+  EXPECT_FALSE(document.Rename("Mars")) << "renaming to the same name records nothing";
+}
+
 TEST(Document, ADragIsOneUndoStep) {
   Document document(WithG(0.8));
   for (double g : {0.75, 0.7, 0.65}) document.Edit(WithG(g), "/mie/g");
