@@ -13,15 +13,19 @@ target_link_libraries(sky_report PUBLIC glm::glm)
 add_library(sky_plot plot.cpp)
 target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
 
+# The editor's script parser and settings store (no window, no GL), a library so tests/app and the
+# fuzz targets reach them.
+add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp)
+target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui PRIVATE nlohmann_json::nlohmann_json)
+
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
   accuracy.cpp
   bench_command.cpp
   capture.cpp
   cli.cpp
-  editor/config_store.cpp
   editor/editor.cpp
-  editor/editor_script.cpp
   frame_timing.cpp
   main.cpp
   presets_command.cpp
@@ -33,7 +37,7 @@ add_executable(skyeditor
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky::ui sky_image_io sky_report sky_plot CLI11::CLI11
+target_link_libraries(skyeditor PRIVATE sky_editor_script sky::presets sky::renderer sky::ui sky_image_io sky_report sky_plot CLI11::CLI11
                                         nlohmann_json::nlohmann_json glfw)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -91,6 +91,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     context.err << "skyeditor bench: " << message << "\n";
     return kExitFailure;
   };
+  if (!CheckSceneSize("bench", options, context)) return kExitUsage;
   if (options.preset.empty() && !options.floor) {
     context.err << "skyeditor bench: a PRESET is required (or --floor)\n";
     return kExitUsage;
@@ -199,9 +200,11 @@ Command RegisterBenchCommand(CLI::App& root) {
       ->type_name("PRESET");
   AddSceneOptions(command, options.get());
   command->add_option("--frames", options->frames, "Timed frames")
+      ->check(DecimalInteger())
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_option("--warmup", options->warmup, "Untimed frames first (shader compiles, caches)")
+      ->check(DecimalInteger())
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON object instead of text");

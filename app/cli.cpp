@@ -2,12 +2,12 @@
 #include "app/cli.h"
 
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
 #include "app/editor/editor.h"
+#include "renderer/image_limits.h"
 
 #ifndef SKY_VERSION
 #error "SKY_VERSION must be defined by the build (app/CMakeLists.txt)"
@@ -30,6 +30,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   app.add_option("--size", size, "Editor window size, WIDTHxHEIGHT (default 1280x720)")->type_name("WxH");
   app.add_option("--frames", editor.frames, "Render this many frames, then exit (tests)")
       ->type_name("N")
+      ->check(DecimalInteger())
       ->check(CLI::Range(1, 1000000));
   app.add_option("--screenshot", editor.screenshot,
                  "After --frames or --script: save the viewport (no UI) as PNG at the window's size")
@@ -62,13 +63,24 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
     return kExitUsage;
   }
   if (!size.empty()) {
-    int width = 0;
-    int height = 0;
-    char x = 0;
-    std::istringstream text(size);
-    if (!(text >> width >> x >> height) || x != 'x' || !text.eof() || width < 64 || height < 64 || width > 16384 ||
-        height > 16384) {
-      err << "skyeditor: --size: expected WIDTHxHEIGHT between 64x64 and 16384x16384, got \"" << size << "\"\n";
+    // WIDTHxHEIGHT in decimal digits; the window's framebuffer is rendered, so the image limits apply.
+    const std::size_t x = size.find('x');
+    const auto digits = [](const std::string& text) {
+      return !text.empty() && text.size() <= 6 && text.find_first_not_of("0123456789") == std::string::npos;
+    };
+    const std::string width_text = x == std::string::npos ? std::string() : size.substr(0, x);
+    const std::string height_text = x == std::string::npos ? std::string() : size.substr(x + 1);
+    const int width = digits(width_text) ? std::stoi(width_text) : 0;
+    const int height = digits(height_text) ? std::stoi(height_text) : 0;
+    std::string problem;
+    if (width < 64 || height < 64 || width > render::kMaxImageDimension || height > render::kMaxImageDimension) {
+      problem = "expected WIDTHxHEIGHT between 64x64 and " + std::to_string(render::kMaxImageDimension) + "x" +
+                std::to_string(render::kMaxImageDimension);
+    } else {
+      problem = render::CheckImageSize(width, height);
+    }
+    if (!problem.empty()) {
+      err << "skyeditor: --size: " << problem << ", got \"" << size << "\"\n";
       return kExitUsage;
     }
     editor.width = width;

@@ -20,6 +20,20 @@ struct CommandContext {
   std::ostream& err;  // failures that are not results
 };
 
+// A check for integer options: decimal digits only, an optional leading '-' (CLI11 alone reads 0x40
+// as 64 and 0b11 as 3). Put it before a CLI::Range check.
+inline CLI::Validator DecimalInteger() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::size_t digits = !text.empty() && text[0] == '-' ? 1 : 0;
+        if (text.size() == digits || text.find_first_not_of("0123456789", digits) != std::string::npos) {
+          return "expected a decimal integer, got \"" + text + "\"";
+        }
+        return {};
+      },
+      "INT");
+}
+
 struct Command {
   CLI::App* app;                                  // the subcommand, owned by the root app
   std::function<int(const CommandContext&)> run;  // returns the exit code

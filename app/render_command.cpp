@@ -36,6 +36,7 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     return kExitFailure;
   };
 
+  if (!CheckSceneSize("render", options, context)) return kExitUsage;
   const std::optional<ImageFormat> format = ImageFormatFromPath(options.output);
   if (!format) return fail(options.output + ": unknown image extension (use .png, .hdr or .exr)");
 

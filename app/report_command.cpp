@@ -267,9 +267,10 @@ Command RegisterReportCommand(CLI::App& root) {
   command->add_option("-o,--output", options->output, "Output folder for report.csv, report.md, error_vs_time.png")
       ->type_name("DIR")
       ->required();
-  command->add_option("--width", options->width, "Image width (default 320)")->check(CLI::Range(16, 8192));
-  command->add_option("--height", options->height, "Image height (default 180)")->check(CLI::Range(16, 8192));
+  command->add_option("--width", options->width, "Image width (default 320)")->check(DecimalInteger())->check(CLI::Range(16, 8192));
+  command->add_option("--height", options->height, "Image height (default 180)")->check(DecimalInteger())->check(CLI::Range(16, 8192));
   command->add_option("--frames", options->frames, "Timed frames per configuration (default 3)")
+      ->check(DecimalInteger())
       ->check(CLI::Range(1, 1000));
   command->add_option("--multiple-scattering", options->multiple_scattering,
                       "off: single scattering against the deterministic integrator; on: multiple scattering against "

@@ -3,15 +3,18 @@
 
 #include "presets/builtin_presets.h"
 #include "presets/overrides.h"
+#include "renderer/image_limits.h"
 
 namespace sky::app {
 
 void AddSceneOptions(CLI::App* command, SceneOptions* options) {
   command->add_option("--width", options->width, "Image width in pixels")
-      ->check(CLI::Range(1, 16384))
+      ->check(DecimalInteger())
+      ->check(CLI::Range(1, render::kMaxImageDimension))
       ->capture_default_str();
   command->add_option("--height", options->height, "Image height in pixels")
-      ->check(CLI::Range(1, 16384))
+      ->check(DecimalInteger())
+      ->check(CLI::Range(1, render::kMaxImageDimension))
       ->capture_default_str();
   command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
       ->check(CLI::IsMember({"perspective", "equirect"}))
@@ -24,6 +27,14 @@ void AddSceneOptions(CLI::App* command, SceneOptions* options) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->allow_extra_args(false);
+}
+
+bool CheckSceneSize(const std::string& command_name, const SceneOptions& options, const CommandContext& context) {
+  const std::string error = render::CheckImageSize(options.width, options.height);
+  if (error.empty()) return true;
+  context.err << "skyeditor " << command_name << ": --width " << options.width << " --height " << options.height
+              << ": " << error << "\n";
+  return false;
 }
 
 render::Projection ProjectionOf(const SceneOptions& options) {

@@ -3,15 +3,26 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
 #include "presets/atomic_file.h"
+#include "presets/file_reader.h"
 
 namespace sky::app {
+namespace {
+
+bool IsUtf8(const std::string& text) {
+  try {
+    (void)nlohmann::json(text).dump();
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
 
 std::filesystem::path ConfigDirectory() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
@@ -23,11 +34,11 @@ std::filesystem::path ConfigDirectory() {
 
 RecentFiles::RecentFiles(std::filesystem::path file) : file_(std::move(file)) {
   if (file_.empty()) return;
-  std::ifstream in(file_);
-  if (!in) return;
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json json = nlohmann::json::parse(text.str(), nullptr, false);
+  // The guarded reader: a FIFO, a device or a link to one, or a huge file is refused, not read.
+  const presets::ReadResult read = presets::ReadRegularFile(file_, kMaxRecentFilesBytes, "a recent-files list");
+  if (!read.Ok()) return;
+  // nlohmann's parser is iterative and its dump is never called on this value, so depth is harmless.
+  const nlohmann::json json = nlohmann::json::parse(read.text, nullptr, false);
   if (!json.is_array()) return;
   for (const nlohmann::json& entry : json) {
     if (entry.is_string() && paths_.size() < kMaxRecentFiles) paths_.push_back(entry.get<std::string>());
@@ -43,7 +54,13 @@ std::string RecentFiles::Add(const std::string& path) {
   if (paths_.size() > kMaxRecentFiles) paths_.resize(kMaxRecentFiles);
   if (file_.empty()) return {};
   std::filesystem::create_directories(file_.parent_path(), error);
-  const presets::WriteResult written = presets::WriteFileAtomically(file_, nlohmann::json(paths_).dump(2) + "\n");
+  // JSON holds UTF-8 text only: a path that is not UTF-8 stays in the menu for this session but is
+  // not written (nlohmann's dump would throw on it).
+  nlohmann::json list = nlohmann::json::array();
+  for (const std::string& item : paths_) {
+    if (IsUtf8(item)) list.push_back(item);
+  }
+  const presets::WriteResult written = presets::WriteFileAtomically(file_, list.dump(2) + "\n");
   return written.Ok() ? std::string() : written.error;
 }
 

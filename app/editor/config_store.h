@@ -9,6 +9,8 @@
 namespace sky::app {
 
 inline constexpr std::size_t kMaxRecentFiles = 10;
+// A larger recent.json is ignored unread (ten paths take a few kilobytes).
+inline constexpr std::size_t kMaxRecentFilesBytes = 1u << 20;
 
 // $XDG_CONFIG_HOME/skyeditor when XDG_CONFIG_HOME is an absolute path, else $HOME/.config/skyeditor;
 // empty when neither is set (the editor then keeps no settings).
@@ -16,12 +18,14 @@ std::filesystem::path ConfigDirectory();
 
 class RecentFiles {
  public:
-  // Reads `file` (a JSON array of paths); a missing or malformed file gives an empty list.
+  // Reads `file` (a JSON array of paths) with the guarded reader (presets/file_reader.h); a missing,
+  // malformed, oversized or non-regular file (a FIFO, a link to /dev/zero) gives an empty list.
   explicit RecentFiles(std::filesystem::path file);
 
   const std::vector<std::string>& paths() const { return paths_; }
   // Moves `path` (made absolute) to the front, keeps at most kMaxRecentFiles, and writes the file
   // atomically. Returns an error message when the file cannot be written (the list still changes).
+  // A path that is not UTF-8 is kept in the list but not written to the file. Never throws.
   std::string Add(const std::string& path);
 
  private:

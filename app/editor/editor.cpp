@@ -134,7 +134,7 @@ class Editor final : public EditorActions {
   std::string ExportEnvironment(const std::string& path, int width, int height) override;
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
-  void WindowScreenshot(const std::string& path) override { window_shot_ = path; }
+  std::string WindowScreenshot(const std::string& path) override;
   std::string MeasureAccuracy() override;
   bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
   std::string ApplyCheapest(double budget) override;
@@ -146,6 +146,7 @@ class Editor final : public EditorActions {
   void HandleViewportInput();
   void HandleShortcuts();
   void Handle(const std::vector<ui::Intent>& intents);
+  void HandleOne(const ui::Intent& intent);
   void RunGuarded(ui::GuardedAction action, const std::string& argument);
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
@@ -208,7 +209,8 @@ class Editor final : public EditorActions {
   ui::AccuracyPanelState accuracy_state_;
   bool show_accuracy_ = false;
 
-  std::string window_shot_;  // the next frame, UI included, goes to this PNG
+  std::string window_shot_;        // the next frame, UI included, goes to this PNG
+  std::string window_shot_error_;  // why the last one failed, until a script reports it
   std::unique_ptr<EditorScript> script_;
   int pending_frames_ = 0;
   int frames_done_ = 0;
@@ -287,6 +289,7 @@ presets::Preset Editor::CurrentPreset() const {
   presets::Preset preset = meta_;
   preset.scene = document_.scene();
   preset.name = document_.name();
+  preset.description = document_.description();
   return preset;
 }
 
@@ -315,7 +318,7 @@ std::string Editor::Open(const std::string& preset) {
   }
   const bool builtin = preset.starts_with(presets::kBuiltinPrefix);
   meta_ = *loaded.preset;
-  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset);
+  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset, meta_.description);
   preset_camera_ = meta_.scene.camera;
   std::string message = "opened " + preset;
   const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
@@ -354,8 +357,9 @@ std::string Editor::Set(const std::string& pointer, const std::string& value, co
     Status(message, true);
     return message;
   }
-  if (pointer == "/name") document_.Rename(result.preset->name);
-  if (pointer == "/description") meta_.description = result.preset->description;
+  // One override changes one of them; each is an undo step that makes the document dirty.
+  if (result.preset->name != document_.name()) document_.Rename(result.preset->name, merge_key);
+  if (result.preset->description != document_.description()) document_.Describe(result.preset->description, merge_key);
   Commit(result.preset->scene, merge_key);
   return {};
 }
@@ -444,6 +448,16 @@ void Editor::RunGuarded(ui::GuardedAction action, const std::string& argument) {
 
 void Editor::Handle(const std::vector<ui::Intent>& intents) {
   for (const ui::Intent& intent : intents) {
+    try {
+      HandleOne(intent);
+    } catch (const std::exception& error) {  // an action that throws fails alone: the document stays
+      Status(std::string("failed: ") + error.what(), true);
+    }
+  }
+}
+
+void Editor::HandleOne(const ui::Intent& intent) {
+  {
     switch (intent.type) {
       case ui::IntentType::kNew:
         RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
@@ -607,10 +621,25 @@ void Editor::RenderScene(int fb_width, int fb_height) {
     return;
   }
   idle_ = false;
-  const int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
-  const int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
+  int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
+  int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
+  // A framebuffer beyond the image limits (a huge or HiDPI window) renders smaller and is scaled up.
+  while (!render::CheckRenderSize(width, height).empty() && (width > 1 || height > 1)) {
+    width = std::max(1, width / 2);
+    height = std::max(1, height / 2);
+  }
   frame_time_.Begin();
-  renderer_->Render(scene, width, height, render::Projection::kPerspective);
+  try {
+    renderer_->Render(scene, width, height, render::Projection::kPerspective);
+  } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
+    frame_time_.End();
+    rendered_scene_ = scene;
+    rendered_width_ = fb_width;
+    rendered_height_ = fb_height;
+    full_size_pending_ = false;
+    Status(std::string("rendering failed: ") + error.what(), true);
+    return;
+  }
   frame_time_.End();
   rendered_scene_ = scene;
   rendered_width_ = fb_width;
@@ -712,6 +741,14 @@ std::string Editor::ApplyCheapest(double budget) {
   return {};
 }
 
+std::string Editor::WindowScreenshot(const std::string& path) {
+  const std::optional<ImageFormat> format = ImageFormatFromPath(path);
+  if (format != ImageFormat::kPng) return path + ": a window screenshot is a PNG; use a .png path";
+  window_shot_ = path;
+  window_shot_error_.clear();
+  return {};
+}
+
 void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -725,7 +762,8 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   if (written.Ok()) {
     Status("window screenshot " + path);
   } else {
-    Status("window screenshot failed: " + written.error, true);
+    window_shot_error_ = "window screenshot failed: " + written.error;
+    Status(window_shot_error_, true);
   }
 }
 
@@ -771,7 +809,7 @@ void Editor::Frame() {
     if (ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                                ImGuiWindowFlags_NoCollapse)) {
       ImGui::TextWrapped("%s", document_.name().c_str());
-      if (!meta_.description.empty()) ImGui::TextDisabled("%s", meta_.description.c_str());
+      if (!document_.description().empty()) ImGui::TextDisabled("%s", document_.description().c_str());
       ImGui::PushItemWidth(-150.0f);
       core::Scene edited = document_.scene();
       const ui::InspectorResult result = ui::DrawInspector(edited, core::Scene{}, inspector_state_);
@@ -894,6 +932,11 @@ int Editor::Run() {
   if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) recent_->Add(preset);
   while (!quit_) {
     Frame();
+    if (script_ && !window_shot_error_.empty()) {  // the window screenshot the last command asked for
+      context_.err << "skyeditor: " << script_->Where() << ": " << window_shot_error_ << "\n";
+      exit_code_ = kExitFailure;
+      break;
+    }
     if (script_ && pending_frames_ == 0 && !accuracy_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);

@@ -1,31 +1,87 @@
 // Editor scripts (app/editor/editor_script.h).
 #include "app/editor/editor_script.h"
 
-#include <fstream>
+#include <charconv>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "presets/file_reader.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/image_limits.h"
 
 namespace sky::app {
 namespace {
 
-// Command -> (min, max) number of arguments.
-const std::map<std::string, std::pair<std::size_t, std::size_t>>& Commands() {
-  static const std::map<std::string, std::pair<std::size_t, std::size_t>> commands = {
-      {"open", {1, 1}},        {"new", {0, 0}},         {"set", {2, 2}},        {"drag", {2, 64}},
-      {"undo", {0, 0}},        {"redo", {0, 0}},        {"save", {0, 1}},       {"expect", {2, 2}},
-      {"expect-dirty", {1, 1}}, {"mark", {0, 0}},       {"expect-marked", {0, 0}}, {"frames", {1, 1}},
-      {"screenshot", {1, 1}},  {"window-screenshot", {1, 1}}, {"measure-accuracy", {0, 0}},
-      {"apply-cheapest", {1, 1}},  {"export", {3, 3}},      {"expect-fail", {1, 64}},
+// How a command's arguments are checked, beyond their number.
+enum class Form { kAny, kBoolean, kFrames, kPercent, kExport };
+
+struct CommandSpec {
+  std::size_t min_arguments;
+  std::size_t max_arguments;
+  Form form;
+};
+
+const std::map<std::string, CommandSpec, std::less<>>& Commands() {
+  static const std::map<std::string, CommandSpec, std::less<>> commands = {
+      {"open", {1, 1, Form::kAny}},
+      {"new", {0, 0, Form::kAny}},
+      {"set", {2, 2, Form::kAny}},
+      {"drag", {2, 64, Form::kAny}},
+      {"undo", {0, 0, Form::kAny}},
+      {"redo", {0, 0, Form::kAny}},
+      {"save", {0, 1, Form::kAny}},
+      {"expect", {2, 2, Form::kAny}},
+      {"expect-dirty", {1, 1, Form::kBoolean}},
+      {"mark", {0, 0, Form::kAny}},
+      {"expect-marked", {0, 0, Form::kAny}},
+      {"frames", {1, 1, Form::kFrames}},
+      {"screenshot", {1, 1, Form::kAny}},
+      {"window-screenshot", {1, 1, Form::kAny}},
+      {"measure-accuracy", {0, 0, Form::kAny}},
+      {"apply-cheapest", {1, 1, Form::kPercent}},
+      {"export", {3, 3, Form::kExport}},
+      {"expect-fail", {1, 64, Form::kAny}},
   };
   return commands;
+}
+
+// A decimal integer in [min, max]: digits only (no sign, no hex, no blanks), as the CLI reads sizes.
+std::optional<int> DecimalInRange(std::string_view text, int min, int max) {
+  if (text.empty() || text.size() > 12 || text.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  long long value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value < min || value > max) return std::nullopt;
+  return static_cast<int>(value);
+}
+
+// A percentage in (0, 100].
+std::optional<double> Percent(std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value <= 0.0 ||
+      value > 100.0) {
+    return std::nullopt;
+  }
+  return value;
 }
 
 std::string SceneJson(const ui::Document& document) {
   presets::Preset preset;
   preset.scene = document.scene();
+  return presets::ToJson(preset);
+}
+
+// What expect-fail compares: the scene, the name and the description.
+std::string DocumentJson(const ui::Document& document) {
+  presets::Preset preset;
+  preset.scene = document.scene();
+  preset.name = document.name();
+  preset.description = document.description();
   return presets::ToJson(preset);
 }
 
@@ -35,44 +91,114 @@ std::string Join(const std::vector<std::string>& words, std::size_t from) {
   return text;
 }
 
+std::string Quoted(const std::string& word) { return "\"" + word + "\""; }
+
+std::string CheckForm(const std::string& command, Form form, const std::vector<std::string>& w) {
+  switch (form) {
+    case Form::kAny:
+      return {};
+    case Form::kBoolean:
+      if (w[1] != "true" && w[1] != "false") return command + ": expected true or false, got " + Quoted(w[1]);
+      return {};
+    case Form::kFrames:
+      if (!DecimalInRange(w[1], 1, kMaxScriptFrames)) {
+        return command + ": expected a whole number of frames from 1 to " + std::to_string(kMaxScriptFrames) +
+               ", got " + Quoted(w[1]);
+      }
+      return {};
+    case Form::kPercent:
+      if (!Percent(w[1])) return command + ": expected a percentage in (0, 100], got " + Quoted(w[1]);
+      return {};
+    case Form::kExport:
+      for (const std::size_t i : {std::size_t{2}, std::size_t{3}}) {
+        if (!DecimalInRange(w[i], 1, render::kMaxImageDimension)) {
+          return command + ": the " + (i == 2 ? "width" : "height") + " must be a whole number from 1 to " +
+                 std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[i]);
+        }
+      }
+      return {};
+  }
+  return {};
+}
+
 }  // namespace
 
-std::unique_ptr<EditorScript> LoadEditorScript(const std::string& path, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot read the script";
-    return nullptr;
+std::string CheckScriptCommand(const std::vector<std::string>& words) {
+  if (words.empty()) return "empty command";
+  const std::string& command = words[0];
+  const auto found = Commands().find(command);
+  if (found == Commands().end()) return "unknown command " + Quoted(command);
+  const CommandSpec& spec = found->second;
+  const std::size_t arguments = words.size() - 1;
+  if (arguments < spec.min_arguments || arguments > spec.max_arguments) {
+    const std::string expected =
+        spec.min_arguments == spec.max_arguments
+            ? std::to_string(spec.min_arguments)
+            : std::to_string(spec.min_arguments) + " to " + std::to_string(spec.max_arguments);
+    return "wrong number of arguments for " + command + ": expected " + expected + ", got " +
+           std::to_string(arguments);
   }
+  if (command == "expect-fail") {
+    const std::vector<std::string> inner(words.begin() + 1, words.end());
+    if (inner[0] == "expect-fail") return "expect-fail: the inner command cannot be expect-fail";
+    if (std::string error = CheckScriptCommand(inner); !error.empty()) return "expect-fail: " + error;
+    return {};
+  }
+  return CheckForm(command, spec.form, words);
+}
+
+std::unique_ptr<EditorScript> ParseEditorScript(const std::string& name, std::string_view text, std::string* error) {
   std::vector<EditorScript::Line> lines;
-  std::string text;
-  for (int number = 1; std::getline(in, text); ++number) {
-    if (const std::size_t hash = text.find('#'); hash != std::string::npos) text.resize(hash);
-    std::istringstream stream(text);
+  int number = 1;
+  for (std::size_t start = 0; start < text.size(); ++number) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line_text = text.substr(start, end - start);
+    start = end + 1;
+    if (const std::size_t hash = line_text.find('#'); hash != std::string_view::npos) {
+      line_text = line_text.substr(0, hash);
+    }
     EditorScript::Line line{number, {}};
+    std::istringstream stream{std::string(line_text)};
     for (std::string word; stream >> word;) line.words.push_back(word);
     if (line.words.empty()) continue;
-    const auto command = Commands().find(line.words[0]);
-    const std::size_t arguments = line.words.size() - 1;
-    if (command == Commands().end()) {
-      *error = path + ":" + std::to_string(number) + ": unknown command \"" + line.words[0] + "\"";
-      return nullptr;
-    }
-    if (arguments < command->second.first || arguments > command->second.second) {
-      *error = path + ":" + std::to_string(number) + ": wrong number of arguments for " + line.words[0];
+    if (const std::string problem = CheckScriptCommand(line.words); !problem.empty()) {
+      *error = name + ":" + std::to_string(number) + ": " + problem;
       return nullptr;
     }
     lines.push_back(std::move(line));
   }
-  return std::make_unique<EditorScript>(path, std::move(lines));
+  return std::make_unique<EditorScript>(name, std::move(lines));
+}
+
+std::unique_ptr<EditorScript> LoadEditorScript(const std::string& path, std::string* error) {
+  const presets::ReadResult read = presets::ReadRegularFile(path, kMaxScriptBytes, "an editor script");
+  if (!read.Ok()) {
+    *error = read.error;
+    return nullptr;
+  }
+  return ParseEditorScript(path, read.text, error);
+}
+
+std::string EditorScript::Where() const {
+  const std::size_t index = next_ == 0 ? 0 : next_ - 1;
+  return name_ + ":" + (index < lines_.size() ? std::to_string(lines_[index].number) : std::string("?"));
 }
 
 std::string EditorScript::Step(EditorActions& editor) {
   const Line& line = lines_[next_++];
-  const std::string error = Run(line, editor);
+  std::string error;
+  try {
+    error = Run(line, editor);
+  } catch (const std::exception& exception) {  // a bug or bad_alloc: fail the script, keep the editor
+    error = std::string("failed: ") + exception.what();
+  }
   return error.empty() ? error : name_ + ":" + std::to_string(line.number) + ": " + error;
 }
 
 std::string EditorScript::Run(const Line& line, EditorActions& editor) {
+  // Checked when the script was read; checked again so that Run never reads past the words.
+  if (std::string error = CheckScriptCommand(line.words); !error.empty()) return error;
   const std::vector<std::string>& w = line.words;
   const std::string& command = w[0];
   if (command == "open") return editor.Open(w[1]);
@@ -109,7 +235,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   if (command == "expect-dirty") {
-    const bool expected = w[1] == "true";
+    const bool expected = w[1] == "true";  // CheckScriptCommand allows only true and false
     if (editor.document().Dirty() != expected) return "expected dirty = " + w[1];
     return {};
   }
@@ -123,44 +249,27 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   if (command == "frames") {
-    int count = 0;
-    try {
-      count = std::stoi(w[1]);
-    } catch (const std::exception&) {
-      return "frames: not a number: " + w[1];
-    }
-    editor.RenderFrames(count);
+    editor.RenderFrames(*DecimalInRange(w[1], 1, kMaxScriptFrames));
     return {};
   }
   if (command == "screenshot") return editor.Screenshot(w[1]);
   if (command == "measure-accuracy") return editor.MeasureAccuracy();
-  if (command == "apply-cheapest") {
-    try {
-      return editor.ApplyCheapest(std::stod(w[1]) / 100.0);
-    } catch (const std::exception&) {
-      return "apply-cheapest: not a percentage: " + w[1];
-    }
-  }
+  if (command == "apply-cheapest") return editor.ApplyCheapest(*Percent(w[1]) / 100.0);
   if (command == "window-screenshot") {
-    editor.WindowScreenshot(w[1]);
+    if (std::string error = editor.WindowScreenshot(w[1]); !error.empty()) return error;
     editor.RenderFrames(1);
     return {};
   }
   if (command == "export") {
-    try {
-      return editor.ExportEnvironment(w[1], std::stoi(w[2]), std::stoi(w[3]));
-    } catch (const std::exception&) {
-      return "export: width and height must be numbers";
-    }
+    return editor.ExportEnvironment(w[1], *DecimalInRange(w[2], 1, render::kMaxImageDimension),
+                                    *DecimalInRange(w[3], 1, render::kMaxImageDimension));
   }
   if (command == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged
-    const std::string before = SceneJson(editor.document());
+    const std::string before = DocumentJson(editor.document());
     const bool dirty = editor.document().Dirty();
     const Line inner{line.number, std::vector<std::string>(w.begin() + 1, w.end())};
-    const auto known = Commands().find(inner.words[0]);
-    if (known == Commands().end() || inner.words[0] == "expect-fail") return "expect-fail: bad command " + inner.words[0];
     if (Run(inner, editor).empty()) return "expected \"" + Join(w, 1) + "\" to fail";
-    if (SceneJson(editor.document()) != before || editor.document().Dirty() != dirty) {
+    if (DocumentJson(editor.document()) != before || editor.document().Dirty() != dirty) {
       return "\"" + Join(w, 1) + "\" failed but changed the scene";
     }
     return {};

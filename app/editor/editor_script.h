@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ui/document.h"
@@ -29,7 +30,9 @@ class EditorActions {
   virtual std::string ExportEnvironment(const std::string& path, int width, int height) = 0;
   virtual const ui::Document& document() const = 0;
   virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command
-  virtual void WindowScreenshot(const std::string& path) = 0;  // the next frame with its UI, as PNG
+  // The next frame with its UI, as PNG: an error now for a path that is not .png; a failed write
+  // is reported after that frame (the script fails there).
+  virtual std::string WindowScreenshot(const std::string& path) = 0;
   // The Accuracy panel's Measure (the script waits until it is done) and Apply of the cheapest measured
   // setting under `budget` (a fraction).
   virtual std::string MeasureAccuracy() = 0;
@@ -47,7 +50,10 @@ class EditorScript {
 
   bool Done() const { return next_ >= lines_.size(); }
   // Runs the next command; returns "FILE:LINE: message" when it fails (the script stops there).
+  // An exception escaping an action is such a failure too: the editor keeps running.
   std::string Step(EditorActions& editor);
+  // "FILE:LINE" of the command run last, for a failure reported a frame later (window-screenshot).
+  std::string Where() const;
 
  private:
   std::string Run(const Line& line, EditorActions& editor);
@@ -58,8 +64,22 @@ class EditorScript {
   std::string marked_;  // the scene as preset JSON at the last `mark`
 };
 
-// Reads and tokenizes a script (words split at blanks; '#' starts a comment). nullptr and `*error` set
-// when the file cannot be read or a command is unknown.
+// Scripts larger than this are refused unread (a script is a few hundred lines).
+inline constexpr std::size_t kMaxScriptBytes = 1u << 20;
+// The most frames one `frames N` may ask for, as --frames.
+inline constexpr int kMaxScriptFrames = 1000000;
+
+// Checks one command and its arguments ({"export", "e.exr", "64", "32"}): a known command, the
+// number of arguments, and each argument's form (integers in range, true|false, a percentage); for
+// expect-fail the inner command is checked the same way. Returns the error, empty when it is fine.
+// Every command goes through this one check when the script is read, outer or inside expect-fail.
+std::string CheckScriptCommand(const std::vector<std::string>& words);
+
+// Tokenizes script text (words split at blanks; '#' starts a comment) and checks every command.
+// nullptr and `*error` ("NAME:LINE: message") when a command is bad.
+std::unique_ptr<EditorScript> ParseEditorScript(const std::string& name, std::string_view text, std::string* error);
+// Reads a script with the guarded reader (regular files of at most kMaxScriptBytes; presets/file_reader.h)
+// and parses it. nullptr and `*error` set when the file cannot be read or a command is bad.
 std::unique_ptr<EditorScript> LoadEditorScript(const std::string& path, std::string* error);
 
 }  // namespace sky::app

@@ -1,0 +1,183 @@
+// Editor scripts: every command's arguments are checked when the script is read, the same way
+// outside and inside expect-fail; scripts come only from regular files of bounded size; a command
+// that throws fails the script instead of ending the editor.
+#include "app/editor/editor_script.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace sky::app {
+namespace {
+
+std::vector<std::string> Words(const std::string& line) {
+  std::vector<std::string> words;
+  std::istringstream stream(line);
+  for (std::string word; stream >> word;) words.push_back(word);
+  return words;
+}
+
+// Each command with too few arguments, alone and inside expect-fail, is an error naming it.
+TEST(CheckScriptCommand, MissingArgumentsAreErrorsOutsideAndInsideExpectFail) {
+  for (const char* line : {"open", "set", "set /mie/g", "drag /mie/g", "expect /mie/g", "expect-dirty", "frames",
+                           "screenshot", "window-screenshot", "apply-cheapest", "export", "export a.exr",
+                           "export a.exr 64", "expect-fail"}) {
+    SCOPED_TRACE(line);
+    const std::string outer = CheckScriptCommand(Words(line));
+    EXPECT_NE(outer.find("wrong number of arguments for " + Words(line)[0]), std::string::npos) << outer;
+    if (std::string(line) == "expect-fail") continue;
+    const std::string inner = CheckScriptCommand(Words(std::string("expect-fail ") + line));
+    EXPECT_EQ(inner, "expect-fail: " + outer);
+  }
+}
+
+TEST(CheckScriptCommand, TooManyArgumentsAreErrors) {
+  for (const char* line : {"new x", "undo x", "redo 1", "mark x", "expect-marked x", "measure-accuracy 1",
+                           "save a b", "export a.exr 1 2 3", "expect-fail new x"}) {
+    EXPECT_NE(CheckScriptCommand(Words(line)).find("wrong number of arguments"), std::string::npos) << line;
+  }
+}
+
+TEST(CheckScriptCommand, ArgumentFormsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand(Words("expect-dirty maybe")), "expect-dirty: expected true or false, got \"maybe\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail expect-dirty TRUE")),
+            "expect-fail: expect-dirty: expected true or false, got \"TRUE\"");
+  for (const char* frames : {"0", "-1", "2000000000", "1000001", "1e3", "0x10", "abc", "+5"}) {
+    EXPECT_NE(CheckScriptCommand({"frames", frames}).find("frames: expected a whole number of frames from 1 to 1000000"),
+              std::string::npos)
+        << frames;
+  }
+  EXPECT_EQ(CheckScriptCommand(Words("frames 1000000")), "");
+  EXPECT_EQ(CheckScriptCommand(Words("export e.exr 100000000 1")),
+            "export: the width must be a whole number from 1 to 16384, got \"100000000\"");
+  EXPECT_EQ(CheckScriptCommand(Words("export e.exr 64 0")),
+            "export: the height must be a whole number from 1 to 16384, got \"0\"");
+  EXPECT_NE(CheckScriptCommand(Words("export e.exr 0x40 32")).find("width"), std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("export e.exr 16384 32")), "");
+  for (const char* percent : {"0", "-5", "101", "nan", "inf", "5%"}) {
+    EXPECT_NE(CheckScriptCommand({"apply-cheapest", percent}).find("a percentage"), std::string::npos) << percent;
+  }
+  EXPECT_EQ(CheckScriptCommand(Words("apply-cheapest 2.5")), "");
+}
+
+TEST(CheckScriptCommand, UnknownAndNestedExpectFailAreErrors) {
+  EXPECT_EQ(CheckScriptCommand(Words("frobnicate")), "unknown command \"frobnicate\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail frobnicate 1")), "expect-fail: unknown command \"frobnicate\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail expect-fail open x")),
+            "expect-fail: the inner command cannot be expect-fail");
+}
+
+TEST(ParseEditorScript, ReportsTheLineOfTheFirstBadCommand) {
+  std::string error;
+  EXPECT_EQ(ParseEditorScript("s.txt", "new\n# comment\n\nexpect-fail open\nundo\n", &error), nullptr);
+  EXPECT_EQ(error, "s.txt:4: expect-fail: wrong number of arguments for open: expected 1, got 0");
+  const auto script = ParseEditorScript("s.txt", "new   # a comment\n  undo\r\nredo", &error);
+  ASSERT_NE(script, nullptr) << error;
+  EXPECT_FALSE(script->Done());
+}
+
+// Records the calls; Set throws on request to show that an escaping exception fails only the script.
+class FakeEditor : public EditorActions {
+ public:
+  std::string Open(const std::string&) override { return "cannot open"; }
+  std::string Save(const std::string&) override { return {}; }
+  std::string Set(const std::string& pointer, const std::string&, const std::string&) override {
+    if (pointer == "/throw") throw std::runtime_error("boom");
+    return {};
+  }
+  void EndEdit() override {}
+  void Undo() override {}
+  void Redo() override {}
+  void New() override {}
+  std::string Screenshot(const std::string&) override { return {}; }
+  std::string ExportEnvironment(const std::string&, int width, int height) override {
+    exported_width = width;
+    exported_height = height;
+    return {};
+  }
+  const ui::Document& document() const override { return document_; }
+  void RenderFrames(int count) override { frames += count; }
+  std::string WindowScreenshot(const std::string& path) override { return path.ends_with(".png") ? "" : "not png"; }
+  std::string MeasureAccuracy() override { return {}; }
+  bool MeasuringAccuracy() const override { return false; }
+  std::string ApplyCheapest(double budget) override {
+    budget_ = budget;
+    return {};
+  }
+
+  int frames = 0;
+  int exported_width = 0;
+  int exported_height = 0;
+  double budget_ = 0.0;
+
+ private:
+  ui::Document document_;
+};
+
+TEST(EditorScript, RunsCheckedCommandsAndTurnsExceptionsIntoFailures) {
+  std::string error;
+  auto script = ParseEditorScript("s.txt",
+                                  "frames 3\nexport e.exr 64 32\napply-cheapest 5\nexpect-fail open x.json\n"
+                                  "window-screenshot w.hdr\nset /throw 1\n",
+                                  &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.frames, 3);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.exported_width, 64);
+  EXPECT_EQ(editor.exported_height, 32);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_DOUBLE_EQ(editor.budget_, 0.05);
+  EXPECT_EQ(script->Step(editor), "");  // open fails, as expected
+  EXPECT_EQ(script->Step(editor), "s.txt:5: not png");
+  EXPECT_EQ(script->Where(), "s.txt:5");
+  EXPECT_EQ(script->Step(editor), "s.txt:6: failed: boom");
+  EXPECT_TRUE(script->Done());
+}
+
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "skyeditor-app-test-XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  }
+  ~ScratchFolder() {
+    std::error_code error;
+    std::filesystem::remove_all(path_, error);
+  }
+  const std::filesystem::path& Path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(LoadEditorScript, OnlyRegularFilesOfBoundedSizeAreRead) {
+  ScratchFolder dir;
+  const std::filesystem::path fifo = dir.Path() / "fifo.txt";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink("/dev/zero", dir.Path() / "zero.txt");
+  std::filesystem::create_directory(dir.Path() / "folder");
+  for (const std::filesystem::path& path : {fifo, dir.Path() / "zero.txt", dir.Path() / "folder",
+                                            std::filesystem::path("/dev/zero")}) {
+    std::string error;
+    EXPECT_EQ(LoadEditorScript(path.string(), &error), nullptr) << path;
+    EXPECT_NE(error.find(path.string()), std::string::npos) << error;
+    EXPECT_TRUE(error.find("not a regular file") != std::string::npos || error.find("Is a directory") != std::string::npos)
+        << error;
+  }
+  {
+    std::ofstream big(dir.Path() / "big.txt");
+    big << std::string(kMaxScriptBytes + 1, '\n');
+  }
+  std::string error;
+  EXPECT_EQ(LoadEditorScript((dir.Path() / "big.txt").string(), &error), nullptr);
+  EXPECT_NE(error.find("larger than"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace sky::app
