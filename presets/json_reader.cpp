@@ -140,6 +140,25 @@ class DocumentBuilder {
   bool failed_ = false;
 };
 
+// "UTF-16 (little-endian)" and the like when the text starts with a UTF-16 or UTF-32 byte-order mark,
+// or has the NUL bytes of one of those encodings around its first (ASCII) character.
+std::optional<std::string> WideEncoding(std::string_view text) {
+  const auto starts = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
+  using namespace std::string_view_literals;
+  if (starts("\xFF\xFE\0\0"sv)) return "UTF-32 (little-endian)";
+  if (starts("\0\0\xFE\xFF"sv)) return "UTF-32 (big-endian)";
+  if (starts("\xFF\xFE"sv)) return "UTF-16 (little-endian)";
+  if (starts("\xFE\xFF"sv)) return "UTF-16 (big-endian)";
+  if (text.size() >= 4) {
+    const bool n0 = text[0] == '\0', n1 = text[1] == '\0', n2 = text[2] == '\0', n3 = text[3] == '\0';
+    if (!n0 && n1 && n2 && n3) return "UTF-32 (little-endian)";
+    if (n0 && n1 && n2 && !n3) return "UTF-32 (big-endian)";
+    if (!n0 && n1 && !n2 && n3) return "UTF-16 (little-endian)";
+    if (n0 && !n1 && n2 && !n3) return "UTF-16 (big-endian)";
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 TextPosition PositionOfOffset(std::string_view text, std::size_t offset) {
@@ -178,6 +197,10 @@ std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vecto
                                std::to_string(max_bytes) + " a preset may have"});
     return std::nullopt;
   }
+  if (const std::optional<std::string> encoding = WideEncoding(text)) {
+    diagnostics.push_back({Severity::kError, "", "the text is " + *encoding + ", not UTF-8; save it as UTF-8"});
+    return std::nullopt;
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     diagnostics.push_back({Severity::kError, "", "the file is empty (expected a JSON object)"});
     return std::nullopt;
@@ -187,6 +210,14 @@ std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vecto
       Json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,
                       /*strict=*/true, /*ignore_comments=*/false);
   if (!parsed || builder.Failed()) return std::nullopt;
+  // nlohmann's lexer takes a NUL byte for the end of the input: a document parsed up to one would hide
+  // what follows it (a NUL inside a string or a value is a syntax error above).
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const TextPosition position = PositionOfOffset(text, nul + 1);
+    diagnostics.push_back({Severity::kError, "", "a NUL byte: a preset is UTF-8 text without NUL bytes",
+                           position.line, position.column});
+    return std::nullopt;
+  }
   return builder.TakeRoot();
 }
 

@@ -2,8 +2,12 @@
 // ParsePreset on the result.
 #include "presets/overrides.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
+#include "presets/json_reader.h"
 #include "renderer/core/scene_fields.h"
 
 namespace sky::presets {
@@ -25,6 +29,33 @@ bool IsKnownPointer(const std::string& pointer) {
          (index == "0" || index == "1" || index == "2");
 }
 
+// The override's value: its JSON, read by the same guarded reader as a file (iterative, depth and
+// size limits, 1e999 refused), or the text itself as a string when it is not JSON. nullopt, with an
+// error naming the pointer, for JSON the reader refuses (too deep, a number beyond a double, too large).
+std::optional<Json> ValueOf(const Override& item, std::vector<Diagnostic>& diagnostics) {
+  std::vector<Diagnostic> read;
+  std::optional<Json> value = internal::ReadJson(item.value, read);
+  if (value && !HasErrors(read)) return value;
+  // A syntax error (it has a line) other than a number beyond a double: the text is not JSON.
+  const auto syntax = [](const Diagnostic& d) {
+    return d.line > 0 && !d.message.starts_with("must be a finite number");
+  };
+  const bool empty = item.value.find_first_not_of(" \t\r\n") == std::string::npos;
+  const bool not_json = !value && std::all_of(read.begin(), read.end(), [&](const Diagnostic& d) {
+    return d.severity != Severity::kError || syntax(d);
+  });
+  if (empty || not_json) return Json(item.value);  // a bare word is a string
+  for (const Diagnostic& d : read) {
+    if (d.severity != Severity::kError || syntax(d)) continue;
+    Diagnostic error = d;
+    error.pointer = item.pointer + d.pointer;  // the reader's pointer is relative to the value
+    error.line = 0;
+    error.column = 0;
+    diagnostics.push_back(std::move(error));
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Override> ParseOverride(std::string_view text) {
@@ -42,9 +73,9 @@ LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overri
           {Severity::kError, item.pointer, "no such preset field (docs/presets.md)"});
       continue;
     }
-    Json value = Json::parse(item.value, nullptr, false);
-    if (value.is_discarded()) value = item.value;
-    doc[Json::json_pointer(item.pointer)] = std::move(value);
+    std::optional<Json> value = ValueOf(item, result.diagnostics);
+    if (!value) continue;
+    doc[Json::json_pointer(item.pointer)] = std::move(*value);
   }
   if (HasErrors(result.diagnostics)) return result;
   return ParsePreset(doc.dump());

@@ -270,7 +270,9 @@ Json FieldValue(const FieldDescriptor& field, core::Scene& scene) {
   return nullptr;
 }
 
-// Like dump(2), but arrays of scalars (RGB triples) stay on one line.
+// Like dump(2) for the document and its sections, but arrays of scalars (RGB triples) stay on one
+// line and any value nested deeper (an unknown key's object or array) is written compactly on one
+// line, so that saving never inflates unknown content with indentation.
 void WritePretty(const Json& value, std::size_t indent, std::string& out) {
   const auto scalar = [](const Json& v) { return v.dump(-1, ' ', false, Json::error_handler_t::replace); };
   const bool structured = value.is_object() || value.is_array();
@@ -278,11 +280,15 @@ void WritePretty(const Json& value, std::size_t indent, std::string& out) {
     out += scalar(value);
     return;
   }
-  if (value.is_array() &&
-      std::none_of(value.begin(), value.end(), [](const Json& v) { return v.is_structured(); })) {
+  const bool flat = std::none_of(value.begin(), value.end(), [](const Json& v) { return v.is_structured(); });
+  if (value.is_array() && flat && (indent < 4 || value.size() <= 3)) {
     out += "[";
     for (std::size_t i = 0; i < value.size(); ++i) out += (i ? ", " : "") + scalar(value[i]);
     out += "]";
+    return;
+  }
+  if (indent >= 4) {
+    out += scalar(value);
     return;
   }
   const std::string inner(indent + 2, ' ');
@@ -300,6 +306,32 @@ void WritePretty(const Json& value, std::size_t indent, std::string& out) {
 
 namespace {
 
+// A preset that loads must save to a file that loads: its saved form (every known field written,
+// unknown keys after them) must stay within the reader's limits, with room for edits of the known
+// fields (kSaveMargin bytes, more than all known fields at their widest take).
+constexpr std::size_t kSaveMargin = 4096;
+
+void CheckSavable(const Preset& preset, std::vector<Diagnostic>& diagnostics) {
+  const std::string text = ToJson(preset);
+  const std::size_t limit = internal::kMaxTextBytes - kSaveMargin;
+  if (text.size() > limit) {
+    diagnostics.push_back({Severity::kError, "",
+                           "saved, this preset would be " + std::to_string(text.size()) + " bytes (every field written), more than the " +
+                               std::to_string(limit) + " that leave room for edits under the " +
+                               std::to_string(internal::kMaxTextBytes) + "-byte limit of a preset file"});
+    return;
+  }
+  std::vector<Diagnostic> saved;
+  internal::ReadJson(text, saved);
+  for (Diagnostic& diagnostic : saved) {
+    if (diagnostic.severity != Severity::kError) continue;
+    diagnostic.message = diagnostic.message + " once saved (the saved form adds every known field)";
+    diagnostic.line = 0;
+    diagnostic.column = 0;
+    diagnostics.push_back(std::move(diagnostic));
+  }
+}
+
 LoadResult ParsePresetText(std::string_view text, std::size_t max_bytes) {
   LoadResult result;
   try {
@@ -307,6 +339,7 @@ LoadResult ParsePresetText(std::string_view text, std::size_t max_bytes) {
     if (!doc) return result;
     Preset preset;
     DocumentReader(result.diagnostics).Read(*doc, preset);
+    if (!HasErrors(result.diagnostics)) CheckSavable(preset, result.diagnostics);
     if (!HasErrors(result.diagnostics)) result.preset = std::move(preset);
   } catch (const std::exception& error) {  // bad_alloc and the like: report, do not crash the editor
     result.preset.reset();
@@ -340,7 +373,9 @@ std::string ToJson(const Preset& preset) {
   Json unknown = Json::object();
   if (!preset.unknown_json.empty()) {
     std::vector<Diagnostic> ignored;
-    std::optional<Json> parsed = internal::ReadJson(preset.unknown_json, ignored);
+    // Written by the loader, so it parses; no size limit here: a too large preset fails CheckSavable.
+    std::optional<Json> parsed =
+        internal::ReadJson(preset.unknown_json, ignored, std::numeric_limits<std::size_t>::max());
     if (parsed && parsed->is_object()) unknown = std::move(*parsed);
   }
 
@@ -372,9 +407,14 @@ std::string ToJson(const Preset& preset) {
 WriteResult SavePresetFile(const std::filesystem::path& path, const Preset& preset) {
   const std::string text = ToJson(preset);
   // Never write a file that would not load back as the same preset (a NaN or out-of-range value
-  // set through the API, malformed unknown keys, a name that is not UTF-8). The pretty text may be
-  // larger than a file the loader accepts, so the size limit does not apply to this check.
-  const LoadResult check = ParsePresetText(text, std::numeric_limits<std::size_t>::max());
+  // set through the API, malformed unknown keys, a name that is not UTF-8, a file over the size
+  // limit): the check is the loader itself, with its limits.
+  if (text.size() > internal::kMaxTextBytes) {
+    return {path.string() + ": refusing to save: the file would be " + std::to_string(text.size()) +
+            " bytes, more than the " + std::to_string(internal::kMaxTextBytes) +
+            " a preset may have, so it could not be opened again"};
+  }
+  const LoadResult check = ParsePresetText(text, internal::kMaxTextBytes);
   for (const Diagnostic& diagnostic : check.diagnostics) {
     if (diagnostic.severity == Severity::kError) {
       return {path.string() + ": refusing to save an invalid preset: " + diagnostic.ToString()};

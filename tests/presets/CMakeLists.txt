@@ -4,6 +4,7 @@ sky_add_gtest(presets_tests presets
   builtin_presets_test.cpp
   corpus_test.cpp
   file_reader_test.cpp
+  hardening_test.cpp
   overrides_test.cpp
   preset_fields_test.cpp
   preset_test.cpp

@@ -181,7 +181,8 @@ TEST(ParsePreset, UnknownKeysWarnByPointerAndSurviveARoundTrip) {
 
   const std::string saved = ToJson(*first.preset);
   EXPECT_NE(saved.find("\"color_temperature_k\": 5800"), std::string::npos) << saved;
-  EXPECT_NE(saved.find("\"altitude_km\": 2"), std::string::npos) << saved;
+  // Unknown values nested below a section's level are written compactly, on one line.
+  EXPECT_NE(saved.find("\"layers\": [{\"altitude_km\":2,\"cover\":0.5}]"), std::string::npos) << saved;
   const LoadResult second = ParsePreset(saved);
   ASSERT_TRUE(second.Ok()) << Dump(second.diagnostics);
   EXPECT_EQ(*second.preset, *first.preset);
