@@ -1,5 +1,6 @@
 # Preset layer tests (ctest -L presets): format rules, round trips, the malformed corpus, atomic saves.
 sky_add_gtest(presets_tests presets
+  atomic_file_fault_test.cpp
   atomic_file_test.cpp
   builtin_presets_test.cpp
   corpus_test.cpp
