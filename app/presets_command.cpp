@@ -12,10 +12,11 @@ namespace sky::app {
 Command RegisterPresetsCommand(CLI::App& root) {
   auto print = std::make_shared<std::string>();
   CLI::App* command = root.add_subcommand("presets", "List the built-in presets (load one as builtin:NAME)");
-  command->add_option("--print", *print, "Print the JSON of the built-in preset NAME")->type_name("NAME");
+  CLI::Option* print_option =
+      command->add_option("--print", *print, "Print the JSON of the built-in preset NAME")->type_name("NAME");
 
-  return {command, [print](const CommandContext& context) {
-            if (!print->empty()) {
+  return {command, [print, print_option](const CommandContext& context) {
+            if (print_option->count() > 0) {  // also --print "": no preset has an empty name
               const std::optional<std::string_view> text = presets::BuiltinPresetText(*print);
               if (!text) {
                 context.err << "skyeditor presets: no built-in preset named \"" << *print

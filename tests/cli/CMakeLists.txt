@@ -189,3 +189,16 @@ foreach(test IN LISTS sky_cli_tests)
   endif()
 endforeach()
 
+
+# --- Hostile input (tests/cli/hostile_check.sh): deep --set values, huge numbers, non-decimal integers,
+# image-size limits, non-regular files for every reader, script arguments outer and inside expect-fail,
+# NUL and UTF-16 text, a read-only -o target. Each case asserts the exit code and the message.
+set(SKY_HOSTILE_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/hostile_check.sh")
+foreach(case deep_set_value set_huge_number integers_are_decimal size_limits presets_print_empty
+             validate_nul_and_utf16 readers_refuse_non_regular_files script_arguments)
+  add_test(NAME cli.hostile_${case} COMMAND bash "${SKY_HOSTILE_CHECK}" ${SKY_BIN} ${case})
+  set_tests_properties(cli.hostile_${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+add_test(NAME cli.hostile_render_read_only_target COMMAND bash "${SKY_HOSTILE_CHECK}" ${SKY_BIN} render_read_only_target)
+set_tests_properties(cli.hostile_render_read_only_target PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+                                                                    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")

@@ -12,3 +12,13 @@ foreach(case screenshot session)
   set_tests_properties(gui.${case} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb TIMEOUT 300
                                               ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endforeach()
+
+# --- The editor under hostile input (tests/gui/robustness.sh): non-UTF-8 paths, name edits as undo
+# steps, failing window screenshots, recent.json as a FIFO or a link to /dev/zero, sizes past the limit.
+foreach(case non_utf8_paths name_is_an_edit window_screenshot_failures recent_files_not_regular sizes_past_the_limit)
+  add_test(NAME gui.robust_${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh" $<TARGET_FILE:skyeditor>
+                   "${PROJECT_SOURCE_DIR}/resources/presets" ${case})
+  set_tests_properties(gui.robust_${case} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 RESOURCE_LOCK xvfb TIMEOUT 300
+                                                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endforeach()

@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The editor under hostile input and faults, under xvfb-run in a fresh folder (also $XDG_CONFIG_HOME):
+#   robustness.sh SKYEDITOR PRESETS_DIR CASE
+# Cases: non_utf8_paths, name_is_an_edit, window_screenshot_failures, recent_files_not_regular,
+# sizes_past_the_limit. Each asserts exit codes, messages and files; a hang fails through `timeout`.
+# Exit 77 (skipped) only when xvfb-run is missing.
+set -u
+skyeditor=$1 presets=$2 case=$3
+if ! command -v xvfb-run >/dev/null; then
+  echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
+  exit 77
+fi
+work=$(mktemp -d /tmp/skyeditor-gui.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+export XDG_CONFIG_HOME="$work/config"
+fail() { echo "FAIL: $case: $*"; exit 1; }
+# editor EXPECTED_CODE ARGS...: runs the editor at 64x64, prints its output into $output.
+editor() {
+  local expected=$1
+  shift
+  output=$(timeout 120 xvfb-run -a -s "-screen 0 640x480x24" "$skyeditor" --size 64x64 "$@" 2>&1)
+  local code=$?
+  printf '%s\n' "$output"
+  [ "$code" -ne 124 ] || fail "timed out (a hang)"
+  [ "$code" -eq "$expected" ] || fail "exit code $code, expected $expected"
+}
+
+case $case in
+  non_utf8_paths)
+    latin=$(printf 'lat\xe9.json')
+    saved=$(printf 'sav\xe9.json')
+    cp "$presets/earth-sunset.json" "$latin"
+    printf 'set /mie/g 0.7\nsave %s\nopen %s\nexpect /mie/g 0.8\nopen %s\nexpect /mie/g 0.7\n' \
+      "$saved" "$latin" "$saved" > session.txt
+    editor 0 "$latin" --script session.txt
+    [ -s "$saved" ] || fail "the non-UTF-8 path was not saved"
+    python3 -c "import json,sys; json.load(open(sys.argv[1]))" config/skyeditor/recent.json ||
+      fail "recent.json is not valid JSON"
+    ;;
+  name_is_an_edit)
+    cat > session.txt <<'SCRIPT'
+set /name Renamed
+expect-dirty true
+undo
+expect-dirty false
+set /description dusty
+expect-dirty true
+undo
+expect-dirty false
+redo
+save described.json
+expect-dirty false
+expect-fail set /name [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]
+expect-dirty false
+SCRIPT
+    editor 0 builtin:earth-clear --script session.txt
+    grep -q '"description": "dusty"' described.json || fail "the description edit was not saved"
+    ;;
+  window_screenshot_failures)
+    printf 'window-screenshot w.hdr\n' > hdr.txt
+    editor 1 --script hdr.txt
+    grep -q "hdr.txt:1: w.hdr: a window screenshot is a PNG" <<<"$output" || fail "no message for .hdr"
+    [ ! -e w.hdr ] || fail "w.hdr written"
+    printf 'window-screenshot /nonexistent-skyeditor-dir/w.png\nexpect-dirty false\n' > missing.txt
+    editor 1 --script missing.txt
+    grep -q "missing.txt:1: window screenshot failed: /nonexistent-skyeditor-dir/w.png" <<<"$output" ||
+      fail "no message for an unwritable window screenshot"
+    ;;
+  recent_files_not_regular)
+    cp "$presets/mars.json" mars.json
+    mkdir -p config/skyeditor
+    mkfifo config/skyeditor/recent.json
+    editor 0 mars.json --frames 2
+    rm config/skyeditor/recent.json
+    ln -s /dev/zero config/skyeditor/recent.json
+    editor 0 mars.json --frames 2
+    ;;
+  sizes_past_the_limit)
+    # Refused before any GL work, the editor and its document stay.
+    cat > session.txt <<'SCRIPT'
+set /mie/g 0.7
+expect-fail export e.exr 16384 16384
+expect-fail export e.exr 8192 8193
+expect /mie/g 0.7
+expect-dirty true
+export small.hdr 16 8
+SCRIPT
+    editor 0 --script session.txt
+    grep -q "8192x8193 is 67117056 pixels, more than the 67108864" <<<"$output" || fail "no size message"
+    [ ! -e e.exr ] || fail "e.exr written"
+    [ -s small.hdr ] || fail "the editor did not go on to export"
+    ;;
+  *) fail "unknown case" ;;
+esac
+echo "ok: $case"
