@@ -29,6 +29,15 @@ bool IsKnownPointer(const std::string& pointer) {
          (index == "0" || index == "1" || index == "2");
 }
 
+bool IsUtf8(const std::string& text) {
+  try {
+    (void)Json(text).dump();
+    return true;
+  } catch (const Json::exception&) {
+    return false;
+  }
+}
+
 // The override's value: its JSON, read by the same guarded reader as a file (iterative, depth and
 // size limits, 1e999 refused), or the text itself as a string when it is not JSON. nullopt, with an
 // error naming the pointer, for JSON the reader refuses (too deep, a number beyond a double, too large).
@@ -44,7 +53,14 @@ std::optional<Json> ValueOf(const Override& item, std::vector<Diagnostic>& diagn
   const bool not_json = !value && std::all_of(read.begin(), read.end(), [&](const Diagnostic& d) {
     return d.severity != Severity::kError || syntax(d);
   });
-  if (empty || not_json) return Json(item.value);  // a bare word is a string
+  if (empty || not_json) {  // a bare word is a string, which JSON holds only as UTF-8
+    if (!IsUtf8(item.value)) {
+      diagnostics.push_back({Severity::kError, item.pointer,
+                             "must be JSON or UTF-8 text, got " + internal::Printable(item.value, 60)});
+      return std::nullopt;
+    }
+    return Json(item.value);
+  }
   for (const Diagnostic& d : read) {
     if (d.severity != Severity::kError || syntax(d)) continue;
     Diagnostic error = d;
@@ -56,15 +72,7 @@ std::optional<Json> ValueOf(const Override& item, std::vector<Diagnostic>& diagn
   return std::nullopt;
 }
 
-}  // namespace
-
-std::optional<Override> ParseOverride(std::string_view text) {
-  const std::size_t equals = text.find('=');
-  if (equals == std::string_view::npos || !text.starts_with('/')) return std::nullopt;
-  return Override{std::string(text.substr(0, equals)), std::string(text.substr(equals + 1))};
-}
-
-LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overrides) {
+LoadResult ApplyOverridesOrThrow(const Preset& preset, std::span<const Override> overrides) {
   LoadResult result;
   Json doc = Json::parse(ToJson(preset));
   for (const Override& item : overrides) {
@@ -79,6 +87,24 @@ LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overri
   }
   if (HasErrors(result.diagnostics)) return result;
   return ParsePreset(doc.dump());
+}
+
+}  // namespace
+
+std::optional<Override> ParseOverride(std::string_view text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string_view::npos || !text.starts_with('/')) return std::nullopt;
+  return Override{std::string(text.substr(0, equals)), std::string(text.substr(equals + 1))};
+}
+
+LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overrides) {
+  try {
+    return ApplyOverridesOrThrow(preset, overrides);
+  } catch (const std::exception& error) {  // bad_alloc and the like: an error, as for a file
+    LoadResult result;
+    result.diagnostics.push_back({Severity::kError, "", std::string("cannot apply the overrides: ") + error.what()});
+    return result;
+  }
 }
 
 }  // namespace sky::presets

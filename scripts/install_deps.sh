@@ -7,6 +7,7 @@ packages=(
   libglm-dev nlohmann-json3-dev libboost-dev libcli11-dev libgtest-dev
   libglfw3-dev libimgui-dev libstb-dev libegl-dev libepoxy-dev libtinyexr-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,4 +1,5 @@
-# Tests by layer, labelled for ctest -L: core, presets, ui, cli, layering, gl, gui (the editor under xvfb-run).
+# Tests by layer, labelled for ctest -L: core, presets, ui, cli, layering, gl, gui (the editor under xvfb-run),
+# fuzz (the libFuzzer targets for a bounded time, where clang is installed).
 include(GoogleTest)
 
 function(sky_add_gtest name label)
@@ -17,3 +18,4 @@ add_subdirectory(support)
 add_subdirectory(gl)
 add_subdirectory(renderer)
 add_subdirectory(gui)
+add_subdirectory(fuzz)
