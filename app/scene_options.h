@@ -27,7 +27,8 @@ void AddSceneOptions(CLI::App* command, SceneOptions* options);
 render::Projection ProjectionOf(const SceneOptions& options);
 // Checks --width x --height against the image limits (renderer/image_limits.h) before any GL work;
 // prints "skyeditor NAME: --width W --height H: ..." and returns false when they are too large.
-bool CheckSceneSize(const std::string& command_name, const SceneOptions& options, const CommandContext& context);
+bool CheckSceneSize(const std::string& command_name, const SceneOptions& options,
+                    const CommandContext& context);
 
 // Loads `preset` (a path or builtin:NAME), applies the --set overrides and validates the result,
 // printing every diagnostic as "PRESET: error: ..." on context.err. Returns the scene, or the exit

@@ -65,12 +65,12 @@ void InstallCleanupHandlers() {
   static std::once_flag once;
   std::call_once(once, [] {
     for (const int signal_number : kCleanupSignals) {
-      struct sigaction old{};
+      struct sigaction old {};
       if (sigaction(signal_number, nullptr, &old) != 0 || old.sa_handler != SIG_DFL ||
           (old.sa_flags & SA_SIGINFO) != 0) {
         continue;
       }
-      struct sigaction action{};
+      struct sigaction action {};
       action.sa_handler = RemoveTempFilesAndReraise;
       sigemptyset(&action.sa_mask);
       action.sa_flags = SA_RESETHAND;
@@ -115,8 +115,8 @@ WriteResult WriteFileAtomically(const fs::path& requested, std::string_view byte
     // The rule of the kernel's fs.protected_symlinks, applied whatever the sysctl says: in a sticky,
     // world-writable folder (/tmp) follow a link only when it is ours or the folder owner's, so that
     // another user's planted link cannot aim our write at our own files.
-    struct stat link{};
-    struct stat parent{};
+    struct stat link {};
+    struct stat parent {};
     fs::path link_folder = path.parent_path();
     if (link_folder.empty()) link_folder = ".";
     if (lstat(path.c_str(), &link) == 0 && stat(link_folder.c_str(), &parent) == 0 &&

@@ -22,7 +22,7 @@ ReadResult ReadRegularFile(const std::filesystem::path& path, std::size_t max_by
   // O_NONBLOCK: opening a FIFO without a writer must not hang; it is refused below.
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) return failure("cannot open " + path.string() + ": " + ErrnoText(errno));
-  struct stat info{};
+  struct stat info {};
   if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
     const bool directory = S_ISDIR(info.st_mode);
     close(fd);

@@ -198,7 +198,8 @@ std::optional<nlohmann::ordered_json> ReadJson(std::string_view text, std::vecto
     return std::nullopt;
   }
   if (const std::optional<std::string> encoding = WideEncoding(text)) {
-    diagnostics.push_back({Severity::kError, "", "the text is " + *encoding + ", not UTF-8; save it as UTF-8"});
+    diagnostics.push_back(
+        {Severity::kError, "", "the text is " + *encoding + ", not UTF-8; save it as UTF-8"});
     return std::nullopt;
   }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {

@@ -102,7 +102,8 @@ LoadResult ApplyOverrides(const Preset& preset, std::span<const Override> overri
     return ApplyOverridesOrThrow(preset, overrides);
   } catch (const std::exception& error) {  // bad_alloc and the like: an error, as for a file
     LoadResult result;
-    result.diagnostics.push_back({Severity::kError, "", std::string("cannot apply the overrides: ") + error.what()});
+    result.diagnostics.push_back(
+        {Severity::kError, "", std::string("cannot apply the overrides: ") + error.what()});
     return result;
   }
 }

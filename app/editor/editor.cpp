@@ -457,76 +457,74 @@ void Editor::Handle(const std::vector<ui::Intent>& intents) {
 }
 
 void Editor::HandleOne(const ui::Intent& intent) {
-  {
-    switch (intent.type) {
-      case ui::IntentType::kNew:
-        RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
-        break;
-      case ui::IntentType::kOpen:
-        if (intent.path.empty()) {
-          dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
-        } else {
-          RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kOpenBuiltin:
-        RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
-                                  document_.Dirty()),
-                   guard_.argument());
-        break;
-      case ui::IntentType::kSave:
-        Save({});
-        break;
-      case ui::IntentType::kSaveAs:
-        if (intent.path.empty()) {
-          const std::string name = document_.path().empty()
-                                       ? DefaultSaveDirectory() + "/untitled.json"
-                                       : document_.path();
-          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
-        } else if (Save(intent.path).empty() && save_then_continue_) {
-          save_then_continue_ = false;
-          RunGuarded(guard_.Discard(), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kUndo:
-        Undo();
-        break;
-      case ui::IntentType::kRedo:
-        Redo();
-        break;
-      case ui::IntentType::kScreenshot:
-        Screenshot({});
-        break;
-      case ui::IntentType::kExportEnvironment:
-        ExportEnvironment(intent.path, intent.width, intent.height);
-        break;
-      case ui::IntentType::kResetCamera: {
-        core::Scene scene = document_.scene();
-        scene.camera = preset_camera_;
-        Commit(scene, {});
-        Status("camera of the preset restored");
-        break;
+  switch (intent.type) {
+    case ui::IntentType::kNew:
+      RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
+      break;
+    case ui::IntentType::kOpen:
+      if (intent.path.empty()) {
+        dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
+      } else {
+        RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
       }
-      case ui::IntentType::kQuit:
-        RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
-        break;
-      case ui::IntentType::kUnsavedSave:
-        if (document_.path().empty()) {
-          save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
-          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
-        } else if (Save({}).empty()) {
-          RunGuarded(guard_.Discard(), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kUnsavedDiscard:
-        RunGuarded(guard_.Discard(), guard_.argument());
-        break;
-      case ui::IntentType::kUnsavedCancel:
-        guard_.Cancel();
+      break;
+    case ui::IntentType::kOpenBuiltin:
+      RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
+                                document_.Dirty()),
+                 guard_.argument());
+      break;
+    case ui::IntentType::kSave:
+      Save({});
+      break;
+    case ui::IntentType::kSaveAs:
+      if (intent.path.empty()) {
+        const std::string name = document_.path().empty()
+                                     ? DefaultSaveDirectory() + "/untitled.json"
+                                     : document_.path();
+        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
+      } else if (Save(intent.path).empty() && save_then_continue_) {
         save_then_continue_ = false;
-        Status("cancelled");
-        break;
+        RunGuarded(guard_.Discard(), guard_.argument());
+      }
+      break;
+    case ui::IntentType::kUndo:
+      Undo();
+      break;
+    case ui::IntentType::kRedo:
+      Redo();
+      break;
+    case ui::IntentType::kScreenshot:
+      Screenshot({});
+      break;
+    case ui::IntentType::kExportEnvironment:
+      ExportEnvironment(intent.path, intent.width, intent.height);
+      break;
+    case ui::IntentType::kResetCamera: {
+      core::Scene scene = document_.scene();
+      scene.camera = preset_camera_;
+      Commit(scene, {});
+      Status("camera of the preset restored");
+      break;
     }
+    case ui::IntentType::kQuit:
+      RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
+      break;
+    case ui::IntentType::kUnsavedSave:
+      if (document_.path().empty()) {
+        save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
+        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+      } else if (Save({}).empty()) {
+        RunGuarded(guard_.Discard(), guard_.argument());
+      }
+      break;
+    case ui::IntentType::kUnsavedDiscard:
+      RunGuarded(guard_.Discard(), guard_.argument());
+      break;
+    case ui::IntentType::kUnsavedCancel:
+      guard_.Cancel();
+      save_then_continue_ = false;
+      Status("cancelled");
+      break;
   }
 }
 

@@ -23,9 +23,9 @@ std::vector<std::string> Words(const std::string& line) {
 
 // Each command with too few arguments, alone and inside expect-fail, is an error naming it.
 TEST(CheckScriptCommand, MissingArgumentsAreErrorsOutsideAndInsideExpectFail) {
-  for (const char* line : {"open", "set", "set /mie/g", "drag /mie/g", "expect /mie/g", "expect-dirty", "frames",
-                           "screenshot", "window-screenshot", "apply-cheapest", "export", "export a.exr",
-                           "export a.exr 64", "expect-fail"}) {
+  for (const char* line :
+       {"open", "set", "set /mie/g", "drag /mie/g", "expect /mie/g", "expect-dirty", "frames", "screenshot",
+        "window-screenshot", "apply-cheapest", "export", "export a.exr", "export a.exr 64", "expect-fail"}) {
     SCOPED_TRACE(line);
     const std::string outer = CheckScriptCommand(Words(line));
     EXPECT_NE(outer.find("wrong number of arguments for " + Words(line)[0]), std::string::npos) << outer;
@@ -43,11 +43,13 @@ TEST(CheckScriptCommand, TooManyArgumentsAreErrors) {
 }
 
 TEST(CheckScriptCommand, ArgumentFormsAreChecked) {
-  EXPECT_EQ(CheckScriptCommand(Words("expect-dirty maybe")), "expect-dirty: expected true or false, got \"maybe\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-dirty maybe")),
+            "expect-dirty: expected true or false, got \"maybe\"");
   EXPECT_EQ(CheckScriptCommand(Words("expect-fail expect-dirty TRUE")),
             "expect-fail: expect-dirty: expected true or false, got \"TRUE\"");
   for (const char* frames : {"0", "-1", "2000000000", "1000001", "1e3", "0x10", "abc", "+5"}) {
-    EXPECT_NE(CheckScriptCommand({"frames", frames}).find("frames: expected a whole number of frames from 1 to 1000000"),
+    EXPECT_NE(CheckScriptCommand({"frames", frames})
+                  .find("frames: expected a whole number of frames from 1 to 1000000"),
               std::string::npos)
         << frames;
   }
@@ -59,14 +61,16 @@ TEST(CheckScriptCommand, ArgumentFormsAreChecked) {
   EXPECT_NE(CheckScriptCommand(Words("export e.exr 0x40 32")).find("width"), std::string::npos);
   EXPECT_EQ(CheckScriptCommand(Words("export e.exr 16384 32")), "");
   for (const char* percent : {"0", "-5", "101", "nan", "inf", "5%"}) {
-    EXPECT_NE(CheckScriptCommand({"apply-cheapest", percent}).find("a percentage"), std::string::npos) << percent;
+    EXPECT_NE(CheckScriptCommand({"apply-cheapest", percent}).find("a percentage"), std::string::npos)
+        << percent;
   }
   EXPECT_EQ(CheckScriptCommand(Words("apply-cheapest 2.5")), "");
 }
 
 TEST(CheckScriptCommand, UnknownAndNestedExpectFailAreErrors) {
   EXPECT_EQ(CheckScriptCommand(Words("frobnicate")), "unknown command \"frobnicate\"");
-  EXPECT_EQ(CheckScriptCommand(Words("expect-fail frobnicate 1")), "expect-fail: unknown command \"frobnicate\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail frobnicate 1")),
+            "expect-fail: unknown command \"frobnicate\"");
   EXPECT_EQ(CheckScriptCommand(Words("expect-fail expect-fail open x")),
             "expect-fail: the inner command cannot be expect-fail");
 }
@@ -101,7 +105,9 @@ class FakeEditor : public EditorActions {
   }
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { frames += count; }
-  std::string WindowScreenshot(const std::string& path) override { return path.ends_with(".png") ? "" : "not png"; }
+  std::string WindowScreenshot(const std::string& path) override {
+    return path.ends_with(".png") ? "" : "not png";
+  }
   std::string MeasureAccuracy() override { return {}; }
   bool MeasuringAccuracy() const override { return false; }
   std::string ApplyCheapest(double budget) override {
@@ -162,12 +168,13 @@ TEST(LoadEditorScript, OnlyRegularFilesOfBoundedSizeAreRead) {
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   std::filesystem::create_symlink("/dev/zero", dir.Path() / "zero.txt");
   std::filesystem::create_directory(dir.Path() / "folder");
-  for (const std::filesystem::path& path : {fifo, dir.Path() / "zero.txt", dir.Path() / "folder",
-                                            std::filesystem::path("/dev/zero")}) {
+  for (const std::filesystem::path& path :
+       {fifo, dir.Path() / "zero.txt", dir.Path() / "folder", std::filesystem::path("/dev/zero")}) {
     std::string error;
     EXPECT_EQ(LoadEditorScript(path.string(), &error), nullptr) << path;
     EXPECT_NE(error.find(path.string()), std::string::npos) << error;
-    EXPECT_TRUE(error.find("not a regular file") != std::string::npos || error.find("Is a directory") != std::string::npos)
+    EXPECT_TRUE(error.find("not a regular file") != std::string::npos ||
+                error.find("Is a directory") != std::string::npos)
         << error;
   }
   {

@@ -59,10 +59,12 @@ inline std::string CheckOverrideText(std::string_view data) {
   for (std::size_t start = 0; start <= data.size();) {
     std::size_t end = data.find('\n', start);
     if (end == std::string_view::npos) end = data.size();
-    if (const auto parsed = presets::ParseOverride(data.substr(start, end - start))) overrides.push_back(*parsed);
+    if (const auto parsed = presets::ParseOverride(data.substr(start, end - start)))
+      overrides.push_back(*parsed);
     start = end + 1;
   }
-  if (std::string problem = CheckLoaded(presets::ApplyOverrides(presets::Preset{}, overrides)); !problem.empty()) {
+  if (std::string problem = CheckLoaded(presets::ApplyOverrides(presets::Preset{}, overrides));
+      !problem.empty()) {
     return problem;
   }
   const presets::LoadResult base = presets::ParsePreset(
@@ -112,7 +114,8 @@ inline std::string CheckScriptText(std::string_view data) {
   while (!script->Done()) {
     const std::string failure = script->Step(editor);
     if (!editor.problem.empty()) return editor.problem;
-    if (!failure.empty()) return failure.starts_with("fuzz.txt:") ? std::string() : "a failure without FILE:LINE";
+    if (!failure.empty())
+      return failure.starts_with("fuzz.txt:") ? std::string() : "a failure without FILE:LINE";
   }
   return {};
 }

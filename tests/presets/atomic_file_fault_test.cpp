@@ -4,9 +4,9 @@
 #include "presets/atomic_file.h"
 
 #include <signal.h>
-#include <time.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -108,7 +108,8 @@ TEST(TempFileCleanup, ASignalDuringLargeWritesLeavesNoTemporaryAndAWholeTarget) 
     ASSERT_TRUE(WIFSIGNALED(status)) << "status " << status;
     EXPECT_EQ(WTERMSIG(status), signal_number);
     std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir.Path())) names.push_back(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(dir.Path()))
+      names.push_back(entry.path().filename().string());
     EXPECT_EQ(names, std::vector<std::string>{"out.exr"});
     const std::string bytes = ReadFile(target);
     EXPECT_TRUE(bytes == old_bytes || bytes == new_bytes) << "a torn target of " << bytes.size() << " bytes";
@@ -173,7 +174,8 @@ TEST(WriteFileAtomically, AReadOnlyTargetIsNotReplaced) {
   EXPECT_NE(result.error.find("read-only"), std::string::npos) << result.error;
   EXPECT_EQ(ReadFile(path), "keep me");
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir.Path())) names.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(dir.Path()))
+    names.push_back(entry.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"locked.png"});
   // Through a link as well.
   fs::create_symlink(path, dir.Path() / "link.png");

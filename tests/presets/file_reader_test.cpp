@@ -44,9 +44,9 @@ TEST(ReadRegularFile, RefusesWhatIsNotARegularFile) {
   std::filesystem::create_symlink("/dev/zero", dir.Path() / "zero-link");
   std::filesystem::create_symlink(fifo, dir.Path() / "fifo-link");
   std::filesystem::create_directory(dir.Path() / "folder");
-  for (const std::filesystem::path& path : {fifo, dir.Path() / "zero-link", dir.Path() / "fifo-link",
-                                            std::filesystem::path("/dev/zero"), std::filesystem::path("/dev/null"),
-                                            dir.Path() / "folder"}) {
+  for (const std::filesystem::path& path :
+       {fifo, dir.Path() / "zero-link", dir.Path() / "fifo-link", std::filesystem::path("/dev/zero"),
+        std::filesystem::path("/dev/null"), dir.Path() / "folder"}) {
     SCOPED_TRACE(path.string());
     const ReadResult read = WithinSeconds([&] { return ReadRegularFile(path, 1 << 20, "a test file"); });
     EXPECT_FALSE(read.Ok());
@@ -79,7 +79,8 @@ TEST(LoadPresetFile, ALinkToDevZeroIsRefusedWithoutReading) {
   std::filesystem::create_symlink("/dev/zero", dir.Path() / "zero.json");
   const ReadResult outcome = WithinSeconds([&] {
     const LoadResult loaded = LoadPresetFile(dir.Path() / "zero.json");
-    return ReadResult{{}, loaded.Ok() || loaded.diagnostics.empty() ? "loaded" : loaded.diagnostics[0].message};
+    return ReadResult{{},
+                      loaded.Ok() || loaded.diagnostics.empty() ? "loaded" : loaded.diagnostics[0].message};
   });
   EXPECT_NE(outcome.error.find("not a regular file"), std::string::npos) << outcome.error;
 }

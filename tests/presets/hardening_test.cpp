@@ -42,7 +42,8 @@ TEST(ApplyOverrides, ADeeplyNestedValueIsAnErrorNotACrash) {
       SCOPED_TRACE(pointer + " depth " + std::to_string(depth));
       const LoadResult arrays = Apply(pointer, std::string(depth, '[') + std::string(depth, ']'));
       EXPECT_FALSE(arrays.Ok());
-      EXPECT_NE(ErrorsOf(arrays).find("nesting is deeper than 64 levels"), std::string::npos) << ErrorsOf(arrays);
+      EXPECT_NE(ErrorsOf(arrays).find("nesting is deeper than 64 levels"), std::string::npos)
+          << ErrorsOf(arrays);
       std::string objects;
       for (std::size_t i = 0; i < depth; ++i) objects += "{\"a\":";
       objects += '1';
@@ -62,19 +63,21 @@ TEST(ApplyOverrides, NumbersBeyondADoubleSayFiniteNumberLikeAFile) {
 }
 
 TEST(ApplyOverrides, DuplicateKeysAndBareWordsAndEmptyText) {
-  EXPECT_NE(ErrorsOf(Apply("/name", R"({"a": 1, "a": 2})")).find("/name/a: duplicate key"), std::string::npos);
+  EXPECT_NE(ErrorsOf(Apply("/name", R"({"a": 1, "a": 2})")).find("/name/a: duplicate key"),
+            std::string::npos);
   const LoadResult word = Apply("/name", "not json [");
   ASSERT_TRUE(word.Ok()) << ErrorsOf(word);
   EXPECT_EQ(word.preset->name, "not json [");
   const LoadResult empty = Apply("/description", "");
   ASSERT_TRUE(empty.Ok()) << ErrorsOf(empty);
   EXPECT_EQ(empty.preset->description, "");
-  EXPECT_NE(ErrorsOf(Apply("/mie/g", "abc")).find("/mie/g: must be a number, got \"abc\""), std::string::npos);
+  EXPECT_NE(ErrorsOf(Apply("/mie/g", "abc")).find("/mie/g: must be a number, got \"abc\""),
+            std::string::npos);
 }
 
 TEST(ApplyOverrides, KeepsUnknownKeysWhateverTheirNumberNotation) {
-  const LoadResult loaded = ParsePreset(
-      PresetText(R"("sun": {"x": 1e5, "y": 1E-7, "z": -0, "w": 12345678901234567890}, "extra": {"n": [1e5, 2.5e300]})"));
+  const LoadResult loaded = ParsePreset(PresetText(
+      R"("sun": {"x": 1e5, "y": 1E-7, "z": -0, "w": 12345678901234567890}, "extra": {"n": [1e5, 2.5e300]})"));
   ASSERT_TRUE(loaded.Ok()) << ErrorsOf(loaded);
   const Override item{"/mie/g", "0.5"};
   const LoadResult applied = ApplyOverrides(*loaded.preset, std::span(&item, 1));
@@ -121,8 +124,10 @@ TEST(ParsePreset, Utf16AndUtf32AreNamed) {
     for (const bool big : {false, true}) {
       for (const bool bom : {false, true}) {
         const LoadResult result = ParsePreset(Widen(text, width, big, bom));
-        const std::string expected = std::string(width == 2 ? "UTF-16" : "UTF-32") + (big ? " (big" : " (little");
-        EXPECT_NE(ErrorsOf(result).find(expected), std::string::npos) << width << big << bom << ErrorsOf(result);
+        const std::string expected =
+            std::string(width == 2 ? "UTF-16" : "UTF-32") + (big ? " (big" : " (little");
+        EXPECT_NE(ErrorsOf(result).find(expected), std::string::npos)
+            << width << big << bom << ErrorsOf(result);
         EXPECT_NE(ErrorsOf(result).find("save it as UTF-8"), std::string::npos);
       }
     }
@@ -168,7 +173,8 @@ TEST(ParsePreset, APresetWhoseSavedFormBreaksALimitIsRefusedAtLoad) {
   // 256 unknown keys in a section: the saved form adds the section's fields (more than 256 keys).
   const LoadResult many = ParsePreset(PresetText("\"sun\": {" + UnknownMembers(256, "1") + "}"));
   EXPECT_FALSE(many.Ok());
-  EXPECT_NE(ErrorsOf(many).find("an object may have at most 256 keys once saved"), std::string::npos) << ErrorsOf(many);
+  EXPECT_NE(ErrorsOf(many).find("an object may have at most 256 keys once saved"), std::string::npos)
+      << ErrorsOf(many);
   // 250 unknown keys and the 6 fields of sun: 256, saved and reloaded fine.
   ExpectSavesAndReloads(PresetText("\"sun\": {" + UnknownMembers(250, "1") + "}"));
 
@@ -178,7 +184,8 @@ TEST(ParsePreset, APresetWhoseSavedFormBreaksALimitIsRefusedAtLoad) {
   ASSERT_EQ(big.size(), (1u << 20) - 1);
   const LoadResult large = ParsePreset(big);
   EXPECT_FALSE(large.Ok());
-  EXPECT_NE(ErrorsOf(large).find("saved, this preset would be "), std::string::npos) << ErrorsOf(large).substr(0, 300);
+  EXPECT_NE(ErrorsOf(large).find("saved, this preset would be "), std::string::npos)
+      << ErrorsOf(large).substr(0, 300);
 }
 
 TEST(ApplyOverrides, ADescriptionTooLargeToSaveIsRefused) {
