@@ -32,6 +32,7 @@
 #include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/gl/framebuffer.h"
 #include "renderer/gl/query.h"
 #include "renderer/gl/readback.h"
 #include "renderer/gl/texture.h"
@@ -630,6 +631,9 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   try {
     renderer_->Render(scene, width, height, render::Projection::kPerspective);
   } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    gl::Framebuffer::BindDefault();
     frame_time_.End();
     rendered_scene_ = scene;
     rendered_width_ = fb_width;
@@ -893,7 +897,16 @@ void Editor::Frame() {
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb_width, fb_height);
-  if (fb_width > 0 && fb_height > 0) RenderScene(fb_width, fb_height);
+  if (fb_width > 0 && fb_height > 0) {
+    try {
+      RenderScene(fb_width, fb_height);
+    } catch (const std::exception& error) {  // e.g. a GL error in the blit: report it, keep the document
+      while (glGetError() != GL_NO_ERROR) {
+      }
+      gl::Framebuffer::BindDefault();
+      Status(std::string("drawing the viewport failed: ") + error.what(), true);
+    }
+  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (!window_shot_.empty()) {
     WriteWindowShot(window_shot_, fb_width, fb_height);
