@@ -15,15 +15,17 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 export XDG_CONFIG_HOME="$work/config"
 fail() { echo "FAIL: $case: $*"; exit 1; }
-# editor EXPECTED_CODE ARGS...: runs the editor at 64x64, prints its output into $output.
+# editor EXPECTED_CODE ARGS...: runs the editor at 64x64, prints its output into $output. The editor's
+# exit code is printed inside xvfb-run, which can fail its own clean-up when a program exits at once.
 editor() {
   local expected=$1
   shift
-  output=$(timeout 120 xvfb-run -a -s "-screen 0 640x480x24" "$skyeditor" --size 64x64 "$@" 2>&1)
+  output=$(timeout 120 xvfb-run -a -s "-screen 0 640x480x24" \
+    sh -c '"$@"; echo "editor exit code $?"' sh "$skyeditor" --size 64x64 "$@" 2>&1)
   local code=$?
   printf '%s\n' "$output"
   [ "$code" -ne 124 ] || fail "timed out (a hang)"
-  [ "$code" -eq "$expected" ] || fail "exit code $code, expected $expected"
+  grep -q "^editor exit code $expected\$" <<<"$output" || fail "expected exit code $expected"
 }
 
 case $case in
