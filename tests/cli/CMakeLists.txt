@@ -202,3 +202,9 @@ endforeach()
 add_test(NAME cli.hostile_render_read_only_target COMMAND bash "${SKY_HOSTILE_CHECK}" ${SKY_BIN} render_read_only_target)
 set_tests_properties(cli.hostile_render_read_only_target PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
                                                                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+# A signal during render's write (tests/cli/signal_check.sh): no temporary file, the old target, the signal's status.
+foreach(sig TERM HUP)
+  add_test(NAME cli.signal_${sig}_during_write COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/signal_check.sh" ${SKY_BIN} ${sig})
+  set_tests_properties(cli.signal_${sig}_during_write PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+                                                                 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endforeach()
