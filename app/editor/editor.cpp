@@ -29,6 +29,7 @@
 #include "app/image_io.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
+#include "presets/file_reader.h"
 #include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
@@ -48,6 +49,7 @@ namespace {
 
 constexpr float kInspectorWidth = 430.0f;
 constexpr float kStatusHeight = 28.0f;
+constexpr std::size_t kMaxLayoutBytes = 1u << 20;  // imgui.ini larger than this is ignored unread
 
 // GPU time of each rendered scene frame from a GL_TIMESTAMP pair (the same bracket as `bench`, which
 // also counts llvmpipe's deferred rasterization), read a few frames later without stalling.
@@ -143,6 +145,7 @@ class Editor final : public EditorActions {
  private:
   void Start();
   void Shutdown();
+  void SaveLayout();  // ImGui's window layout to imgui.ini in the settings folder
   void Frame();
   void HandleViewportInput();
   void HandleShortcuts();
@@ -247,9 +250,13 @@ void Editor::Start() {
     std::error_code error;
     std::filesystem::create_directories(config, error);
     ini_path_ = (config / "imgui.ini").string();
-    ImGui::GetIO().IniFilename = ini_path_.c_str();
-  } else {
-    ImGui::GetIO().IniFilename = nullptr;
+  }
+  // ImGui's own ini reader would fopen a FIFO and block: the layout goes through the guarded reader
+  // and the atomic writer instead (SaveLayout), and ImGui never touches the file itself.
+  ImGui::GetIO().IniFilename = nullptr;
+  if (!ini_path_.empty()) {
+    const presets::ReadResult layout = presets::ReadRegularFile(ini_path_, kMaxLayoutBytes, "an ImGui layout file");
+    if (layout.Ok()) ImGui::LoadIniSettingsFromMemory(layout.text.data(), layout.text.size());
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
   ImGui::StyleColorsDark();
@@ -261,8 +268,18 @@ void Editor::Start() {
   for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) builtin_names_.push_back(info.name);
 }
 
+void Editor::SaveLayout() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.WantSaveIniSettings = false;
+  if (ini_path_.empty()) return;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  presets::WriteFileAtomically(ini_path_, std::string_view(text, size));  // best effort, as ImGui's own
+}
+
 void Editor::Shutdown() {
   if (imgui_ready_) {
+    SaveLayout();
     renderer_.reset();
     capture_renderer_.reset();
     accuracy_renderer_.reset();
@@ -913,6 +930,7 @@ void Editor::Frame() {
     window_shot_.clear();
   }
   glfwSwapBuffers(window_);
+  if (ImGui::GetIO().WantSaveIniSettings) SaveLayout();
   ++frames_done_;
   renderer_->timer().Poll();
 }

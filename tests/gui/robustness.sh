@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The editor under hostile input and faults, under xvfb-run in a fresh folder (also $XDG_CONFIG_HOME):
 #   robustness.sh SKYEDITOR PRESETS_DIR CASE
-# Cases: non_utf8_paths, name_is_an_edit, window_screenshot_failures, recent_files_not_regular,
+# Cases: non_utf8_paths, name_is_an_edit, window_screenshot_failures, recent_files_not_regular (and imgui.ini),
 # sizes_past_the_limit. Each asserts exit codes, messages and files; a hang fails through `timeout`.
 # Exit 77 (skipped) only when xvfb-run is missing.
 set -u
@@ -77,6 +77,15 @@ SCRIPT
     rm config/skyeditor/recent.json
     ln -s /dev/zero config/skyeditor/recent.json
     editor 0 mars.json --frames 2
+    # ImGui's layout file is read the same way (and a FIFO is not written to either).
+    rm -f config/skyeditor/recent.json config/skyeditor/imgui.ini
+    mkfifo config/skyeditor/imgui.ini
+    editor 0 mars.json --frames 2
+    [ -p config/skyeditor/imgui.ini ] || fail "the imgui.ini FIFO was replaced"
+    grep -q "mars.json" config/skyeditor/recent.json || fail "recent.json not written"
+    rm config/skyeditor/imgui.ini
+    editor 0 mars.json --frames 2
+    [ -f config/skyeditor/imgui.ini ] || fail "no imgui.ini written at the end"
     ;;
   sizes_past_the_limit)
     # Refused before any GL work, the editor and its document stay.
