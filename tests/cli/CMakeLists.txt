@@ -194,17 +194,23 @@ endforeach()
 # image-size limits, non-regular files for every reader, script arguments outer and inside expect-fail,
 # NUL and UTF-16 text, a read-only -o target. Each case asserts the exit code and the message.
 set(SKY_HOSTILE_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/hostile_check.sh")
+# The GL skip pattern: SKY_GL_SKIP_OUTPUT where the tree defines it (empty under SKY_REQUIRE_GL=1).
+if(DEFINED SKY_GL_SKIP_OUTPUT)
+  set(sky_reliability_gl_skip "${SKY_GL_SKIP_OUTPUT}")
+else()
+  set(sky_reliability_gl_skip "no OpenGL context")
+endif()
 foreach(case deep_set_value set_huge_number integers_are_decimal size_limits presets_print_empty
              validate_nul_and_utf16 readers_refuse_non_regular_files script_arguments)
   add_test(NAME cli.hostile_${case} COMMAND bash "${SKY_HOSTILE_CHECK}" ${SKY_BIN} ${case})
   set_tests_properties(cli.hostile_${case} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
 add_test(NAME cli.hostile_render_read_only_target COMMAND bash "${SKY_HOSTILE_CHECK}" ${SKY_BIN} render_read_only_target)
-set_tests_properties(cli.hostile_render_read_only_target PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+set_tests_properties(cli.hostile_render_read_only_target PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${sky_reliability_gl_skip}"
                                                                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 # A signal during render's write (tests/cli/signal_check.sh): no temporary file, the old target, the signal's status.
 foreach(sig TERM HUP)
   add_test(NAME cli.signal_${sig}_during_write COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/signal_check.sh" ${SKY_BIN} ${sig})
-  set_tests_properties(cli.signal_${sig}_during_write PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+  set_tests_properties(cli.signal_${sig}_during_write PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${sky_reliability_gl_skip}"
                                                                  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endforeach()

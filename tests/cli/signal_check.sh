@@ -25,7 +25,11 @@ for attempt in 1 2 3; do
   done
   wait "$pid"
   code=$?
-  grep -q "no OpenGL context" log.txt && { cat log.txt; exit 0; }
+  if grep -q "no OpenGL context" log.txt; then  # the skip pattern, a failure under SKY_REQUIRE_GL=1 (CI)
+    cat log.txt
+    [ "${SKY_REQUIRE_GL:-}" = 1 ] && fail "no OpenGL context and SKY_REQUIRE_GL=1"
+    exit 0
+  fi
   if [ "$seen" -eq 0 ]; then  # the write was over before a poll saw it: try again
     printf 'old' > out.exr
     continue

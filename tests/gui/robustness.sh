@@ -3,10 +3,14 @@
 #   robustness.sh SKYEDITOR PRESETS_DIR CASE
 # Cases: non_utf8_paths, name_is_an_edit, window_screenshot_failures, recent_files_not_regular (and imgui.ini),
 # sizes_past_the_limit. Each asserts exit codes, messages and files; a hang fails through `timeout`.
-# Exit 77 (skipped) only when xvfb-run is missing.
+# Exit 77 (skipped) only when xvfb-run is missing, and 1 then with SKY_REQUIRE_GL=1 (CI).
 set -u
 skyeditor=$1 presets=$2 case=$3
 if ! command -v xvfb-run >/dev/null; then
+  if [ "${SKY_REQUIRE_GL:-}" = 1 ]; then
+    echo "FAIL: xvfb-run not found (scripts/install_deps.sh installs xvfb) and SKY_REQUIRE_GL=1"
+    exit 1
+  fi
   echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
   exit 77
 fi
