@@ -11,6 +11,7 @@
 
 #include "renderer/core/geometry.h"
 #include "renderer/gl/readback.h"
+#include "renderer/render_size.h"
 
 namespace sky::render {
 namespace {
@@ -299,22 +300,6 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   } else {
     report_.skipped.emplace_back(kAerialPerspectivePass);
   }
-}
-
-std::string CheckRenderSize(int width, int height) {
-  if (std::string error = CheckImageSize(width, height); !error.empty()) return error;
-  GLint texture = 0;
-  GLint renderbuffer = 0;
-  GLint viewport[2] = {0, 0};
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
-  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
-  const GLint most = std::min({texture, renderbuffer, viewport[0], viewport[1]});
-  if (width > most || height > most) {
-    return "image size " + std::to_string(width) + "x" + std::to_string(height) + ": this OpenGL driver renders at most " +
-           std::to_string(most) + " pixels a side (GL_MAX_TEXTURE_SIZE, GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS)";
-  }
-  return {};
 }
 
 void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projection projection) {

@@ -15,7 +15,6 @@
 #include "renderer/gl/texture.h"
 #include "renderer/gl/uniform_buffer.h"
 #include "renderer/gl/vertex_array.h"
-#include "renderer/image_limits.h"
 #include "renderer/sky_params.h"
 #include "renderer/terrain_mesh_buffers.h"
 
@@ -90,10 +89,6 @@ struct RendererOverrides {
   bool direct_sky_march = false;  // lut: march every sky pixel even where the sky-view LUT would serve
 };
 
-// CheckImageSize, then the current context's GL_MAX_TEXTURE_SIZE, GL_MAX_RENDERBUFFER_SIZE and
-// GL_MAX_VIEWPORT_DIMS. Empty when width x height can be rendered; otherwise why not. Needs a context.
-std::string CheckRenderSize(int width, int height);
-
 class SkyRenderer {
  public:
   // Builds nothing yet: programs are compiled on first use, targets sized on the first Render.
@@ -107,7 +102,7 @@ class SkyRenderer {
   // each timed. The targets are re-created only when the size changes, the terrain mesh only when the
   // terrain or the planet radius change. Equirect images draw no terrain (its triangles would need
   // splitting at the seam and poles), only the planet's ground.
-  // Throws std::invalid_argument, before any GL allocation, for a size CheckRenderSize refuses.
+  // Throws std::invalid_argument for a non-positive size.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
 
   // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).

@@ -37,6 +37,7 @@
 #include "renderer/gl/query.h"
 #include "renderer/gl/readback.h"
 #include "renderer/gl/texture.h"
+#include "renderer/render_size.h"
 #include "renderer/sky_renderer.h"
 #include "ui/accuracy_panel.h"
 #include "ui/camera_control.h"
