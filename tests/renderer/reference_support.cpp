@@ -77,32 +77,43 @@ core::Scene HighSamples(core::Scene scene, core::Method method) {
   return scene;
 }
 
+void ExpectWithinMeasured(const ErrorStats& stats, const MeasuredError& measured, const std::string& what) {
+  EXPECT_LE(stats.median, Bound(measured.median))
+      << what << ": median " << 100.0 * stats.median << " %, measured " << 100.0 * measured.median << " %";
+  EXPECT_LE(stats.p95, Bound(measured.p95))
+      << what << ": p95 " << 100.0 * stats.p95 << " %, measured " << 100.0 * measured.p95 << " %";
+}
+
 std::vector<NamedScene> ReferenceCases() {
+  // Measured figures (median, p95 as fractions): raymarch 256 x 64, then lut (single scattering).
   std::vector<NamedScene> cases;
-  for (const char* name : {"earth-clear", "earth-sunset", "earth-hazy", "mars"}) {
-    cases.push_back({name, Builtin(name)});
-  }
+  const auto add = [&](const std::string& name, const core::Scene& scene, MeasuredError raymarch,
+                       MeasuredError lut) { cases.push_back({name, scene, raymarch, lut}); };
+  add("earth-clear", Builtin("earth-clear"), {1.00e-4, 1.74e-4}, {2.19e-4, 7.53e-4});
+  add("earth-sunset", Builtin("earth-sunset"), {2.17e-4, 2.46e-4}, {4.60e-4, 1.046e-3});
+  add("earth-hazy", Builtin("earth-hazy"), {2.96e-4, 1.107e-3}, {1.541e-3, 1.744e-3});
+  add("mars", Builtin("mars"), {2.27e-4, 3.08e-4}, {3.11e-4, 1.685e-3});
   core::Scene sun_1 = SkyOnly();
   sun_1.sun.elevation_deg = 1.0;
-  cases.push_back({"sun_at_1deg", sun_1});
+  add("sun_at_1deg", sun_1, {1.93e-4, 7.43e-4}, {8.66e-4, 1.156e-3});
   core::Scene sun_minus_2 = SkyOnly();
   sun_minus_2.sun.elevation_deg = -2.0;
-  cases.push_back({"sun_at_minus_2deg", sun_minus_2});
+  add("sun_at_minus_2deg", sun_minus_2, {2.21e-4, 5.60e-4}, {7.29e-4, 1.159e-3});
   core::Scene at_80km = SkyOnly();
   at_80km.camera.position_km = {0.0, 80.0, 0.0};
-  cases.push_back({"camera_at_80km", at_80km});
+  add("camera_at_80km", at_80km, {0.5e-5, 2.10e-4}, {0.5e-5, 2.17e-4});
   core::Scene at_1000km = SkyOnly();
   at_1000km.camera.position_km = {0.0, 1000.0, 0.0};
-  cases.push_back({"camera_at_1000km", at_1000km});
+  add("camera_at_1000km", at_1000km, {1.69e-4, 1.91e-4}, {1.76e-4, 2.11e-4});
   core::Scene mie_only = SkyOnly();
   mie_only.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
   mie_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  cases.push_back({"mie_only", mie_only});
+  add("mie_only", mie_only, {0.35e-4, 0.69e-4}, {1.18e-4, 2.671e-3});
   core::Scene rayleigh_only = SkyOnly();
   rayleigh_only.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  cases.push_back({"rayleigh_only", rayleigh_only});
+  add("rayleigh_only", rayleigh_only, {0.96e-4, 1.38e-4}, {1.30e-4, 7.50e-4});
   return cases;
 }
 
@@ -115,41 +126,40 @@ std::vector<NamedScene> StiffCases() {
   core::Scene thin;
   thin.atmosphere.rayleigh.scale_height_km = 0.001;
   thin.atmosphere.mie.scale_height_km = 0.001;
-  cases.push_back({"scale_height_1m", thin});
+  cases.push_back({"scale_height_1m", thin, {}, {}});
   core::Scene dense;
   dense.atmosphere.rayleigh.scattering_per_km = core::Rgb(10.0);
   dense.atmosphere.mie.scattering_per_km = core::Rgb(10.0);
   dense.atmosphere.mie.absorption_per_km = core::Rgb(10.0);
   dense.atmosphere.ozone.absorption_per_km = core::Rgb(10.0);
-  cases.push_back({"coefficients_10_per_km", dense});
+  cases.push_back({"coefficients_10_per_km", dense, {}, {}});
   for (const double g : {0.999, -0.999}) {
     for (const core::MiePhase phase : {core::MiePhase::kCornetteShanks, core::MiePhase::kHenyeyGreenstein}) {
       core::Scene scene;
       scene.atmosphere.mie.g = g;
       scene.atmosphere.mie.phase = phase;
       cases.push_back({std::string(g > 0 ? "g_plus" : "g_minus") +
-                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"),
-                       scene});
+                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"), scene, {}, {}});
     }
   }
   core::Scene on_ground;
   on_ground.camera.position_km = {0.0, 0.0, 0.0};
-  cases.push_back({"camera_on_ground", on_ground});
+  cases.push_back({"camera_on_ground", on_ground, {}, {}});
   core::Scene below_ground;
   below_ground.camera.position_km = {0.0, -5.0, 0.0};
-  cases.push_back({"camera_below_ground", below_ground});
+  cases.push_back({"camera_below_ground", below_ground, {}, {}});
   core::Scene limb;
   limb.camera.position_km = {0.0, 10000.0, 0.0};
   limb.camera.pitch_deg = -35.0;
-  cases.push_back({"camera_at_10000km_limb", limb});
+  cases.push_back({"camera_at_10000km_limb", limb, {}, {}});
   core::Scene tiny;
   tiny.atmosphere.planet.radius_km = 1.0;
   tiny.atmosphere.planet.atmosphere_height_km = 0.1;
   tiny.camera.position_km = {0.0, 0.01, 0.0};
-  cases.push_back({"planet_1km", tiny});
+  cases.push_back({"planet_1km", tiny, {}, {}});
   core::Scene huge;
   huge.atmosphere.planet.radius_km = 1e6;
-  cases.push_back({"planet_1e6km", huge});
+  cases.push_back({"planet_1e6km", huge, {}, {}});
   return cases;
 }
 

@@ -46,13 +46,29 @@ ErrorStats CompareWithReference(const core::Scene& scene, const RendererOverride
 // 256 view and 64 light samples, no sun disk, the given method.
 core::Scene HighSamples(core::Scene scene, core::Method method = core::Method::kRaymarch);
 
+// Errors measured on llvmpipe (Mesa 22.3, 2026-12-15) for a case, as fractions (not percent).
+struct MeasuredError {
+  double median = 0.0;
+  double p95 = 0.0;
+};
+
 struct NamedScene {
   std::string name;
   core::Scene scene;
+  MeasuredError raymarch;  // HighSamples(scene) with the raymarch
+  MeasuredError lut;       // HighSamples(scene, kLut), multiple scattering off
 };
 
+// The bound a measured figure is held to: 3x the measured error plus 1e-5 (0.001 %, a floor for the
+// figures near zero). A 0.5 % change of any scattering term moves the errors of the cases it matters in
+// well past it (docs/testing.md, the mutation check), while other drivers' float rounding keeps room.
+inline double Bound(double measured) { return 3.0 * measured + 1e-5; }
+
+// EXPECT_LE of the statistics against Bound of the measured figures, with `what` in the message.
+void ExpectWithinMeasured(const ErrorStats& stats, const MeasuredError& measured, const std::string& what);
+
 // The built-in presets (terrain off) and the extra cases: sun at 1 and -2 degrees, camera at 80 and
-// 1000 km, Mie only, Rayleigh only.
+// 1000 km, Mie only, Rayleigh only, each with its measured errors for both methods.
 std::vector<NamedScene> ReferenceCases();
 // Stiff and extreme scenes (default terrain on): 1 m scale heights, coefficients of 10/km, |g| = 0.999
 // with both phases, cameras on and below the ground and at 10000 km, 1 km and 1e6 km planets.

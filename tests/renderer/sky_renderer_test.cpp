@@ -38,37 +38,49 @@ using test::SkyOnly;
 
 class ReferenceTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
 
-// Tolerances: median relative error <= 1%, 95th percentile <= 3%. The GPU computes in float32
-// (altitudes ~1e-4 km, sums of 256 segments) and with a finite number of segments (256 along the
-// view, 64 toward the sun) sampled at their midpoints, so it cannot match the 1e-8 quadrature of
-// the reference. Measured on llvmpipe: median <= 0.03 %, p95 <= 0.1 % (printed per case); the
-// bounds leave room for other drivers' float transcendentals and for coarser future schemes.
+// Each case is held at 3x its measured error (test::Bound; the figures are in ReferenceCases,
+// tests/renderer/reference_support.cpp). What the GPU cannot match is the 1e-8 quadrature of the
+// reference: it computes in float32 (altitudes ~1e-4 km, sums of 256 segments) with a finite number of
+// segments (256 along the view, 64 toward the sun) sampled at their midpoints; that floor is 0.0005 %
+// to 0.03 % median here, so a 0.5 % change in any scattering term stands out.
 TEST_P(ReferenceTest, MatchesCpuReference) {
   const ErrorStats stats = CompareWithReference(HighSamples(GetParam().scene));
-  std::printf("%s: %d probes, median %.4f%%, p95 %.4f%%\n", GetParam().name.c_str(), stats.probes,
+  std::printf("%s: %d probes, median %.5f%%, p95 %.5f%%\n", GetParam().name.c_str(), stats.probes,
               100.0 * stats.median, 100.0 * stats.p95);
   EXPECT_GT(stats.probes, 20);
-  EXPECT_LE(stats.median, 0.01);
-  EXPECT_LE(stats.p95, 0.03);
+  test::ExpectWithinMeasured(stats, GetParam().raymarch, GetParam().name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
                          [](const auto& info) { return test::TestName(info.param.name); });
 
 // Error against the reference falls as the sample counts grow (earth-sunset: the light march
-// matters at a low sun).
+// matters at a low sun), and each count stays near its measured error (median, p95): (8, 2) 31.8 %,
+// 47.4 %; (32, 8), the defaults, 1.60 %, 2.82 %; (128, 32) 0.095 %, 0.228 %. Held at 3x (the coarse
+// counts, whose error is the scheme's and not the float's, at 1.25x: a 0.5 % change of a term moves
+// them by about that much of their own size).
 TEST_F(GlTest, ErrorFallsWithSamples) {
   core::Scene scene = Builtin("earth-sunset");
   scene.render.method = core::Method::kRaymarch;
   scene.sun.show_disk = false;
+  struct Step {
+    int view, light;
+    test::MeasuredError measured;
+    double factor;
+  };
+  const Step steps[] = {{8, 2, {0.3183, 0.4741}, 1.25}, {32, 8, {1.604e-2, 2.821e-2}, 1.25},
+                        {128, 32, {0.952e-3, 2.279e-3}, 3.0}};
   std::vector<double> medians;
-  for (const auto& [view, light] : {std::pair{8, 2}, std::pair{32, 8}, std::pair{128, 32}}) {
-    scene.render.view_samples = view;
-    scene.render.light_samples = light;
+  for (const Step& step : steps) {
+    scene.render.view_samples = step.view;
+    scene.render.light_samples = step.light;
     const ErrorStats stats = CompareWithReference(scene);
-    std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", view, light, 100.0 * stats.median,
+    std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", step.view, step.light, 100.0 * stats.median,
                 100.0 * stats.p95);
     medians.push_back(stats.median);
+    EXPECT_LE(stats.median, step.factor * step.measured.median) << step.view << " x " << step.light;
+    EXPECT_LE(stats.p95, step.factor * step.measured.p95) << step.view << " x " << step.light;
+    EXPECT_GE(stats.median, step.measured.median / step.factor) << step.view << " x " << step.light;
   }
   EXPECT_GT(medians[0], medians[1]);
   EXPECT_GT(medians[1], medians[2]);
@@ -226,10 +238,11 @@ TEST_F(GlTest, PerspectiveMatchesCpuReference) {
                        glm::length(ref));
     }
   }
-  std::printf("perspective: %zu probes, median %.4f%%, p95 %.4f%%\n", errors.size(),
+  std::printf("perspective: %zu probes, median %.5f%%, p95 %.5f%%\n", errors.size(),
               100.0 * Percentile(errors, 0.5), 100.0 * Percentile(errors, 0.95));
-  EXPECT_LE(Percentile(errors, 0.5), 0.01);
-  EXPECT_LE(Percentile(errors, 0.95), 0.03);
+  // Measured on llvmpipe: median 0.0090 %, p95 0.0177 %.
+  test::ExpectWithinMeasured({Percentile(errors, 0.5), Percentile(errors, 0.95), 0}, {0.90e-4, 1.77e-4},
+                             "perspective");
 }
 
 }  // namespace
