@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/core/geometry.h"
+#include "renderer/core/path_tracer.h"
 #include "renderer/core/reference_integrator.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
@@ -74,20 +75,16 @@ std::vector<double> RelativeDifferences(const std::vector<float>& a, const std::
 
 class LutReferenceTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
 
-// Tolerances as for the raymarch: median relative error <= 1%, 95th percentile <= 3%, probes more than
-// 5 degrees from the sun (tests/renderer/reference_support.h). The LUT method adds the transmittance
-// LUT's and the sky-view LUT's interpolation to the raymarch's float and segment errors.
-// Measured on llvmpipe (median / p95, %): earth-clear 0.022 / 0.075, earth-sunset 0.048 / 0.115,
-// earth-hazy 0.154 / 0.174, mars 0.031 / 0.169, sun at 1 degree 0.087 / 0.116, sun at -2 degrees
-// 0.073 / 0.116, camera at 80 km (direct march) 0.0005 / 0.022, camera at 1000 km 0.018 / 0.021,
-// Mie only 0.012 / 0.254, Rayleigh only 0.013 / 0.075.
+// Each case at 3x its measured error, as for the raymarch (test::Bound; the figures are in
+// ReferenceCases, tests/renderer/reference_support.cpp), probes more than 5 degrees from the sun. The LUT
+// method adds the transmittance LUT's and the sky-view LUT's interpolation to the raymarch's float and
+// segment errors: 0.0005 % (camera at 80 km, the direct march) to 0.15 % median (earth-hazy).
 TEST_P(LutReferenceTest, MatchesCpuReference) {
   const ErrorStats stats = CompareWithReference(LutSingleScattering(GetParam().scene));
-  std::printf("lut %s: %d probes, median %.4f%%, p95 %.4f%%\n", GetParam().name.c_str(), stats.probes,
+  std::printf("lut %s: %d probes, median %.5f%%, p95 %.5f%%\n", GetParam().name.c_str(), stats.probes,
               100.0 * stats.median, 100.0 * stats.p95);
   EXPECT_GT(stats.probes, 20);
-  EXPECT_LE(stats.median, 0.01);
-  EXPECT_LE(stats.p95, 0.03);
+  test::ExpectWithinMeasured(stats, GetParam().lut, "lut " + GetParam().name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::ReferenceCases()),
@@ -100,35 +97,33 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::Ref
 // blur the edge of the planet's shadow, where a few anti-solar probes 8 degrees up see 1e-6..1e-9 of
 // the day sky's radiance (errors of 1-3 %, and 44 % and 258 % on the two darkest). Deeper the
 // errors of both grow with the dark (sun at -10 degrees, 35 probes: lut 0.88 % / 9.8 %, raymarch
-// 0.30 % / 10.5 %), which this test leaves out.
+// 0.30 % / 10.5 %), which this test leaves out. Held at 3x the measured figures.
 TEST_F(GlTest, LutTwilightMatchesCpuReference) {
   core::Scene scene = LutSingleScattering(SkyOnly());
   scene.sun.elevation_deg = -6.0;
   const ErrorStats stats = CompareWithReference(scene);
-  std::printf("lut, sun at -6 degrees: %d probes, median %.4f%%, p95 %.4f%%\n", stats.probes,
+  std::printf("lut, sun at -6 degrees: %d probes, median %.5f%%, p95 %.5f%%\n", stats.probes,
               100.0 * stats.median, 100.0 * stats.p95);
   EXPECT_GT(stats.probes, 20);
-  EXPECT_LE(stats.median, 0.01);
-  EXPECT_LE(stats.p95, 0.03);
+  test::ExpectWithinMeasured(stats, {0.927e-3, 1.330e-2}, "lut twilight");
 }
 
 // The error against the reference falls as render.view_samples (the sky-view LUT's march) grows
 // (earth-sunset, single scattering); the 95th percentile, since the median is already at the LUTs'
 // floor with 8 samples (no light march to converge). Measured on llvmpipe, median (p95): 8 samples
-// 0.084 % (2.74 %), 32 (the default) 0.088 % (0.157 %), 128 0.043 % (0.111 %).
+// 0.102 % (2.47 %), 32 (the default) 0.099 % (0.154 %), 128 0.045 % (0.105 %); each held at 3x.
 TEST_F(GlTest, LutErrorFallsWithViewSamples) {
   core::Scene scene = LutSingleScattering(test::Builtin("earth-sunset"));
   std::vector<double> p95s;
-  for (const int view_samples : {8, 32, 128}) {
+  const std::pair<int, test::MeasuredError> steps[] = {
+      {8, {1.024e-3, 2.470e-2}}, {32, {0.990e-3, 1.541e-3}}, {128, {0.451e-3, 1.047e-3}}};
+  for (const auto& [view_samples, measured] : steps) {
     scene.render.view_samples = view_samples;
     const ErrorStats stats = CompareWithReference(scene);
-    std::printf("lut, %d view samples: median %.4f%%, p95 %.4f%%\n", view_samples, 100.0 * stats.median,
+    std::printf("lut, %d view samples: median %.5f%%, p95 %.5f%%\n", view_samples, 100.0 * stats.median,
                 100.0 * stats.p95);
     p95s.push_back(stats.p95);
-    if (view_samples == 32) {
-      EXPECT_LE(stats.median, 0.01);
-      EXPECT_LE(stats.p95, 0.03);
-    }
+    test::ExpectWithinMeasured(stats, measured, "lut " + std::to_string(view_samples) + " view samples");
   }
   EXPECT_GT(p95s[0], p95s[1]);
   EXPECT_GT(p95s[1], p95s[2]);
@@ -136,7 +131,7 @@ TEST_F(GlTest, LutErrorFallsWithViewSamples) {
 
 // LUT sizes (the report's reduced and raised resolutions): new sizes rebuild every LUT once, the same sizes
 // again rebuild nothing, and the image stays close to the default one — half-size LUTs within a few
-// percent (measured p95 0.30 %), double-size ones within 1 % (measured 0.058 %).
+// percent (measured p95 0.30 %), double-size ones within 1 % (measured 0.058 %). Held at 3x.
 TEST_F(GlTest, LutSizesRebuildOnceAndStayClose) {
   core::Scene scene = LutSingleScattering(SkyOnly());
   SkyRenderer renderer;
@@ -152,7 +147,7 @@ TEST_F(GlTest, LutSizesRebuildOnceAndStayClose) {
     EXPECT_TRUE(AllFinite(image));
     const double p95 = Percentile(RelativeDifferences(image, reference), 0.95);
     std::printf("LUTs x%.1f: p95 difference from the default sizes %.3f%%\n", factor, 100.0 * p95);
-    EXPECT_LT(p95, factor < 1.0 ? 0.03 : 0.01);
+    EXPECT_LT(p95, test::Bound(factor < 1.0 ? 3.0e-3 : 0.58e-3));
     renderer.SetLutSizes(LutSizes{}.Scaled(factor));
     renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
     EXPECT_FALSE(Ran(renderer, kTransmittancePass));
@@ -164,7 +159,7 @@ TEST_F(GlTest, LutSizesRebuildOnceAndStayClose) {
 
 // The perspective projection through the sky-view LUT (camera 1.5 km up, yaw, pitch and a wide field):
 // every 4th pixel of a 64 x 36 view against the reference. Measured on llvmpipe: median 0.035 %,
-// p95 0.093 %.
+// p95 0.093 %; held at 3x.
 TEST_F(GlTest, LutPerspectiveMatchesCpuReference) {
   core::Scene scene = LutSingleScattering(SkyOnly());
   scene.camera.yaw_deg = 120.0;
@@ -189,14 +184,15 @@ TEST_F(GlTest, LutPerspectiveMatchesCpuReference) {
                        glm::length(ref));
     }
   }
-  std::printf("lut perspective: %zu probes, median %.4f%%, p95 %.4f%%\n", errors.size(),
+  std::printf("lut perspective: %zu probes, median %.5f%%, p95 %.5f%%\n", errors.size(),
               100.0 * Percentile(errors, 0.5), 100.0 * Percentile(errors, 0.95));
-  EXPECT_LE(Percentile(errors, 0.5), 0.01);
-  EXPECT_LE(Percentile(errors, 0.95), 0.03);
+  test::ExpectWithinMeasured({Percentile(errors, 0.5), Percentile(errors, 0.95), 0}, {3.49e-4, 9.29e-4},
+                             "lut perspective");
 }
 
 // The sky-view LUT just below the switch altitude against the direct march there (forced): the
-// switch is seamless. Measured on llvmpipe at 29.99 km, sun at 10 degrees: median 0.046 %, p95 0.27 %.
+// switch is seamless. Measured on llvmpipe at 29.99 km, sun at 10 degrees: median 0.046 %, p95 0.27 %;
+// held at 3x.
 TEST_F(GlTest, LutSkyViewSwitchIsSeamless) {
   core::Scene scene = SkyOnly();
   scene.render.method = core::Method::kLut;
@@ -213,8 +209,8 @@ TEST_F(GlTest, LutSkyViewSwitchIsSeamless) {
   std::printf("sky-view LUT vs direct march at %.2f km: median %.4f%%, p95 %.4f%%\n",
               scene.camera.position_km.y, 100.0 * Percentile(differences, 0.5),
               100.0 * Percentile(differences, 0.95));
-  EXPECT_LE(Percentile(differences, 0.5), 0.01);
-  EXPECT_LE(Percentile(differences, 0.95), 0.03);
+  test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
+                             {4.63e-4, 2.703e-3}, "sky-view switch");
   // Just above the switch the sky-view LUT is not built.
   scene.camera.position_km.y = kSkyViewMaxAltitudeFraction * top + 0.01;
   renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
@@ -223,11 +219,8 @@ TEST_F(GlTest, LutSkyViewSwitchIsSeamless) {
 }
 
 // Multiple scattering adds light: with it every probe is at least as bright as without, the sky is
-// brighter overall, and every pixel is finite. Extreme cases (Rayleigh x100, albedo 1; coefficients of
-// 10/km) stay bounded: the series 1 / (1 - r) is clamped at r <= 0.99. Measured on llvmpipe: the default
-// sky's total radiance x1.18 with multiple scattering; brightest values 0.051 and 3e-25 in the extremes
-// (at 10/km the sun's light is extinguished within the first kilometres).
-TEST_F(GlTest, LutMultipleScatteringIsBrighterAndBounded) {
+// brighter overall (measured: total radiance x1.180), and every pixel is finite.
+TEST_F(GlTest, LutMultipleScatteringIsBrighter) {
   core::Scene scene = SkyOnly();
   scene.render.method = core::Method::kLut;
   scene.sun.show_disk = false;
@@ -249,25 +242,61 @@ TEST_F(GlTest, LutMultipleScatteringIsBrighterAndBounded) {
   std::printf("multiple scattering: total radiance %.4g on vs %.4g off (x%.3f)\n", sum_on, sum_off,
               sum_on / sum_off);
   EXPECT_EQ(darker, 0);
-  EXPECT_GT(sum_on, 1.05 * sum_off);
+  EXPECT_NEAR(sum_on / sum_off, 1.180, 0.01);
+}
 
-  core::Scene extreme = scene;
-  extreme.atmosphere.rayleigh.scattering_per_km *= 100.0;
-  extreme.atmosphere.planet.ground_albedo = core::Rgb(1.0);
-  core::Scene dense = scene;
+// An extreme atmosphere (Rayleigh x100: optical depth 26 at 440 nm; a white ground) stays bounded: the
+// series 1 / (1 - r) is clamped at r <= 0.99, and the clamped series must not make light. At 8 sky probes
+// the LUT method's radiance is at most the all-orders path tracer's plus 4 standard errors per channel,
+// plus 1e-4 of the brightest estimate (the blue, 1e-8 of the red, is below what 256 paths resolve).
+// Measured: lut / path tracer 0.15 to 0.54 in red, 0.003 to 0.23 in green: the series leaves out the
+// ground's interreflection, which dominates here. A denser atmosphere (10 /km) stays finite.
+TEST_F(GlTest, LutMultipleScatteringStaysBelowThePathTracerWhenExtreme) {
+  core::Scene scene = SkyOnly();
+  scene.render.method = core::Method::kLut;
+  scene.render.multiple_scattering = true;
+  scene.sun.show_disk = false;
+  scene.atmosphere.rayleigh.scattering_per_km *= 100.0;
+  scene.atmosphere.planet.ground_albedo = core::Rgb(1.0);
+  const std::vector<float> image = RenderEquirect(scene);
+  ASSERT_TRUE(AllFinite(image));
+  core::PathTracerOptions options;
+  options.paths = 256;
+  options.max_order = 100000;
+  options.threads = 0;
+  const core::PathTracer tracer(scene.atmosphere, options);
+  const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  std::vector<glm::dvec3> directions;
+  std::vector<std::size_t> pixels;
+  for (int i = 5; i < kWidth; i += 8) {
+    const int j = (i / 8) % 2 == 0 ? 4 : 12;
+    directions.push_back(EquirectDirection(i, j, kWidth, kHeight));
+    pixels.push_back((static_cast<std::size_t>(j) * kWidth + static_cast<std::size_t>(i)) * 4);
+  }
+  const std::vector<core::RadianceEstimate> estimates =
+      tracer.RadianceBatch(RenderedCameraKm(scene), directions, sun, scene.sun.irradiance);
+  double brightest = 0.0;
+  for (const core::RadianceEstimate& estimate : estimates) {
+    brightest = std::max({brightest, estimate.radiance.r, estimate.radiance.g, estimate.radiance.b});
+  }
+  ASSERT_GT(brightest, 0.01);
+  for (std::size_t k = 0; k < directions.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const double lut = image[pixels[k] + static_cast<std::size_t>(c)];
+      const double reference = estimates[k].radiance[c];
+      std::printf("probe %zu channel %d: lut %.4g, path tracer %.4g +- %.2g\n", k, c, lut, reference,
+                  estimates[k].standard_error[c]);
+      EXPECT_LE(lut, reference + 4.0 * estimates[k].standard_error[c] + 1e-4 * brightest)
+          << "probe " << k << ", channel " << c;
+    }
+  }
+  core::Scene dense = SkyOnly();
+  dense.render.method = core::Method::kLut;
   dense.atmosphere.rayleigh.scattering_per_km = core::Rgb(10.0);
   dense.atmosphere.mie.scattering_per_km = core::Rgb(10.0);
   dense.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
   dense.atmosphere.planet.ground_albedo = core::Rgb(1.0);
-  for (const core::Scene& bounded : {extreme, dense}) {
-    const std::vector<float> image = RenderEquirect(bounded);
-    ASSERT_TRUE(AllFinite(image));
-    float brightest = 0.0f;
-    for (std::size_t p = 0; p < image.size(); p += 4)
-      brightest = std::max({brightest, image[p], image[p + 1], image[p + 2]});
-    std::printf("extreme scene: brightest value %.4g\n", brightest);
-    EXPECT_LT(brightest, 10.0f);
-  }
+  EXPECT_TRUE(AllFinite(RenderEquirect(dense)));
 }
 
 class LutStiffTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
@@ -435,7 +464,7 @@ TEST_F(GlTest, LutSunDiskAndBlackSky) {
 
 // The terrain through the aerial-perspective volume against the raymarch at high sample counts (the
 // same surface model; the LUT method's sun light comes from the transmittance LUT): small differences
-// over the image. Measured on llvmpipe: median 0.051 %, p95 0.106 %.
+// over the image. Measured on llvmpipe: median 0.063 %, p95 0.160 %; held at 3x.
 TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   core::Scene scene;
   scene.sun.show_disk = false;
@@ -456,8 +485,8 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   const std::vector<double> differences = RelativeDifferences(lut, raymarch);
   std::printf("terrain scene, lut vs raymarch: median %.4f%%, p95 %.4f%%\n",
               100.0 * Percentile(differences, 0.5), 100.0 * Percentile(differences, 0.95));
-  EXPECT_LE(Percentile(differences, 0.5), 0.01);
-  EXPECT_LE(Percentile(differences, 0.95), 0.03);
+  test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
+                             {6.29e-4, 1.604e-3}, "lut terrain vs raymarch");
 }
 
 }  // namespace
