@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -141,6 +143,72 @@ glm::dvec3 InterpolatedMeshNormal(const TerrainMesh& mesh, const Terrain& terrai
                                  ? normal(0, 0) * (1.0 - u - v) + normal(1, 0) * u + normal(0, 1) * v
                                  : normal(1, 1) * (u + v - 1.0) + normal(0, 1) * (1.0 - u) + normal(1, 0) * (1.0 - v);
   return glm::normalize(blended);
+}
+
+namespace {
+
+// Moller and Trumbore 1997: the ray parameter t of the hit with triangle (a, b, c), or a negative value.
+double IntersectTriangle(const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& a,
+                         const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 e1 = b - a;
+  const glm::dvec3 e2 = c - a;
+  const glm::dvec3 p = glm::cross(direction, e2);
+  const double det = glm::dot(e1, p);
+  if (std::abs(det) < 1e-300) return -1.0;
+  const double inv = 1.0 / det;
+  const glm::dvec3 s = origin - a;
+  const double u = glm::dot(s, p) * inv;
+  if (u < 0.0 || u > 1.0) return -1.0;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(direction, q) * inv;
+  if (v < 0.0 || u + v > 1.0) return -1.0;
+  return glm::dot(e2, q) * inv;
+}
+
+// Whether the ray meets the box [lo, hi] at some t in (0, t_max) (the slab test).
+bool HitsBox(const glm::dvec3& origin, const glm::dvec3& inverse_direction, const glm::dvec3& lo,
+             const glm::dvec3& hi, double t_max) {
+  double t0 = 0.0;
+  double t1 = t_max;
+  for (int axis = 0; axis < 3; ++axis) {
+    double near = (lo[axis] - origin[axis]) * inverse_direction[axis];
+    double far = (hi[axis] - origin[axis]) * inverse_direction[axis];
+    if (near > far) std::swap(near, far);
+    // NaN (a zero direction component with the origin on a slab face) keeps the bound.
+    if (near > t0) t0 = near;
+    if (far < t1) t1 = far;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<double> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
+                                           const glm::dvec3& direction) {
+  const int n = mesh.resolution;
+  if (n < 2) return std::nullopt;
+  const glm::dvec3 inverse_direction = 1.0 / direction;
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::size_t a = static_cast<std::size_t>(j) * n + i;
+      const glm::dvec3& pa = mesh.positions[a];
+      const glm::dvec3& pb = mesh.positions[a + 1];
+      const glm::dvec3& pc = mesh.positions[a + n];
+      const glm::dvec3& pd = mesh.positions[a + n + 1];
+      const glm::dvec3 lo = glm::min(glm::min(pa, pb), glm::min(pc, pd));
+      const glm::dvec3 hi = glm::max(glm::max(pa, pb), glm::max(pc, pd));
+      if (!HitsBox(origin, inverse_direction, lo, hi, best)) continue;
+      // The cell's triangles as BuildTerrainMesh winds them: a-c-b and b-c-d.
+      for (const double t : {IntersectTriangle(origin, direction, pa, pc, pb),
+                             IntersectTriangle(origin, direction, pb, pc, pd)}) {
+        if (t > 0.0 && t < best) best = t;
+      }
+    }
+  }
+  if (!std::isfinite(best)) return std::nullopt;
+  return best;
 }
 
 }  // namespace sky::core

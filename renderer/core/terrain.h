@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <vector>
 
 #include "renderer/core/scene.h"
@@ -41,5 +42,12 @@ TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, in
 // the barycentric blend of the vertex normals of the triangle holding (x, z), normalized. Outside the
 // square, the nearest edge cell's.
 glm::dvec3 InterpolatedMeshNormal(const TerrainMesh& mesh, const Terrain& terrain, double x_km, double z_km);
+
+// The nearest intersection of the ray origin + t * direction (t > 0, unit direction) with the triangles
+// of `mesh`, as the rasterizer would find it: the distance t in km, or nothing. Independent of the GPU's
+// depth buffer (the terrain oracle's hit points come from here). Each grid cell's box is tested before its
+// two triangles (Moller and Trumbore 1997's ray-triangle test, in double).
+std::optional<double> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
+                                           const glm::dvec3& direction);
 
 }  // namespace sky::core

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,7 +16,9 @@
 #include "renderer/core/terrain.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
+#include "renderer/sky_params.h"
 #include "tests/gl/gl_test_context.h"
+#include "tests/renderer/reference_support.h"
 
 namespace sky::render {
 namespace {
@@ -251,15 +254,24 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
   EXPECT_GT(darkest, 0.01);
 }
 
-// Terrain pixels against the CPU oracle: the distance the terrain pass wrote (depth buffer, log
-// encoded) gives the surface point; ExpectedRadiance integrates the in-scattering up to it in double and
-// adds the surface's shading through the air, with the normal interpolated across the same mesh.
-// Measured (128 x 32 samples, 147 probes): median 0.064 %, p95 0.071 %, max 0.10 %; with the smooth
-// surface's normals instead the error is median 0.43 %, p95 1.5 % — the mesh's facets, not the air.
-// Tolerances: median 0.3 %, p95 0.5 % (float rounding of other drivers, a few times the measured).
-// The LUT method (single scattering; the terrain through the aerial-perspective volume, sunlight from
-// the transmittance LUT): measured median 0.131 %, p95 0.234 %, max 0.268 %.
-void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
+// Terrain pixels against the CPU oracle. The oracle finds the surface itself: the pixel's ray from the
+// rendered camera intersected with the CPU's copy of the same mesh (core::IntersectTerrainMesh), so a
+// misplaced or missing terrain fails; ExpectedRadiance integrates the in-scattering up to that point in
+// double and adds the surface's shading through the air, with the normal interpolated across the mesh.
+// The distance the terrain pass wrote (depth buffer, log encoded) is compared with the CPU's too, and
+// every probe must agree on whether it sees terrain at all (a silhouette pixel may flip: at most 2).
+// Measured (raymarch 128 x 32 samples, 147 terrain probes): radiance median 0.064 %, p95 0.071 %, max
+// 0.10 %; with the smooth surface's normals instead median 0.43 %, p95 1.5 % — the mesh's facets, not the
+// air. The LUT method (single scattering; the terrain through the aerial-perspective volume, sunlight
+// from the transmittance LUT): median 0.131 %, p95 0.234 %. Distances: median 4e-7, max 1.5e-4
+// relative. Each held at 3x.
+struct TerrainOracleFigures {
+  test::MeasuredError radiance;
+  double distance_median;
+  double distance_max;
+};
+
+void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOracleFigures& measured) {
   constexpr int kW = 64;
   constexpr int kH = 36;
   core::Scene scene = DefaultScene();
@@ -271,51 +283,62 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method) {
   SkyRenderer renderer;
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   const std::vector<float> image = renderer.ReadLinearRgba();
-  const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
-  ASSERT_EQ(distance.size(), static_cast<std::size_t>(kW * kH));
+  const std::vector<float> gpu_distance = renderer.ReadTerrainDistanceKm();
+  ASSERT_EQ(gpu_distance.size(), static_cast<std::size_t>(kW * kH));
   const core::ReferenceIntegrator reference(scene.atmosphere);
   const core::TerrainMesh mesh =
       core::BuildTerrainMesh(scene.terrain, scene.atmosphere.planet.radius_km, core::kTerrainMeshResolution);
+  const glm::dvec3 camera = RenderedCameraKm(scene);
   std::vector<double> errors;
   std::vector<double> smooth_errors;
+  std::vector<double> distance_errors;
   int sky = 0;
+  int disagreements = 0;
   for (int j = 1; j < kH; j += 3) {
     for (int i = 1; i < kW; i += 3) {
       const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
       const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
-      if (!std::isfinite(distance[p])) {
+      const std::optional<double> hit = core::IntersectTerrainMesh(mesh, camera, direction);
+      if (hit.has_value() != std::isfinite(gpu_distance[p])) {
+        ++disagreements;
+        continue;
+      }
+      if (!hit) {
         ++sky;
         continue;
       }
-      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, distance[p], &mesh);
-      const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, distance[p]);
+      distance_errors.push_back(std::abs(gpu_distance[p] - *hit) / *hit);
+      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, *hit, &mesh);
+      const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, *hit);
       const glm::dvec3 actual = Pixel(image, kW, i, j);
       errors.push_back(glm::length(actual - expected) / glm::length(expected));
       smooth_errors.push_back(glm::length(actual - smooth) / glm::length(smooth));
     }
   }
-  std::sort(errors.begin(), errors.end());
   ASSERT_GT(errors.size(), 100u);
   EXPECT_GT(sky, 20);
-  const double median = errors[errors.size() / 2];
-  const double p95 = errors[errors.size() * 95 / 100];
-  std::sort(smooth_errors.begin(), smooth_errors.end());
+  EXPECT_LE(disagreements, 2);
+  const test::ErrorStats stats{test::Percentile(errors, 0.5), test::Percentile(errors, 0.95),
+                               static_cast<int>(errors.size())};
+  const double distance_median = test::Percentile(distance_errors, 0.5);
+  const double distance_max = test::Percentile(distance_errors, 1.0);
   std::printf(
-      "%s terrain probes %zu (sky %d): median %.3f%%, p95 %.3f%%, max %.3f%% (smooth-surface normals: "
-      "median %.3f%%, p95 %.3f%%)\n",
-      MethodName(method), errors.size(), sky, 100.0 * median, 100.0 * p95, 100.0 * errors.back(),
-      100.0 * smooth_errors[smooth_errors.size() / 2],
-      100.0 * smooth_errors[smooth_errors.size() * 95 / 100]);
-  EXPECT_LT(median, 0.003);
-  EXPECT_LT(p95, 0.005);
+      "%s terrain probes %zu (sky %d, disagreeing %d): median %.4f%%, p95 %.4f%%, max %.4f%% (smooth-surface "
+      "normals: median %.3f%%, p95 %.3f%%); distance to the CPU mesh: median %.2g, max %.2g relative\n",
+      MethodName(method), errors.size(), sky, disagreements, 100.0 * stats.median, 100.0 * stats.p95,
+      100.0 * test::Percentile(errors, 1.0), 100.0 * test::Percentile(smooth_errors, 0.5),
+      100.0 * test::Percentile(smooth_errors, 0.95), distance_median, distance_max);
+  test::ExpectWithinMeasured(stats, measured.radiance, MethodName(method));
+  EXPECT_LE(distance_median, test::Bound(measured.distance_median));
+  EXPECT_LE(distance_max, test::Bound(measured.distance_max));
 }
 
 TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch);
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch, {{6.4e-4, 7.1e-4}, 4.0e-7, 1.47e-4});
 }
 
 TEST_F(GlTest, LutTerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut);
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{1.31e-3, 2.34e-3}, 4.0e-7, 1.47e-4});
 }
 
 }  // namespace
