@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -352,21 +351,6 @@ TEST(PathTracer, PhaseSamplersFollowThePhaseFunctions) {
         },
         [&](double mu) { return CornetteShanksPhase(mu, g); }, "cs " + std::to_string(g));
   }
-}
-
-TEST(PathTracer, MeasuresTimePerThousandPaths) {
-  // Default Earth, all orders with the ground, one thread: informational, and bounded loosely.
-  const PathTracer tracer(Atmosphere{}, {.seed = 9, .paths = 4000});
-  const std::vector<glm::dvec3> views = {DirectionFromAngles(90, 0), DirectionFromAngles(10, 90),
-                                         DirectionFromAngles(1, 180), DirectionFromAngles(-20, 0)};
-  const auto start = std::chrono::steady_clock::now();
-  const auto estimates = tracer.RadianceBatch({0, 1.5, 0}, views, DirectionFromAngles(30, 0), Rgb(1.0));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double ms_per_1000 = 1e3 * seconds / (views.size() * 4000 / 1000.0);
-  std::printf("[ timing ] default Earth, all orders, ground 0.3: %.2f ms per 1000 paths (3 channels each)\n",
-              ms_per_1000);
-  EXPECT_EQ(estimates.size(), views.size());
-  EXPECT_LT(ms_per_1000, 1000.0);
 }
 
 }  // namespace

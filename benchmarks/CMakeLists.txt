@@ -1,0 +1,6 @@
+# Benchmarks (Google Benchmark): built with the project, not run by ctest; speed is measured here, never
+# asserted in a test. Frame timings of the renderer are `skyeditor bench` (docs/performance.md).
+find_package(benchmark REQUIRED)
+add_executable(path_tracer_benchmark path_tracer_benchmark.cpp)
+target_include_directories(path_tracer_benchmark PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(path_tracer_benchmark PRIVATE sky::core benchmark::benchmark)
