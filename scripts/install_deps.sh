@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian packages skyeditor builds and tests with, only those that are missing.
+# libegl-mesa0 and libgl1-mesa-dri are named because --no-install-recommends leaves Mesa's EGL vendor
+# library and its software rasterizer (llvmpipe, the tests' GL) out on a bare machine.
 set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
-  libglm-dev nlohmann-json3-dev libboost-dev libcli11-dev libgtest-dev
+  libglm-dev nlohmann-json3-dev libboost-dev libcli11-dev libgtest-dev libbenchmark-dev
   libglfw3-dev libimgui-dev libstb-dev libegl-dev libepoxy-dev libtinyexr-dev
+  libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
 )
 

@@ -77,7 +77,7 @@ endforeach()
 set(SKY_RENDER_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/render_check.sh")
 function(sky_render_test name)
   add_test(NAME cli.render_${name} COMMAND bash "${SKY_RENDER_CHECK}" ${SKY_BIN} ${ARGN})
-  set_tests_properties(cli.render_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+  set_tests_properties(cli.render_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 endfunction()
 sky_render_test(png png 64 36 0 builtin:earth-clear)
 sky_render_test(hdr hdr 48 24 0 builtin:earth-clear --projection equirect)
@@ -103,23 +103,23 @@ sky_cli_test(render_set_bare_word 1 "error: /sun/elevation_deg: must be a number
 sky_cli_test(render_unknown_extension 1 "x\\.jpg: unknown image extension" -- ${SKY_BIN} render builtin:earth-clear -o x.jpg)
 sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such file"
   -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
-set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
   "^GPU: terrain .*, sky .*, tonemap" "^passes: ran terrain sky tonemap. skipped transmittance_lut" "^GL_RENDERER: "
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=raymarch)
-set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_the_lut_passes 0 "^rendered builtin:earth-clear: 8x4 perspective, method lut"
   "^GPU: terrain .*, sky .*, tonemap .*, transmittance_lut "
   "^passes: ran transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective terrain sky tonemap. skipped none. variant lut sky.*SKY_VIEW_LUT"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
-set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 # Equirect images draw no terrain, and say so; with terrain off there is no terrain timing.
 sky_cli_test(render_equirect_notes_no_terrain 0 "note: equirect images draw no terrain" "^GPU: sky .*, tonemap"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --projection equirect)
-set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_terrain_off_has_no_terrain_pass 0 "^GPU: sky .*, tonemap" "!^GPU:.*terrain"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /terrain/enabled=false)
-set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 # --set takes one value per use, anywhere on the line, and every use applies.
 sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:earth-clear --set /mie/g=0.7)
 sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
@@ -129,7 +129,7 @@ sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
 set(SKY_BENCH_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/bench_check.sh")
 function(sky_bench_test name)
   add_test(NAME cli.bench_${name} COMMAND bash "${SKY_BENCH_CHECK}" ${SKY_BIN} ${ARGN})
-  set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+  set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 endfunction()
 sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames 3 --warmup 1
   --set /render/method=raymarch)
@@ -143,15 +143,15 @@ sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --fr
 sky_cli_test(bench_text_reports_the_last_frame 0 "^bench builtin:earth-clear: 16x8 perspective, method lut"
   "^last frame: ran terrain sky tonemap. skipped transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective. variant lut "
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --warmup 1 --set /render/method=lut)
-set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --json
   --set /render/method=raymarch --set /render/view_samples=16 --set /render/light_samples=4)
-set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_text 0 "^bench builtin:earth-clear: 16x8 perspective, method raymarch" "^frame \\(GPU, median\\): "
   "^passes \\(GPU, median\\): sky .*tonemap" "^GL_RENDERER: "
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 2 --set /render/method=raymarch)
-set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_help 0 "^Usage: skyeditor bench" "--frames" "--floor" "--json" -- ${SKY_BIN} bench --help)
 sky_cli_test(bench_zero_frames 2 "frames" -- ${SKY_BIN} bench builtin:earth-clear --frames 0)
 sky_cli_test(bench_negative_warmup 2 "warmup" -- ${SKY_BIN} bench builtin:earth-clear --warmup -1)
@@ -170,13 +170,25 @@ sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:e
 set(SKY_REPORT_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/report_check.sh")
 foreach(mode sweep stability)
   add_test(NAME cli.report_${mode} COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode})
-  set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+  set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
                                                      TIMEOUT 600)
 endforeach()
 sky_cli_test(report_needs_preset 2 "a PRESET is required" -- ${SKY_BIN} report -o x)
 sky_cli_test(report_stability_takes_no_preset 2 "--stability runs its own suite" -- ${SKY_BIN} report builtin:earth-clear --stability -o x)
 sky_cli_test(report_bad_multiple_scattering 2 "multiple-scattering" -- ${SKY_BIN} report builtin:earth-clear -o x --multiple-scattering maybe)
 sky_cli_test(report_unwritable 1 "/proc/skyeditor-report: cannot create the output folder" -- ${SKY_BIN} report builtin:earth-clear -o /proc/skyeditor-report)
+
+# Without an OpenGL context (the EGL vendor library hidden): the GL gtests skip (77), or fail under
+# SKY_REQUIRE_GL=1 as CI runs them; skyeditor says so and exits 1.
+set(SKY_NO_EGL __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent-skyeditor-egl.json)
+sky_cli_test(gl_tests_skip_without_context 77 "skipping the GL tests"
+  -- env -u SKY_REQUIRE_GL ${SKY_NO_EGL} $<TARGET_FILE:sky_gl_tests> --gtest_filter=GpuTimerTest.MisuseThrows)
+sky_cli_test(gl_tests_fail_without_context_when_required 1 "SKY_REQUIRE_GL=1 and the GL tests cannot run"
+  -- env SKY_REQUIRE_GL=1 ${SKY_NO_EGL} $<TARGET_FILE:sky_gl_tests> --gtest_filter=GpuTimerTest.MisuseThrows)
+sky_cli_test(render_without_context 1 "skyeditor render: no OpenGL context"
+  -- env ${SKY_NO_EGL} ${SKY_BIN} render builtin:earth-clear -o x.png --width 8 --height 4)
+set_tests_properties(cli.gl_tests_skip_without_context cli.gl_tests_fail_without_context_when_required
+                     cli.render_without_context PROPERTIES LABELS "cli;gl")
 
 # The GL commands leave llvmpipe's worker threads running at exit (the EGL display is shared and not
 # terminated); LeakSanitizer's exit-time stop-the-world can crash on them ("Tracer caught signal 11"),

@@ -1,4 +1,5 @@
-// gtest main of the GL tests: makes the headless context, or prints why not and exits 77 (ctest: skipped).
+// gtest main of the GL tests: makes the headless context, or prints why not and exits 77 (ctest: skipped);
+// with SKY_REQUIRE_GL=1 in the environment (CI) a missing context is a failure (exit 1) instead.
 // --emulate-gl33 caps Mesa at GL 3.3 without KHR_debug and direct state access, to exercise those paths.
 #include "tests/gl/gl_test_context.h"
 
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
   try {
     sky::gl::test::context.emplace();
   } catch (const sky::gl::ContextError& error) {
+    const char* required = std::getenv("SKY_REQUIRE_GL");
+    if (required != nullptr && std::strcmp(required, "1") == 0) {
+      std::fprintf(stderr, "error: SKY_REQUIRE_GL=1 and the GL tests cannot run: %s\n", error.what());
+      return 1;
+    }
     std::fprintf(stderr, "skipping the GL tests: %s\n", error.what());
     return 77;
   }

@@ -2,10 +2,14 @@
 # Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
 #   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
 # Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt).
-# Exit 77 (skipped) only when xvfb-run is missing.
+# Exit 77 (skipped) only when xvfb-run is missing, and 1 then with SKY_REQUIRE_GL=1 (CI).
 set -u
 skyeditor=$1 png_check=$2 data=$3 presets=$4 case=$5
 if ! command -v xvfb-run >/dev/null; then
+  if [ "${SKY_REQUIRE_GL:-}" = 1 ]; then
+    echo "FAIL: xvfb-run not found (scripts/install_deps.sh installs xvfb) and SKY_REQUIRE_GL=1"
+    exit 1
+  fi
   echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
   exit 77
 fi
