@@ -22,16 +22,18 @@ using gl::test::GlTest;
 constexpr int kWidth = 160;
 constexpr int kHeight = 90;
 
-// The tolerance, in 8-bit display steps. A golden recorded on one driver must pass on another
-// (llvmpipe versions, GPU drivers): float rounding in a 48-step march moves a channel by a step or two,
-// the dither by one; the sun disk's and the terrain silhouette's edge pixels can flip by more. A real
-// change of the physics or the tone map moves most pixels by several steps and fails the mean.
+// The tolerance, in 8-bit display steps. Measured drift on llvmpipe, run to run and between the GL 4.5 and
+// the capped GL 3.3 context: 0 (every pixel equal). A golden recorded on one driver should still pass on
+// another (llvmpipe versions, GPU drivers): float rounding in a 48-step march moves a channel by a step,
+// the dither by one; the sun disk's and the terrain silhouette's edge pixels can flip by more. What must
+// fail: a shift of 4 steps over more than 0.1 % of the image (14 of 14400 pixels), a mean shift of a
+// quarter step, a removed or moved sun disk (the sun-disk goldens: hundreds of pixels), a lost hill.
 testing::GoldenTolerance Tolerance() {
   testing::GoldenTolerance tolerance;
-  tolerance.max_mean_difference = 1.0;
-  tolerance.pixel_threshold = 8;
-  tolerance.max_failing_fraction = 0.005;  // 72 of 14400 pixels: edges of the disk and the silhouette
-  tolerance.max_difference = 96;
+  tolerance.max_mean_difference = 0.25;
+  tolerance.pixel_threshold = 4;
+  tolerance.max_failing_fraction = 0.001;
+  tolerance.max_difference = 64;
   return tolerance;
 }
 
@@ -74,6 +76,26 @@ INSTANTIATE_TEST_SUITE_P(Builtins, BuiltinGolden,
 TEST_F(GlTest, SunsetEquirectMatchesGolden) {
   ExpectMatchesGolden("earth-sunset.equirect", Builtin("earth-sunset"), Projection::kEquirect, 128, 64);
 }
+
+// A large sun disk (3 degrees across, 20 degrees up) in the middle of the view, by both methods (their
+// disks differ: the raymarch's transmittance is marched, the LUT method's read from its LUT): the disk,
+// its edge and the forward-scattered glow around it.
+class SunDiskGolden : public GlTest, public ::testing::WithParamInterface<core::Method> {};
+
+TEST_P(SunDiskGolden, MatchesGolden) {
+  core::Scene scene = Builtin("earth-clear");
+  scene.render.method = GetParam();
+  scene.sun.elevation_deg = 20.0;
+  scene.sun.angular_radius_deg = 1.5;
+  scene.camera.yaw_deg = scene.sun.azimuth_deg;
+  scene.camera.pitch_deg = 20.0;
+  scene.camera.fov_y_deg = 20.0;
+  ExpectMatchesGolden(std::string("sun-disk.") + MethodName(GetParam()), scene, Projection::kPerspective, kWidth,
+                      kHeight);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, SunDiskGolden, ::testing::Values(core::Method::kRaymarch, core::Method::kLut),
+                         [](const auto& info) { return std::string(MethodName(info.param)); });
 
 // Every built-in has a golden: a new preset without one fails here instead of going untested.
 TEST(GoldenCoverage, EveryBuiltinIsCovered) {
