@@ -125,6 +125,28 @@ sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:e
 sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
   -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /sun/elevation_deg=5 --set /mie/g=2)
 
+# The linear outputs decoded: pixels against the CPU oracle with the same overrides (HDR's RGBE keeps 8
+# bits of mantissa: measured worst 0.81 %, held at 1.5 %; EXR is float: held at 3x the measured worst probe,
+# 0.077 % for earth-clear, 0.148 % with the sun moved, 0.47 % for the hazy sky with g = 0.5), an
+# irradiance override that scales every pixel and nothing else, a sun disk that changes its own pixels
+# and no others.
+add_executable(linear_image_check linear_image_check.cpp ${PROJECT_SOURCE_DIR}/tests/app/stb_image_impl.cpp)
+find_package(tinyexr REQUIRED)
+target_link_libraries(linear_image_check PRIVATE sky::renderer sky::presets tinyexr::tinyexr)
+set(SKY_LINEAR_CHECK bash "${CMAKE_CURRENT_SOURCE_DIR}/linear_check.sh" ${SKY_BIN} $<TARGET_FILE:linear_image_check>)
+function(sky_linear_test name)
+  add_test(NAME cli.render_linear_${name} COMMAND ${SKY_LINEAR_CHECK} ${ARGN})
+  set_tests_properties(cli.render_linear_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
+endfunction()
+sky_linear_test(hdr_matches_reference reference hdr 0.015 builtin:earth-clear)
+sky_linear_test(exr_matches_reference reference exr 0.0025 builtin:earth-clear)
+sky_linear_test(exr_set_sun_matches_reference reference exr 0.0045 builtin:earth-clear --set /sun/elevation_deg=5
+  --set /sun/azimuth_deg=120)
+sky_linear_test(exr_set_mie_matches_reference reference exr 0.014 builtin:earth-hazy --set /mie/g=0.5)
+sky_linear_test(set_irradiance_scales_every_pixel scaled)
+sky_linear_test(set_sun_disk_changes_only_the_disk_raymarch disk raymarch)
+sky_linear_test(set_sun_disk_changes_only_the_disk_lut disk lut)
+
 # bench: the JSON report (GL tests: skipped when no OpenGL context can be made), and its usage errors.
 set(SKY_BENCH_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/bench_check.sh")
 function(sky_bench_test name)
