@@ -1,22 +1,32 @@
-// png_check FILE WIDTH HEIGHT: exits 0 when FILE is a PNG of that size whose pixels are not all the
-// same (a blank or failed render is uniform); otherwise prints why and exits 1.
+// png_check FILE WIDTH HEIGHT [--like REFERENCE]: exits 0 when FILE is a PNG of that size whose pixels are
+// not all the same (a blank or failed render is uniform) and, with --like, that matches REFERENCE (another
+// PNG of the same size: mean channel difference at most a quarter step, at most 0.1 % of the pixels more
+// than 4 steps off in any channel, the golden images' tolerance); otherwise prints why and exits 1.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "tests/support/golden_image.h"
 
+namespace {
+
+bool Read(const char* path, sky::testing::Rgba8Image* image) {
+  if (sky::testing::ReadPng(path, image)) return true;
+  std::printf("png_check: %s: not a readable PNG\n", path);
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: png_check FILE WIDTH HEIGHT\n");
+  if (argc != 4 && !(argc == 6 && std::strcmp(argv[4], "--like") == 0)) {
+    std::fprintf(stderr, "usage: png_check FILE WIDTH HEIGHT [--like REFERENCE]\n");
     return 2;
   }
   sky::testing::Rgba8Image image;
-  if (!sky::testing::ReadPng(argv[1], &image)) {
-    std::printf("png_check: %s: not a readable PNG\n", argv[1]);
-    return 1;
-  }
+  if (!Read(argv[1], &image)) return 1;
   const int width = std::atoi(argv[2]);
   const int height = std::atoi(argv[3]);
   if (image.width != width || image.height != height) {
@@ -38,5 +48,30 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("png_check: %s: %dx%d, channel spread %d\n", argv[1], width, height, spread);
-  return 0;
+  if (argc == 4) return 0;
+
+  sky::testing::Rgba8Image reference;
+  if (!Read(argv[5], &reference)) return 1;
+  if (reference.width != width || reference.height != height) {
+    std::printf("png_check: %s: %dx%d, the reference %s is %dx%d\n", argv[1], width, height, argv[5],
+                reference.width, reference.height);
+    return 1;
+  }
+  double sum = 0.0;
+  int failing = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+    int worst = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int difference = std::abs(image.pixels[i + c] - reference.pixels[i + c]);
+      sum += difference;
+      worst = std::max(worst, difference);
+    }
+    if (worst > 4) ++failing;
+  }
+  const double pixels = static_cast<double>(width) * height;
+  const double mean = sum / (3.0 * pixels);
+  const double fraction = failing / pixels;
+  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n", argv[1],
+              argv[5], mean, fraction);
+  return mean <= 0.25 && fraction <= 0.001 ? 0 : 1;
 }

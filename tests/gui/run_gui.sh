@@ -2,6 +2,9 @@
 # Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
 #   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
 # Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt).
+# What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
+# viewport's screenshots within the golden images' tolerance (png_check --like), the environment map
+# byte for byte.
 # Exit 77 (skipped) only when xvfb-run is missing, and 1 then with SKY_REQUIRE_GL=1 (CI).
 set -u
 skyeditor=$1 png_check=$2 data=$3 presets=$4 case=$5
@@ -26,6 +29,8 @@ case $case in
     "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 320x180 --frames 4 --screenshot shot.png ||
       fail "editor exit code $?"
     "$png_check" shot.png 320 180 || fail "screenshot"
+    "$skyeditor" render earth-sunset.json -o rendered.png --width 320 --height 180 >/dev/null || fail "render"
+    "$png_check" shot.png 320 180 --like rendered.png || fail "the screenshot is not what render draws"
     [ -f config/skyeditor/imgui.ini ] || fail "no imgui.ini under \$XDG_CONFIG_HOME/skyeditor"
     [ ! -e imgui.ini ] || fail "imgui.ini written to the working directory"
     grep -q "earth-sunset.json" config/skyeditor/recent.json || fail "the opened file is not in recent.json"
@@ -34,10 +39,17 @@ case $case in
     cp "$data/session.txt" "$data/bad_preset.json" .
     "${xvfb[@]}" "$skyeditor" builtin:earth-clear --size 400x240 --script session.txt || fail "editor exit code $?"
     "$png_check" viewport.png 400 240 || fail "viewport screenshot"
+    # The script reopened session.json before its screenshots and export.
+    "$skyeditor" render session.json -o rendered.png --width 400 --height 240 >/dev/null || fail "render"
+    "$png_check" viewport.png 400 240 --like rendered.png || fail "the viewport is not what render draws"
     "$png_check" window.png 400 240 || fail "window screenshot"
     "$png_check" env.hdr 64 32 2>/dev/null && fail "an HDR is not a PNG"
     [ -s env.hdr ] || fail "no environment map"
     head -c 10 env.hdr | grep -q "#?RADIANCE" || fail "env.hdr is not Radiance RGBE"
+    head -c 512 env.hdr | grep -aq -- "^-Y 32 +X 64\$" || fail "env.hdr is not 64x32"
+    "$skyeditor" render session.json -o rendered.hdr --projection equirect --width 64 --height 32 >/dev/null ||
+      fail "render"
+    cmp -s env.hdr rendered.hdr || fail "the exported map differs from render's"
     [ -s session.json ] || fail "no saved preset"
     grep -q '"g": 0.7' session.json || fail "the saved preset does not hold the edit"
     ls skyeditor-*.png >/dev/null 2>&1 && fail "a named screenshot was written without F12"
