@@ -188,10 +188,15 @@ sky_cli_test(bench_set_without_equals 2 "--set /mie/g: expected /json/pointer=va
 sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:earth-clear --frobnicate)
 
 # report: a small sweep (CSV rows, errors falling, deterministic error columns, the plot) and the
-# stability suite at a small size (no non-finite pixel, no failed case); usage errors.
+# stability suite at a small size (no non-finite pixel, no failed case, each figure as documented), the
+# documented LUT errors of docs/performance.md; usage errors.
 set(SKY_REPORT_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/report_check.sh")
-foreach(mode sweep stability)
-  add_test(NAME cli.report_${mode} COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode})
+set(SKY_REPORT_ARGS_sweep "")
+set(SKY_REPORT_ARGS_stability "${SKY_CLI_DATA}/stability_documented.csv")
+set(SKY_REPORT_ARGS_documented "${PROJECT_SOURCE_DIR}/docs/performance.md")
+foreach(mode sweep stability documented)
+  add_test(NAME cli.report_${mode}
+           COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode} ${SKY_REPORT_ARGS_${mode}})
   set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
                                                      TIMEOUT 600)
 endforeach()
