@@ -41,7 +41,7 @@ for entry in "${mutations[@]}"; do
   count=0; names=""
   if [ -f "$failed_log" ]; then
     count=$(wc -l < "$failed_log")
-    names=$(cut -d: -f2 "$failed_log" | sed 's/^Scenes\///; s/\.MatchesCpuReference//' | head -12 | tr '\n' ' ')
+    names=$(cut -d: -f2 "$failed_log" | sed 's/ *#.*//; s/^Scenes\///; s/\.MatchesCpuReference//' | head -12 | tr '\n' ' ')
     rm -f "$failed_log"
   fi
   echo "| $name | $count | $names |"
