@@ -22,6 +22,7 @@ constexpr GLuint kMultipleScatteringUnit = 2;
 constexpr GLuint kSkyViewUnit = 3;
 constexpr GLuint kAerialInscatterUnit = 4;
 constexpr GLuint kAerialTransmittanceUnit = 5;
+constexpr GLuint kTerrainDistanceUnit = 6;
 
 bool IsZero(const core::Rgb& value) { return value == core::Rgb(0.0); }
 
@@ -70,10 +71,11 @@ gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool 
   return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "sky_raymarch.frag.glsl"}, defines};
 }
 
-gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut) {
-  defines["TERRAIN"] = "";
+// The terrain pass: the lit surface only (its sunlight from the transmittance LUT with the LUT method).
+gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z) {
+  defines.erase("MULTIPLE_SCATTERING");
+  defines[reversed_z ? "REVERSED_Z" : "LOG_DEPTH"] = "";
   if (lut) {
-    defines["AERIAL_PERSPECTIVE"] = "";
     return {{"atmosphere_common.glsl", "lut_common.glsl", "terrain.vert.glsl"},
             {"atmosphere_common.glsl", "lut_common.glsl", "terrain.frag.glsl"},
             defines};
@@ -81,6 +83,17 @@ gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut) {
   return {{"atmosphere_common.glsl", "terrain.vert.glsl"},
           {"atmosphere_common.glsl", "terrain.frag.glsl"},
           defines};
+}
+
+// The aerial-perspective composite over the terrain: the froxel volume (lut) or the view march.
+gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut) {
+  if (lut) {
+    defines["AERIAL_PERSPECTIVE"] = "";
+    return {{"fullscreen.vert.glsl"},
+            {"atmosphere_common.glsl", "lut_common.glsl", "aerial_composite.frag.glsl"},
+            defines};
+  }
+  return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "aerial_composite.frag.glsl"}, defines};
 }
 
 // A LUT writer pass: the full-screen triangle and `fragment` after the common chunks.
@@ -129,11 +142,19 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   if (hdr_ && hdr_.width() == width && hdr_.height() == height) return;
   hdr_ = gl::Texture::Create2D("sky hdr", width, height, gl::TextureFormat::kRGBA32F);
   hdr_.SetFilter(GL_NEAREST);
-  depth_stencil_ = gl::Renderbuffer::Create("sky depth stencil", GL_DEPTH24_STENCIL8, width, height);
+  terrain_distance_ = gl::Texture::Create2D("terrain distance", width, height, gl::TextureFormat::kR32F);
+  terrain_distance_.SetFilter(GL_NEAREST);
+  // 32-bit float depth: reversed-Z keeps a relative precision of ~6e-8 at every distance.
+  depth_stencil_ = gl::Renderbuffer::Create("sky depth stencil", GL_DEPTH32F_STENCIL8, width, height);
   hdr_target_ = gl::Framebuffer::Create("sky hdr target");
   hdr_target_.AttachColor(0, hdr_);
   hdr_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   hdr_target_.CheckComplete();
+  terrain_target_ = gl::Framebuffer::Create("terrain target");
+  terrain_target_.AttachColor(0, hdr_);
+  terrain_target_.AttachColor(1, terrain_distance_);
+  terrain_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
+  terrain_target_.CheckComplete();
   display_ = gl::Texture::Create2D("sky display", width, height, gl::TextureFormat::kRGBA8);
   display_target_ = gl::Framebuffer::Create("sky display target");
   display_target_.AttachColor(0, display_);
@@ -308,8 +329,9 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   params_.Update(params);
   const bool terrain = scene.terrain.enabled && projection == Projection::kPerspective;
   const bool lut = scene.render.method == core::Method::kLut;
-  info_ = {scene.render.method,        width,  height, projection, params.samples.x,
-           lut ? 0 : params.samples.y, terrain};
+  const bool reversed_z = terrain && !overrides_.log_depth && gl::HasClipControl();
+  info_ = {scene.render.method,        width,   height,    projection, params.samples.x,
+           lut ? 0 : params.samples.y, terrain, reversed_z};
   report_ = {};
 
   // Variants. The sky-view LUT serves a camera inside the atmosphere below the switch altitude.
@@ -329,10 +351,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   const gl::Program& sky = programs_.Get(sky_key);
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap));
   const gl::Program* terrain_program = nullptr;
+  const gl::Program* composite_program = nullptr;
   std::optional<gl::ProgramKey> terrain_key;
   if (terrain) {
-    terrain_key = TerrainProgramKey(defines, lut);
+    terrain_key = TerrainProgramKey(defines, lut, reversed_z);
     terrain_program = &programs_.Get(*terrain_key);
+    composite_program = &programs_.Get(AerialCompositeProgramKey(defines, lut));
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
   }
   report_.variant_key =
@@ -345,11 +369,14 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   glViewport(0, 0, width, height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   if (terrain) {
+    terrain_target_.Bind();
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
-    glClearDepth(1.0);
+    glClearDepth(reversed_z ? 0.0 : 1.0);
     glClearStencil(0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    const GLfloat no_terrain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 1, no_terrain);
   } else {
     glClear(GL_COLOR_BUFFER_BIT);
   }
@@ -363,28 +390,54 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     }
   }
 
-  hdr_target_.Bind();
   glViewport(0, 0, width, height);
   if (terrain) {
-    const auto scope = timer_.Measure(kTerrainPass);
-    // Nearest surface wins (depth test on the fragment's log distance); every covered pixel gets stencil 1.
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    terrain_program->Use();
-    gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
-    if (lut) BindLuts(*terrain_program);
-    terrain_mesh_.Draw();
-    glDisable(GL_DEPTH_TEST);
+    {
+      const auto scope = timer_.Measure(kTerrainPass);
+      terrain_target_.Bind();
+      // Nearest surface wins; every covered pixel gets stencil 1. Reversed-Z: depth near / w in (0, 1],
+      // larger is nearer; the log-depth fallback writes gl_FragDepth, smaller is nearer.
+      if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(reversed_z ? GL_GREATER : GL_LESS);
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_ALWAYS, 1, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      terrain_program->Use();
+      gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
+      if (lut) BindLuts(*terrain_program);
+      terrain_mesh_.Draw();
+      glDisable(GL_DEPTH_TEST);
+      if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+      report_.ran.emplace_back(kTerrainPass);
+    }
+    {
+      // The air in front of each covered pixel, once: dst = inscatter + transmittance x surface.
+      const auto scope = timer_.Measure(kAerialCompositePass);
+      hdr_target_.Bind();
+      glStencilFunc(GL_EQUAL, 1, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_SRC1_COLOR);
+      composite_program->Use();
+      gl::BindUniformBlock(*composite_program, "SkyParams", kSkyParamsBinding, params_);
+      if (lut) BindLuts(*composite_program);
+      terrain_distance_.Bind(kTerrainDistanceUnit);
+      composite_program->SetInt("terrain_distance", static_cast<GLint>(kTerrainDistanceUnit));
+      glActiveTexture(GL_TEXTURE0);
+      gl::DrawFullscreenTriangle(empty_);
+      glDisable(GL_BLEND);
+      // Mesa refuses later draws into two or more buffers while a dual-source factor is set, enabled or not.
+      glBlendFunc(GL_ONE, GL_ZERO);
+      report_.ran.emplace_back(kAerialCompositePass);
+    }
     // The sky pass then draws only where stencil is still 0: it never overwrites terrain.
     glStencilFunc(GL_EQUAL, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    report_.ran.emplace_back(kTerrainPass);
   } else {
     report_.skipped.emplace_back(kTerrainPass);
+    report_.skipped.emplace_back(kAerialCompositePass);
   }
+  hdr_target_.Bind();
   {
     const auto scope = timer_.Measure(kSkyPass);
     sky.Use();
@@ -420,15 +473,16 @@ std::vector<float> SkyRenderer::ReadTerrainDistanceKm() const {
   glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  hdr_target_.Bind();
-  std::vector<float> depth(distance.size());
-  glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  terrain_target_.Bind();
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  std::vector<float> written(distance.size());
+  glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, written.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   gl::Framebuffer::BindDefault();
   glPixelStorei(GL_PACK_ALIGNMENT, alignment);
   gl::CheckErrors("SkyRenderer::ReadTerrainDistanceKm");
-  const double log_range = std::log2(kFarDepthKm / kNearDepthKm);
-  for (std::size_t i = 0; i < depth.size(); ++i) {
-    if (depth[i] < 1.0f) distance[i] = static_cast<float>(kNearDepthKm * std::exp2(depth[i] * log_range));
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    if (written[i] > 0.0f) distance[i] = written[i];
   }
   gl::FlipRows(distance, static_cast<std::size_t>(width), height);
   return distance;

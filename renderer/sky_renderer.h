@@ -1,6 +1,7 @@
-// SkyRenderer: draws a scene's terrain (lit, with aerial perspective) and its sky (with the shaded planet
-// ground) by raymarched single scattering or by Hillaire 2020's LUT pipeline into an RGBA32F HDR target
-// (linear radiance), then tone-maps it into an RGBA8 display target. Needs a current GL 3.3 core context.
+// SkyRenderer: draws a scene's terrain (lit surface, then the air in front of it in one full-screen pass)
+// and its sky (with the shaded planet ground) by raymarched single scattering or by Hillaire 2020's LUT
+// pipeline into an RGBA32F HDR target (linear radiance), then tone-maps it into an RGBA8 display target.
+// Needs a current GL 3.3 core context.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,7 @@ struct RenderInfo {
   int view_samples = 0;
   int light_samples = 0;  // 0: light march off (raymarch: sun path treated as unattenuated) or lut
   bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
+  bool reversed_z = false;  // the terrain's depth: reversed-Z float (clip control), else log depth
 };
 
 const char* ProjectionName(Projection projection);
@@ -40,6 +42,7 @@ inline constexpr const char* kMultipleScatteringPass = "multiple_scattering_lut"
 inline constexpr const char* kSkyViewPass = "sky_view_lut";
 inline constexpr const char* kAerialPerspectivePass = "aerial_perspective";
 inline constexpr const char* kTerrainPass = "terrain";
+inline constexpr const char* kAerialCompositePass = "aerial_composite";  // the air in front of the terrain
 inline constexpr const char* kSkyPass = "sky";
 inline constexpr const char* kTonemapPass = "tonemap";
 
@@ -87,6 +90,7 @@ struct LutSizes {
 struct RendererOverrides {
   bool full_variants = false;     // never prune: no NO_MIE / NO_OZONE, SUN_DISK always compiled in
   bool direct_sky_march = false;  // lut: march every sky pixel even where the sky-view LUT would serve
+  bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
 };
 
 class SkyRenderer {
@@ -97,9 +101,10 @@ class SkyRenderer {
   // Method "lut" first fills the LUTs it needs: transmittance and multiple scattering (this one only with
   // render.multiple_scattering) when the atmosphere changed, the sky-view LUT (camera inside the
   // atmosphere) and the aerial-perspective volume (terrain drawn) when the atmosphere, sun or camera
-  // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective), the
-  // sky pass ("sky") on the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"),
-  // each timed. The targets are re-created only when the size changes, the terrain mesh only when the
+  // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective:
+  // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
+  // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
+  // the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"), each timed. The targets are re-created only when the size changes, the terrain mesh only when the
   // terrain or the planet radius change. Equirect images draw no terrain (its triangles would need
   // splitting at the seam and poles), only the planet's ground.
   // Throws std::invalid_argument for a non-positive size.
@@ -164,8 +169,10 @@ class SkyRenderer {
   gl::VertexArray empty_;
   gl::UniformBuffer<SkyParams> params_;
   gl::Texture hdr_;
-  gl::Renderbuffer depth_stencil_;  // terrain depth test; stencil 1 where terrain covers the pixel
-  gl::Framebuffer hdr_target_;
+  gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none
+  gl::Renderbuffer depth_stencil_;  // terrain depth test (32-bit float); stencil 1 where terrain covers
+  gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
+  gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
   gl::Texture display_;
   gl::Framebuffer display_target_;

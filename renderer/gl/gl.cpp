@@ -46,6 +46,8 @@ void CheckErrors(std::string_view where) {
 
 bool HasDebugLabels() { return epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_KHR_debug"); }
 
+bool HasClipControl() { return epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_ARB_clip_control"); }
+
 void LabelObject(GLenum identifier, GLuint id, std::string_view label) {
   if (label.empty() || id == 0 || !HasDebugLabels()) return;
   GLint max_length = 0;

@@ -26,6 +26,9 @@ void CheckErrors(std::string_view where);
 // True when the current context offers glObjectLabel (GL 4.3 or GL_KHR_debug).
 bool HasDebugLabels();
 
+// True when the current context offers glClipControl (GL 4.5 or GL_ARB_clip_control): reversed-Z depth.
+bool HasClipControl();
+
 // Labels `id` for debuggers (identifier: GL_BUFFER, GL_TEXTURE, ...) when HasDebugLabels(); else does
 // nothing. The object must already exist, i.e. have been bound once.
 void LabelObject(GLenum identifier, GLuint id, std::string_view label);

@@ -1,14 +1,15 @@
 // Terrain pass vertex stage: positions (km, relative to the scene origin, in float: the terrain
 // spans at most 1000 km, so float keeps ~0.03 m there) made camera-relative and projected with the
-// perspective camera of the SkyParams block. Depth comes from the fragment stage (gl_FragDepth).
+// perspective camera of the SkyParams block, with an infinite far plane and the near plane at 1 m.
+// REVERSED_Z (glClipControl with a [0, 1] depth range, a float depth buffer cleared to 0, test GREATER):
+// depth = near / w, relative precision constant with distance, and the early depth test stays on. Without
+// it (GL 3.3 drivers lacking ARB_clip_control) the fragment stage writes a log depth (LOG_DEPTH).
 layout(location = 0) in vec3 position_km;
 layout(location = 1) in vec3 normal;
 
 out vec3 from_camera_km;  // the vertex minus the camera (km)
 out vec3 surface_normal;
 
-// The near plane of the clip: 1 m. Clip z = w - 2 near is the infinite-far perspective, so only the
-// near plane clips; the depth test uses the fragment's own log depth.
 const float kNearKm = 1e-3;
 
 void main() {
@@ -19,5 +20,12 @@ void main() {
   float w = dot(relative, camera_forward.xyz);
   float x = dot(relative, camera_right.xyz) / dot(camera_right.xyz, camera_right.xyz);
   float y = dot(relative, camera_up.xyz) / dot(camera_up.xyz, camera_up.xyz);
+#ifdef REVERSED_Z
+  // Clip volume 0 <= z <= w: z = near clips at w = near and nowhere beyond; ndc z = near / w.
+  gl_Position = vec4(x, y, kNearKm, w);
+#else
+  // ndc z = 1 - 2 near / w in [-1, 1) for w >= near: only the near plane clips; the depth written is
+  // the fragment's log depth.
   gl_Position = vec4(x, y, w - 2.0 * kNearKm, w);
+#endif
 }

@@ -1,6 +1,7 @@
 // gtest main of the GL tests: makes the headless context, or prints why not and exits 77 (ctest: skipped);
 // with SKY_REQUIRE_GL=1 in the environment (CI) a missing context is a failure (exit 1) instead.
-// --emulate-gl33 caps Mesa at GL 3.3 without KHR_debug and direct state access, to exercise those paths.
+// --emulate-gl33 caps Mesa at GL 3.3 without KHR_debug, direct state access and clip control, to exercise
+// those paths (object labels off, bind-to-edit, the terrain's log depth).
 #include "tests/gl/gl_test_context.h"
 
 #include <cstdio>
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--emulate-gl33") == 0) {
       setenv("MESA_GL_VERSION_OVERRIDE", "3.3", 1);
-      setenv("MESA_EXTENSION_OVERRIDE", "-GL_KHR_debug -GL_ARB_direct_state_access", 1);
+      setenv("MESA_EXTENSION_OVERRIDE", "-GL_KHR_debug -GL_ARB_direct_state_access -GL_ARB_clip_control", 1);
     }
   }
   if (GTEST_FLAG_GET(list_tests)) return RUN_ALL_TESTS();  // listing needs no context

@@ -362,12 +362,12 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   SkyRenderer renderer;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
   for (const char* pass : {kTransmittancePass, kMultipleScatteringPass, kSkyViewPass, kAerialPerspectivePass,
-                           kTerrainPass, kSkyPass, kTonemapPass}) {
+                           kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}) {
     EXPECT_TRUE(Ran(renderer, pass)) << pass;
   }
 
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
   EXPECT_EQ(renderer.report().skipped, (std::vector<std::string>{kTransmittancePass, kMultipleScatteringPass,
                                                                  kSkyViewPass, kAerialPerspectivePass}));
 
@@ -386,7 +386,7 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
 
   scene.camera.exposure_ev = 1.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
 
   scene.atmosphere.rayleigh.scale_height_km = 7.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
@@ -402,6 +402,7 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   EXPECT_FALSE(Ran(renderer, kMultipleScatteringPass));
   EXPECT_FALSE(Ran(renderer, kAerialPerspectivePass));
   EXPECT_FALSE(Ran(renderer, kTerrainPass));
+  EXPECT_FALSE(Ran(renderer, kAerialCompositePass));
   EXPECT_TRUE(Ran(renderer, kSkyViewPass));  // its variant lost MULTIPLE_SCATTERING
   EXPECT_EQ(renderer.report().variant_key.find("MULTIPLE_SCATTERING"), std::string::npos);
 

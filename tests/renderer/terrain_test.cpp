@@ -16,6 +16,7 @@
 #include "renderer/core/terrain.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_renderer.h"
+#include "renderer/gl/gl.h"
 #include "renderer/sky_params.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -214,6 +215,43 @@ TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   EXPECT_EQ(renderer.terrain_mesh().builds(), 3);
   renderer.timer().Wait();
   EXPECT_TRUE(renderer.timer().LatestMs("terrain").has_value());
+}
+
+// Both depth paths draw the same terrain: reversed-Z (float depth through glClipControl, where the context
+// offers it; the gl33 run removes it) and the log-depth fallback (forced here). Measured on llvmpipe:
+// every pixel equal, the distances too. The camera is 10 m above the terrain so the near ground counts.
+TEST_F(GlTest, ReversedZAndLogDepthDrawTheSameTerrain) {
+  core::Scene scene = DefaultScene();
+  scene.render.method = core::Method::kRaymarch;
+  scene.camera.position_km = {0.0, 0.0, 0.0};  // lifted to 10 m above the terrain there
+  scene.camera.pitch_deg = -20.0;
+  SkyRenderer reversed;
+  reversed.Render(scene, 64, 36, Projection::kPerspective);
+  EXPECT_EQ(reversed.info().reversed_z, gl::HasClipControl());
+  EXPECT_NE(reversed.report().variant_key.find(gl::HasClipControl() ? "REVERSED_Z" : "LOG_DEPTH"),
+            std::string::npos)
+      << reversed.report().variant_key;
+  SkyRenderer log_depth;
+  log_depth.set_overrides({.log_depth = true});
+  log_depth.Render(scene, 64, 36, Projection::kPerspective);
+  EXPECT_FALSE(log_depth.info().reversed_z);
+  EXPECT_NE(log_depth.report().variant_key.find("LOG_DEPTH"), std::string::npos);
+  const std::vector<float> a = reversed.ReadLinearRgba();
+  const std::vector<float> b = log_depth.ReadLinearRgba();
+  const std::vector<float> da = reversed.ReadTerrainDistanceKm();
+  const std::vector<float> db = log_depth.ReadTerrainDistanceKm();
+  int differing = 0;
+  int terrain = 0;
+  for (std::size_t p = 0; p < da.size(); ++p) {
+    if (std::isfinite(da[p])) ++terrain;
+    if (da[p] != db[p]) ++differing;
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (std::abs(a[p * 4 + c] - b[p * 4 + c]) > 1e-6f * std::abs(b[p * 4 + c])) ++differing;
+    }
+  }
+  std::printf("terrain pixels %d, differing values %d\n", terrain, differing);
+  EXPECT_GT(terrain, 64 * 36 / 2);
+  EXPECT_EQ(differing, 0);
 }
 
 // Looking straight down from 10 km (terrain off): the ground is lit by day and dark with the sun
