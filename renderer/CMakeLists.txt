@@ -2,6 +2,7 @@
 # only: no presets, files, UI or GLFW.
 add_library(sky_renderer
   expected_radiance.cpp
+  sampler_binding.cpp
   sky_params.cpp
   sky_renderer.cpp
   terrain_mesh_buffers.cpp

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <string>
+#include <string_view>
 
 #include "renderer/core/scene.h"
 
@@ -35,6 +37,32 @@ struct alignas(16) SkyParams {
                                     // yzw: unused
 };
 static_assert(sizeof(SkyParams) == 17 * 16);
+
+// Every member of the block by its GLSL name, with its C++ offset: a GL test compares each with the
+// offset the driver reports for the std140 block (tests/renderer/shader_interface_test.cpp).
+struct UniformMember {
+  const char* name;
+  std::size_t offset;
+};
+inline constexpr UniformMember kSkyParamsMembers[] = {
+    {"camera_from_center_km", offsetof(SkyParams, camera_from_center_km)},
+    {"camera_forward", offsetof(SkyParams, camera_forward)},
+    {"camera_right", offsetof(SkyParams, camera_right)},
+    {"camera_up", offsetof(SkyParams, camera_up)},
+    {"sun_direction", offsetof(SkyParams, sun_direction)},
+    {"sun_irradiance", offsetof(SkyParams, sun_irradiance)},
+    {"rayleigh_scattering", offsetof(SkyParams, rayleigh_scattering)},
+    {"mie_scattering", offsetof(SkyParams, mie_scattering)},
+    {"mie_extinction", offsetof(SkyParams, mie_extinction)},
+    {"ozone_absorption", offsetof(SkyParams, ozone_absorption)},
+    {"planet", offsetof(SkyParams, planet)},
+    {"samples", offsetof(SkyParams, samples)},
+    {"viewport", offsetof(SkyParams, viewport)},
+    {"camera_position_km", offsetof(SkyParams, camera_position_km)},
+    {"ground_albedo", offsetof(SkyParams, ground_albedo)},
+    {"terrain_albedo", offsetof(SkyParams, terrain_albedo)},
+    {"lut_params", offsetof(SkyParams, lut_params)},
+};
 static_assert(offsetof(SkyParams, camera_forward) == 16);
 static_assert(offsetof(SkyParams, sun_direction) == 64);
 static_assert(offsetof(SkyParams, rayleigh_scattering) == 96);
@@ -60,10 +88,17 @@ inline constexpr double kAmbientFraction = 0.1;
 // hill's inside.
 inline constexpr double kCameraAboveTerrainKm = 0.01;
 
-// The terrain pass's depth: log2(t / near) / log2(far / near) of the distance t along the pixel's ray,
-// over [kNearDepthKm, kFarDepthKm] (resources/shaders/terrain.frag.glsl holds the same constants).
+// The terrain pass's near plane (km; reversed-Z: depth = near / w) and the range of its log-depth fallback,
+// log2(t / near) / log2(far / near) of the distance t along the pixel's ray. The shaders get them from
+// the generated chunk below.
 inline constexpr double kNearDepthKm = 1e-3;
 inline constexpr double kFarDepthKm = 1e5;
+
+// The chunk name under which programs list the constants C++ and GLSL share, and its text: one
+// "const float NAME = VALUE;" per constant here that a shader uses (kNearDepthKm, kFarDepthKm), so they
+// are written once. (The other shared values travel in the uniform block, written from C++.)
+inline constexpr std::string_view kSharedConstantsChunk = "<shared constants>";
+std::string SharedConstantsGlsl();
 
 // The camera position the renderer uses (km, relative to the scene origin, double): moved onto the
 // ground if below it, and with terrain enabled to kCameraAboveTerrainKm above the terrain if below that.

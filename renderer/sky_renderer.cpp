@@ -3,26 +3,93 @@
 #include "renderer/sky_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
 #include "renderer/core/geometry.h"
+#include "renderer/gl/embedded_shaders.h"
 #include "renderer/gl/readback.h"
+#include "renderer/sampler_binding.h"
 
 namespace sky::render {
 namespace {
 
 constexpr GLuint kSkyParamsBinding = 0;
-// Texture units: 0 the HDR image (tone map), then one per LUT.
-constexpr GLuint kTransmittanceUnit = 1;
-constexpr GLuint kMultipleScatteringUnit = 2;
-constexpr GLuint kSkyViewUnit = 3;
-constexpr GLuint kAerialInscatterUnit = 4;
-constexpr GLuint kAerialTransmittanceUnit = 5;
-constexpr GLuint kTerrainDistanceUnit = 6;
+// Listed first by every program that includes atmosphere_common.glsl: SharedConstantsGlsl().
+const std::string kConstants(kSharedConstantsChunk);
+
+// ---- The pass table. Every pass a Render may run, in order: its shader, what it reads (samplers) and
+// writes, and what makes it run. The LUT passes (the first four) are run by one loop from this table
+// (SkyRenderer::UpdateLuts); the frame passes run every frame their scene needs them.
+enum class RunsWhen {
+  kAtmosphereChanges,         // the atmosphere or the variant (defines) changed
+  kViewChanges,               // ... or the camera's position, the sun or the view samples
+  kViewOrOrientationChanges,  // ... or the camera's orientation, field of view or aspect
+  kEveryFrame,
+};
+
+struct PassSpec {
+  const char* name;
+  const char* fragment;             // the LUT method's fragment shader (resources/shaders)
+  const char* raymarch_fragment;    // the raymarch's, or nullptr where the raymarch does not run the pass
+  std::vector<std::string> reads;   // the sampler uniforms it may read: textures of earlier passes
+  std::vector<std::string> writes;  // LUT passes: the samplers their textures are read through later
+  RunsWhen runs_when;
+  std::vector<std::string> ignores;  // LUT passes: defines their content does not depend on
+};
+
+const std::vector<PassSpec>& PassTable() {
+  // clang-format off
+  static const std::vector<PassSpec> table = {
+      {kTransmittancePass, "transmittance_lut.frag.glsl", nullptr, {}, {"transmittance_lut"},
+       RunsWhen::kAtmosphereChanges, {"TRANSMITTANCE_LUT", "MULTIPLE_SCATTERING"}},
+      {kMultipleScatteringPass, "multiple_scattering_lut.frag.glsl", nullptr, {"transmittance_lut"},
+       {"multiple_scattering_lut"}, RunsWhen::kAtmosphereChanges, {"MULTIPLE_SCATTERING"}},
+      {kSkyViewPass, "sky_view_lut.frag.glsl", nullptr, {"transmittance_lut", "multiple_scattering_lut"},
+       {"sky_view_lut"}, RunsWhen::kViewChanges, {}},
+      {kAerialPerspectivePass, "aerial_perspective.frag.glsl", nullptr,
+       {"transmittance_lut", "multiple_scattering_lut"}, {"aerial_inscatter", "aerial_transmittance"},
+       RunsWhen::kViewOrOrientationChanges, {}},
+      // The lit terrain surface and its distance (the sun's transmittance from the LUT with that method).
+      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {"transmittance_lut"}, {}, RunsWhen::kEveryFrame, {}},
+      // The air in front of the terrain, once per covered pixel.
+      {kAerialCompositePass, "aerial_composite.frag.glsl", "aerial_composite.frag.glsl",
+       {"terrain_distance", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
+        "aerial_transmittance"},
+       {}, RunsWhen::kEveryFrame, {}},
+      // The sky and the planet's ground where no terrain is (stencil 0).
+      {kSkyPass, "sky_lut.frag.glsl", "sky_raymarch.frag.glsl",
+       {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut"}, {}, RunsWhen::kEveryFrame, {}},
+      {kTonemapPass, "tonemap.frag.glsl", "tonemap.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
+  };
+  // clang-format on
+  return table;
+}
+
+// Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
+// distance.
+constexpr std::array<const char*, 7> kSamplerUnits = {
+    "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
+    "aerial_inscatter", "aerial_transmittance", "terrain_distance"};
+
+const PassSpec& Pass(std::string_view name) {
+  for (const PassSpec& pass : PassTable()) {
+    if (name == pass.name) return pass;
+  }
+  throw std::logic_error("no pass \"" + std::string(name) + "\" in the pass table");
+}
+
+GLuint SamplerUnit(std::string_view sampler) {
+  for (std::size_t unit = 0; unit < kSamplerUnits.size(); ++unit) {
+    if (sampler == kSamplerUnits[unit]) return static_cast<GLuint>(unit);
+  }
+  throw gl::GlError("no texture unit for sampler \"" + std::string(sampler) + "\"");
+}
 
 bool IsZero(const core::Rgb& value) { return value == core::Rgb(0.0); }
 
@@ -63,43 +130,47 @@ bool PlanetHidesSun(const core::Scene& scene, const SkyParams& params) {
 gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool sun_disk) {
   if (sun_disk) defines["SUN_DISK"] = "";
   if (lut && sky_view) defines["SKY_VIEW_LUT"] = "";
+  const PassSpec& pass = Pass(kSkyPass);
   if (lut) {
     return {{"fullscreen.vert.glsl"},
-            {"atmosphere_common.glsl", "lut_common.glsl", "sky_lut.frag.glsl"},
+            {kConstants, "atmosphere_common.glsl", "lut_common.glsl", pass.fragment},
             defines};
   }
-  return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "sky_raymarch.frag.glsl"}, defines};
+  return {{"fullscreen.vert.glsl"}, {kConstants, "atmosphere_common.glsl", pass.raymarch_fragment}, defines};
 }
 
 // The terrain pass: the lit surface only (its sunlight from the transmittance LUT with the LUT method).
 gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z) {
   defines.erase("MULTIPLE_SCATTERING");
   defines[reversed_z ? "REVERSED_Z" : "LOG_DEPTH"] = "";
+  const PassSpec& pass = Pass(kTerrainPass);
   if (lut) {
-    return {{"atmosphere_common.glsl", "lut_common.glsl", "terrain.vert.glsl"},
-            {"atmosphere_common.glsl", "lut_common.glsl", "terrain.frag.glsl"},
+    return {{kConstants, "atmosphere_common.glsl", "lut_common.glsl", "terrain.vert.glsl"},
+            {kConstants, "atmosphere_common.glsl", "lut_common.glsl", pass.fragment},
             defines};
   }
-  return {{"atmosphere_common.glsl", "terrain.vert.glsl"},
-          {"atmosphere_common.glsl", "terrain.frag.glsl"},
+  return {{kConstants, "atmosphere_common.glsl", "terrain.vert.glsl"},
+          {kConstants, "atmosphere_common.glsl", pass.raymarch_fragment},
           defines};
 }
 
 // The aerial-perspective composite over the terrain: the froxel volume (lut) or the view march.
 gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut) {
+  const PassSpec& pass = Pass(kAerialCompositePass);
   if (lut) {
     defines["AERIAL_PERSPECTIVE"] = "";
     return {{"fullscreen.vert.glsl"},
-            {"atmosphere_common.glsl", "lut_common.glsl", "aerial_composite.frag.glsl"},
+            {kConstants, "atmosphere_common.glsl", "lut_common.glsl", pass.fragment},
             defines};
   }
-  return {{"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "aerial_composite.frag.glsl"}, defines};
+  return {{"fullscreen.vert.glsl"}, {kConstants, "atmosphere_common.glsl", pass.raymarch_fragment}, defines};
 }
 
 // A LUT writer pass: the full-screen triangle and `fragment` after the common chunks.
 gl::ProgramKey LutPassKey(const char* fragment, gl::Defines defines) {
-  return {
-      {"fullscreen.vert.glsl"}, {"atmosphere_common.glsl", "lut_common.glsl", fragment}, std::move(defines)};
+  return {{"fullscreen.vert.glsl"},
+          {kConstants, "atmosphere_common.glsl", "lut_common.glsl", fragment},
+          std::move(defines)};
 }
 
 // "A B C" for a define set.
@@ -112,7 +183,7 @@ std::string DefinesText(const gl::Defines& defines) {
 }
 
 gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap) {
-  gl::ProgramKey key{{"fullscreen.vert.glsl"}, {"tonemap.frag.glsl"}, {}};
+  gl::ProgramKey key{{"fullscreen.vert.glsl"}, {Pass(kTonemapPass).fragment}, {}};
   switch (tonemap) {
     case core::Tonemap::kAces:
       key.defines["TONEMAP_ACES"] = "";
@@ -135,7 +206,10 @@ const char* ProjectionName(Projection projection) {
 const char* MethodName(core::Method method) { return method == core::Method::kLut ? "lut" : "raymarch"; }
 
 SkyRenderer::SkyRenderer()
-    : empty_(gl::VertexArray::Create("sky fullscreen")),
+    : programs_([](std::string_view path) {
+        return path == kSharedConstantsChunk ? SharedConstantsGlsl() : std::string(gl::EmbeddedShader(path));
+      }),
+      empty_(gl::VertexArray::Create("sky fullscreen")),
       params_(gl::UniformBuffer<SkyParams>::Create("SkyParams")) {}
 
 void SkyRenderer::EnsureTargets(int width, int height) {
@@ -161,29 +235,38 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   display_target_.CheckComplete();
 }
 
+namespace {
+
+// Each LUT's texels (width, height, depth) in the pass table's order.
+std::array<glm::ivec3, 4> LutExtents(const LutSizes& sizes) {
+  return {glm::ivec3(sizes.transmittance_width, sizes.transmittance_height, 1),
+          glm::ivec3(sizes.multiple_scattering, sizes.multiple_scattering, 1),
+          glm::ivec3(sizes.sky_view_width, sizes.sky_view_height, 1), glm::ivec3(sizes.aerial_perspective)};
+}
+
+}  // namespace
+
 void SkyRenderer::EnsureLutTargets() {
-  if (transmittance_lut_) return;
-  const auto make_2d = [](const char* label, int width, int height, gl::Texture* texture,
-                          gl::Framebuffer* target) {
-    *texture = gl::Texture::Create2D(label, width, height, gl::TextureFormat::kRGBA32F);
-    *target = gl::Framebuffer::Create(label);
-    target->AttachColor(0, *texture);
-    target->CheckComplete();
-  };
-  const LutSizes& sizes = lut_sizes_;
-  make_2d("transmittance lut", sizes.transmittance_width, sizes.transmittance_height, &transmittance_lut_,
-          &transmittance_target_);
-  make_2d("multiple scattering lut", sizes.multiple_scattering, sizes.multiple_scattering,
-          &multiple_scattering_lut_, &multiple_scattering_target_);
-  make_2d("sky view lut", sizes.sky_view_width, sizes.sky_view_height, &sky_view_lut_, &sky_view_target_);
-  const int kN = sizes.aerial_perspective;
-  aerial_inscatter_ = gl::Texture::Create3D("aerial inscatter", kN, kN, kN, gl::TextureFormat::kRGBA32F);
-  aerial_transmittance_ =
-      gl::Texture::Create3D("aerial transmittance", kN, kN, kN, gl::TextureFormat::kRGBA32F);
-  aerial_target_ = gl::Framebuffer::Create("aerial perspective");
-  aerial_target_.AttachColorLayer(0, aerial_inscatter_, 0);
-  aerial_target_.AttachColorLayer(1, aerial_transmittance_, 0);
-  aerial_target_.CheckComplete();
+  if (!luts_[0].textures.empty()) return;
+  const std::array<glm::ivec3, kLutCount> extents = LutExtents(lut_sizes_);
+  for (std::size_t k = 0; k < kLutCount; ++k) {
+    const PassSpec& pass = PassTable()[k];
+    LutTarget& lut = luts_[k];
+    lut.framebuffer = gl::Framebuffer::Create(pass.name);
+    for (std::size_t output = 0; output < pass.writes.size(); ++output) {
+      const glm::ivec3 e = extents[k];
+      const std::string& label = pass.writes[output];
+      lut.textures.push_back(e.z == 1
+                                 ? gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F)
+                                 : gl::Texture::Create3D(label, e.x, e.y, e.z, gl::TextureFormat::kRGBA32F));
+      if (e.z == 1) {
+        lut.framebuffer.AttachColor(static_cast<int>(output), lut.textures.back());
+      } else {
+        lut.framebuffer.AttachColorLayer(static_cast<int>(output), lut.textures.back(), 0);
+      }
+    }
+    lut.framebuffer.CheckComplete();
+  }
 }
 
 LutSizes LutSizes::Scaled(double factor) const {
@@ -197,50 +280,51 @@ LutSizes LutSizes::Scaled(double factor) const {
 void SkyRenderer::SetLutSizes(const LutSizes& sizes) {
   if (sizes == lut_sizes_) return;
   lut_sizes_ = sizes;
-  transmittance_lut_ = gl::Texture();  // EnsureLutTargets re-creates every LUT at the new sizes
-  InvalidateLuts();
+  luts_ = {};  // EnsureLutTargets re-creates every LUT at the new sizes
 }
 
 void SkyRenderer::InvalidateLuts() {
-  transmittance_key_.reset();
-  multiple_scattering_key_.reset();
-  sky_view_key_.reset();
-  aerial_key_.reset();
+  for (LutTarget& lut : luts_) lut.built_for.reset();
 }
 
-void SkyRenderer::BindLuts(const gl::Program& program) const {
-  const auto bind = [&](const gl::Texture& texture, GLuint unit, const char* sampler) {
-    if (!texture) return;
-    texture.Bind(unit);
-    program.SetInt(sampler, static_cast<GLint>(unit));
-  };
-  bind(transmittance_lut_, kTransmittanceUnit, "transmittance_lut");
-  bind(multiple_scattering_lut_, kMultipleScatteringUnit, "multiple_scattering_lut");
-  bind(sky_view_lut_, kSkyViewUnit, "sky_view_lut");
-  bind(aerial_inscatter_, kAerialInscatterUnit, "aerial_inscatter");
-  bind(aerial_transmittance_, kAerialTransmittanceUnit, "aerial_transmittance");
-  glActiveTexture(GL_TEXTURE0);
+void SkyRenderer::BindSamplers(const gl::Program& program) const {
+  render::BindSamplers(
+      program,
+      [this](std::string_view sampler) -> const gl::Texture* {
+        if (sampler == "hdr_image") return &hdr_;
+        if (sampler == "terrain_distance") return &terrain_distance_;
+        for (std::size_t k = 0; k < kLutCount; ++k) {
+          const std::vector<std::string>& writes = PassTable()[k].writes;
+          for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
+               ++output) {
+            if (sampler == writes[output]) return &luts_[k].textures[output];
+          }
+        }
+        return nullptr;
+      },
+      SamplerUnit);
 }
 
-void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, const gl::Framebuffer& target,
-                              int width, int height, int depth) {
+void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width,
+                              int height, int depth) {
   const auto scope = timer_.Measure(pass);
   program.Use();
   gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
-  BindLuts(program);
+  BindSamplers(program);
   program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
                   static_cast<float>(depth), 0.0f);
   glViewport(0, 0, width, height);
   if (depth == 1) {
-    target.Bind();
+    target.framebuffer.Bind();
     gl::DrawFullscreenTriangle(empty_);
   } else {
     // One slice of each 3D texture attached per draw (glFramebufferTextureLayer): GL 3.3 without a
     // geometry shader.
     for (int slice = 0; slice < depth; ++slice) {
-      aerial_target_.AttachColorLayer(0, aerial_inscatter_, slice);
-      aerial_target_.AttachColorLayer(1, aerial_transmittance_, slice);
-      aerial_target_.Bind();
+      for (std::size_t output = 0; output < target.textures.size(); ++output) {
+        target.framebuffer.AttachColorLayer(static_cast<int>(output), target.textures[output], slice);
+      }
+      target.framebuffer.Bind();
       program.SetInt("lut_slice", slice);
       gl::DrawFullscreenTriangle(empty_);
     }
@@ -250,75 +334,48 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, cons
 
 void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
                              bool sky_view, bool terrain) {
-  // Which LUTs are stale. The transmittance pass needs no LUT; the multiple-scattering pass reads the
-  // transmittance LUT; the view passes read both.
-  gl::Defines transmittance_defines = defines;
-  transmittance_defines.erase("TRANSMITTANCE_LUT");
-  transmittance_defines.erase("MULTIPLE_SCATTERING");
-  gl::Defines multiple_scattering_defines = defines;
-  multiple_scattering_defines.erase("MULTIPLE_SCATTERING");
-  const AtmosphereLutKey transmittance_key{scene.atmosphere, transmittance_defines};
-  const AtmosphereLutKey multiple_scattering_key{scene.atmosphere, multiple_scattering_defines};
-  const ViewLutKey sky_view_key{{scene.atmosphere, defines},
-                                params.camera_from_center_km,
-                                params.sun_direction,
-                                {},
-                                {},
-                                {},
-                                params.samples.x};
-  ViewLutKey aerial_key = sky_view_key;
-  aerial_key.camera_forward = params.camera_forward;
-  aerial_key.camera_right = params.camera_right;
-  aerial_key.camera_up = params.camera_up;
-  const bool build_transmittance = transmittance_key_ != transmittance_key;
-  const bool build_multiple_scattering =
-      scene.render.multiple_scattering &&
-      (build_transmittance || multiple_scattering_key_ != multiple_scattering_key);
-  const bool build_sky_view =
-      sky_view && (build_transmittance || build_multiple_scattering || sky_view_key_ != sky_view_key);
-  const bool build_aerial =
-      terrain && (build_transmittance || build_multiple_scattering || aerial_key_ != aerial_key);
-  const gl::Program* transmittance_program =
-      build_transmittance ? &programs_.Get(LutPassKey("transmittance_lut.frag.glsl", transmittance_defines))
-                          : nullptr;
-  const gl::Program* multiple_scattering_program =
-      build_multiple_scattering
-          ? &programs_.Get(LutPassKey("multiple_scattering_lut.frag.glsl", multiple_scattering_defines))
-          : nullptr;
-  const gl::Program* sky_view_program =
-      build_sky_view ? &programs_.Get(LutPassKey("sky_view_lut.frag.glsl", defines)) : nullptr;
-  const gl::Program* aerial_program =
-      build_aerial ? &programs_.Get(LutPassKey("aerial_perspective.frag.glsl", defines)) : nullptr;
+  const std::array<bool, kLutCount> needed = {true, scene.render.multiple_scattering, sky_view, terrain};
+  const std::array<glm::ivec3, kLutCount> extents = LutExtents(lut_sizes_);
+  // What each LUT would be built for now, and its program when it must be (built before the first timer).
+  std::array<LutKey, kLutCount> keys;
+  std::array<const gl::Program*, kLutCount> programs{};
+  std::array<bool, kLutCount> rebuilt{};
+  for (std::size_t k = 0; k < kLutCount; ++k) {
+    const PassSpec& pass = PassTable()[k];
+    LutKey& key = keys[k];
+    key.atmosphere = scene.atmosphere;
+    key.defines = defines;
+    for (const std::string& ignored : pass.ignores) key.defines.erase(ignored);
+    if (pass.runs_when != RunsWhen::kAtmosphereChanges) {
+      key.camera_from_center_km = params.camera_from_center_km;
+      key.sun_direction = params.sun_direction;
+      key.view_samples = params.samples.x;
+    }
+    if (pass.runs_when == RunsWhen::kViewOrOrientationChanges) {
+      key.camera_forward = params.camera_forward;
+      key.camera_right = params.camera_right;
+      key.camera_up = params.camera_up;
+    }
+    // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
+    // rebuilt this frame.
+    bool stale = luts_[k].built_for != key;
+    for (std::size_t earlier = 0; earlier < k; ++earlier) {
+      for (const std::string& output : PassTable()[earlier].writes) {
+        const bool reads = std::find(pass.reads.begin(), pass.reads.end(), output) != pass.reads.end();
+        if (reads && rebuilt[earlier]) stale = true;
+      }
+    }
+    rebuilt[k] = needed[k] && stale;
+    if (rebuilt[k]) programs[k] = &programs_.Get(LutPassKey(pass.fragment, key.defines));
+  }
   EnsureLutTargets();
-
-  // The LUT passes, each only when its inputs changed.
-  if (transmittance_program != nullptr) {
-    DrawLutPass(*transmittance_program, kTransmittancePass, transmittance_target_, lut_sizes_.transmittance_width,
-                lut_sizes_.transmittance_height, 1);
-    transmittance_key_ = transmittance_key;
-  } else {
-    report_.skipped.emplace_back(kTransmittancePass);
-  }
-  if (multiple_scattering_program != nullptr) {
-    DrawLutPass(*multiple_scattering_program, kMultipleScatteringPass, multiple_scattering_target_,
-                lut_sizes_.multiple_scattering, lut_sizes_.multiple_scattering, 1);
-    multiple_scattering_key_ = multiple_scattering_key;
-  } else {
-    report_.skipped.emplace_back(kMultipleScatteringPass);
-  }
-  if (sky_view_program != nullptr) {
-    DrawLutPass(*sky_view_program, kSkyViewPass, sky_view_target_, lut_sizes_.sky_view_width,
-                lut_sizes_.sky_view_height, 1);
-    sky_view_key_ = sky_view_key;
-  } else {
-    report_.skipped.emplace_back(kSkyViewPass);
-  }
-  if (aerial_program != nullptr) {
-    DrawLutPass(*aerial_program, kAerialPerspectivePass, aerial_target_, lut_sizes_.aerial_perspective,
-                lut_sizes_.aerial_perspective, lut_sizes_.aerial_perspective);
-    aerial_key_ = aerial_key;
-  } else {
-    report_.skipped.emplace_back(kAerialPerspectivePass);
+  for (std::size_t k = 0; k < kLutCount; ++k) {
+    if (programs[k] == nullptr) {
+      report_.skipped.emplace_back(PassTable()[k].name);
+      continue;
+    }
+    DrawLutPass(*programs[k], PassTable()[k].name, luts_[k], extents[k].x, extents[k].y, extents[k].z);
+    luts_[k].built_for = keys[k];
   }
 }
 
@@ -405,8 +462,8 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
-      if (lut) BindLuts(*terrain_program);
-      terrain_mesh_.Draw();
+      BindSamplers(*terrain_program);
+      info_.terrain_triangles = terrain_mesh_.Draw(params, !overrides_.no_terrain_culling);
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);
@@ -421,10 +478,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glBlendFunc(GL_ONE, GL_SRC1_COLOR);
       composite_program->Use();
       gl::BindUniformBlock(*composite_program, "SkyParams", kSkyParamsBinding, params_);
-      if (lut) BindLuts(*composite_program);
-      terrain_distance_.Bind(kTerrainDistanceUnit);
-      composite_program->SetInt("terrain_distance", static_cast<GLint>(kTerrainDistanceUnit));
-      glActiveTexture(GL_TEXTURE0);
+      BindSamplers(*composite_program);
       gl::DrawFullscreenTriangle(empty_);
       glDisable(GL_BLEND);
       // Mesa refuses later draws into two or more buffers while a dual-source factor is set, enabled or not.
@@ -442,7 +496,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const auto scope = timer_.Measure(kSkyPass);
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
-    if (lut) BindLuts(sky);
+    BindSamplers(sky);
     gl::DrawFullscreenTriangle(empty_);
     report_.ran.emplace_back(kSkyPass);
   }
@@ -451,8 +505,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const auto scope = timer_.Measure(kTonemapPass);
     display_target_.Bind();
     tonemap.Use();
-    hdr_.Bind(0);
-    tonemap.SetInt("hdr_image", 0);
+    BindSamplers(tonemap);
     tonemap.SetFloat("exposure_scale", static_cast<float>(std::exp2(scene.camera.exposure_ev)));
     gl::DrawFullscreenTriangle(empty_);
     report_.ran.emplace_back(kTonemapPass);

@@ -4,6 +4,7 @@
 // Needs a current GL 3.3 core context.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -31,12 +32,14 @@ struct RenderInfo {
   int light_samples = 0;  // 0: light march off (raymarch: sun path treated as unattenuated) or lut
   bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
   bool reversed_z = false;  // the terrain's depth: reversed-Z float (clip control), else log depth
+  std::size_t terrain_triangles = 0;  // drawn: the chunks inside the view (TerrainMeshBuffers::Draw)
 };
 
 const char* ProjectionName(Projection projection);
 const char* MethodName(core::Method method);  // "raymarch", "lut"
 
-// The passes a Render may run, in order, by the names the timers and reports use.
+// The passes a Render may run, in order, by the names the timers and reports use (the pass table in
+// renderer/sky_renderer.cpp describes each: shader, inputs, outputs, what makes it run).
 inline constexpr const char* kTransmittancePass = "transmittance_lut";
 inline constexpr const char* kMultipleScatteringPass = "multiple_scattering_lut";
 inline constexpr const char* kSkyViewPass = "sky_view_lut";
@@ -91,6 +94,7 @@ struct RendererOverrides {
   bool full_variants = false;     // never prune: no NO_MIE / NO_OZONE, SUN_DISK always compiled in
   bool direct_sky_march = false;  // lut: march every sky pixel even where the sky-view LUT would serve
   bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
+  bool no_terrain_culling = false;  // draw every terrain chunk, in view or not
 };
 
 class SkyRenderer {
@@ -104,10 +108,10 @@ class SkyRenderer {
   // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective:
   // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
   // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
-  // the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"), each timed. The targets are re-created only when the size changes, the terrain mesh only when the
-  // terrain or the planet radius change. Equirect images draw no terrain (its triangles would need
-  // splitting at the seam and poles), only the planet's ground.
-  // Throws std::invalid_argument for a non-positive size.
+  // the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"), each timed. The
+  // targets are re-created only when the size changes, the terrain mesh only when the terrain or the planet
+  // radius change. Equirect images draw no terrain (its triangles would need splitting at the seam and
+  // poles), only the planet's ground. Throws std::invalid_argument for a non-positive size.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
 
   // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).
@@ -136,34 +140,41 @@ class SkyRenderer {
   gl::GpuTimer& timer() noexcept { return timer_; }
 
  private:
-  // What a LUT's content depends on: the atmosphere, the variant, and for the view LUTs the geometry.
-  struct AtmosphereLutKey {
+  // What a LUT's content depends on: the atmosphere and the variant, and for the view LUTs the camera's
+  // position and the sun (the sky view), plus its orientation and field of view (the aerial perspective).
+  // Members a LUT does not depend on stay zero.
+  struct LutKey {
     core::Atmosphere atmosphere;
     gl::Defines defines;
-    bool operator==(const AtmosphereLutKey&) const = default;
-  };
-  struct ViewLutKey {
-    AtmosphereLutKey atmosphere;
-    glm::vec4 camera_from_center_km;
-    glm::vec4 sun_direction;
-    glm::vec4 camera_forward;  // the aerial-perspective volume only: orientation, field of view, aspect
-    glm::vec4 camera_right;
-    glm::vec4 camera_up;
+    glm::vec4 camera_from_center_km{0.0f};
+    glm::vec4 sun_direction{0.0f};
+    glm::vec4 camera_forward{0.0f};
+    glm::vec4 camera_right{0.0f};
+    glm::vec4 camera_up{0.0f};
     int view_samples = 0;
-    bool operator==(const ViewLutKey&) const = default;
+    bool operator==(const LutKey&) const = default;
   };
+  // A LUT's textures (one, or the aerial-perspective volume's two), the framebuffer that writes them, and
+  // what they were last built for.
+  struct LutTarget {
+    std::vector<gl::Texture> textures;
+    gl::Framebuffer framebuffer;
+    std::optional<LutKey> built_for;
+  };
+  static constexpr std::size_t kLutCount = 4;
 
   void EnsureTargets(int width, int height);
   void EnsureLutTargets();
   LutSizes lut_sizes_;
-  // The LUT method's passes: each LUT is rebuilt when what it was built for differs, in dependency order
-  // (transmittance, multiple scattering, sky view when `sky_view`, aerial perspective when `terrain`).
+  // The LUT method's passes, from the pass table in dependency order: each runs when the frame needs it
+  // and what it was built for differs, or a LUT it reads was rebuilt this frame.
   void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
                   bool sky_view, bool terrain);
-  // Binds every LUT texture that exists to its unit and points `program`'s samplers at them.
-  void BindLuts(const gl::Program& program) const;
-  void DrawLutPass(const gl::Program& program, const char* pass, const gl::Framebuffer& target, int width,
-                   int height, int depth);
+  // Points every active sampler of `program` at its texture (the LUTs that exist, the terrain's distance,
+  // the HDR image); throws gl::GlError naming a sampler that has none, which would silently read unit 0.
+  void BindSamplers(const gl::Program& program) const;
+  void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
+                   int depth);
 
   gl::ProgramCache programs_;
   gl::VertexArray empty_;
@@ -181,20 +192,8 @@ class SkyRenderer {
   FrameReport report_;
   RendererOverrides overrides_;
 
-  // The LUTs (created on the first LUT render) and what each was last built for.
-  gl::Texture transmittance_lut_;
-  gl::Framebuffer transmittance_target_;
-  gl::Texture multiple_scattering_lut_;
-  gl::Framebuffer multiple_scattering_target_;
-  gl::Texture sky_view_lut_;
-  gl::Framebuffer sky_view_target_;
-  gl::Texture aerial_inscatter_;
-  gl::Texture aerial_transmittance_;
-  gl::Framebuffer aerial_target_;
-  std::optional<AtmosphereLutKey> transmittance_key_;
-  std::optional<AtmosphereLutKey> multiple_scattering_key_;
-  std::optional<ViewLutKey> sky_view_key_;
-  std::optional<ViewLutKey> aerial_key_;
+  // The LUTs (created on the first LUT render), by the pass table's order.
+  std::array<LutTarget, kLutCount> luts_;
 };
 
 }  // namespace sky::render

@@ -115,6 +115,53 @@ bool Program::BindUniformBlock(std::string_view block, GLuint binding,
   return true;
 }
 
+namespace {
+
+bool IsSamplerType(GLenum type) {
+  switch (type) {
+    case GL_SAMPLER_1D:
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_3D:
+    case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_2D_SHADOW:
+    case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_2D_ARRAY_SHADOW:
+    case GL_SAMPLER_2D_RECT:
+    case GL_SAMPLER_BUFFER:
+    case GL_SAMPLER_2D_MULTISAMPLE:
+    case GL_INT_SAMPLER_2D:
+    case GL_INT_SAMPLER_3D:
+    case GL_UNSIGNED_INT_SAMPLER_2D:
+    case GL_UNSIGNED_INT_SAMPLER_3D:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The names of `program`'s active uniforms of a sampler type (arrays by their base name).
+std::vector<std::string> ActiveSamplers(GLuint program) {
+  GLint count = 0;
+  GLint longest = 0;
+  glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(program, GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+  std::vector<std::string> samplers;
+  std::string name(static_cast<std::size_t>(std::max(longest, 1)), '\0');
+  for (GLint i = 0; i < count; ++i) {
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program, static_cast<GLuint>(i), longest, &length, &size, &type, name.data());
+    if (!IsSamplerType(type)) continue;
+    std::string sampler = name.substr(0, static_cast<std::size_t>(length));
+    if (const std::size_t bracket = sampler.find('['); bracket != std::string::npos) sampler.resize(bracket);
+    samplers.push_back(sampler);
+  }
+  return samplers;
+}
+
+}  // namespace
+
 ProgramBuild TryBuildProgram(const ProgramSource& source) {
   ProgramBuild build;
   const ShaderHandle vertex = CompileStage(GL_VERTEX_SHADER, "vertex", source, source.vertex, build.log);
@@ -140,6 +187,7 @@ ProgramBuild TryBuildProgram(const ProgramSource& source) {
   if (!link_log.empty())
     build.log += "program '" + source.label + "' linked with messages:\n" + link_log + "\n";
   LabelObject(GL_PROGRAM, program.id(), source.label);
+  program.samplers_ = ActiveSamplers(program.id());
   build.program = std::move(program);
   return build;
 }

@@ -54,12 +54,16 @@ class Program {
   GLuint id() const noexcept { return handle_.id(); }
   explicit operator bool() const noexcept { return static_cast<bool>(handle_); }
   const std::string& label() const noexcept { return label_; }
+  // The names of the program's active sampler uniforms, read once after linking. A sampler the caller
+  // does not point at a texture reads unit 0: callers check every one (e.g. render::BindSamplers).
+  const std::vector<std::string>& samplers() const noexcept { return samplers_; }
 
  private:
   friend ProgramBuild TryBuildProgram(const ProgramSource& source);
 
   Handle<DeleteProgram> handle_;
   std::string label_;
+  std::vector<std::string> samplers_;
 };
 
 // The outcome of building a program: the program, or the log saying why not.

@@ -2,19 +2,13 @@
 // linear radiance) and its distance from the camera along the pixel's ray (km). The air in front of it is
 // added once per pixel by the aerial-perspective composite (aerial_composite.frag.glsl), so overdrawn
 // fragments cost only this shading. LOG_DEPTH (no clip control): the depth test runs on
-// log2(t / near) / log2(far / near), written here.
+// log2(t / near) / log2(far / near), written here (kNearDepthKm, kFarDepthKm: the shared constants chunk,
+// renderer/sky_params.h).
 in vec3 from_camera_km;
 in vec3 surface_normal;
 
 layout(location = 0) out vec4 surface_out;
 layout(location = 1) out float distance_out;
-
-#ifdef LOG_DEPTH
-// Log depth over [kNearDepthKm, kFarDepthKm]: monotonic in the distance along each pixel's ray
-// (renderer/sky_params.h holds the same constants).
-const float kNearDepthKm = 1e-3;
-const float kFarDepthKm = 1e5;
-#endif
 
 void main() {
   float t = length(from_camera_km);

@@ -10,8 +10,6 @@ layout(location = 1) in vec3 normal;
 out vec3 from_camera_km;  // the vertex minus the camera (km)
 out vec3 surface_normal;
 
-const float kNearKm = 1e-3;
-
 void main() {
   vec3 relative = position_km - camera_position_km.xyz;
   from_camera_km = relative;
@@ -22,10 +20,10 @@ void main() {
   float y = dot(relative, camera_up.xyz) / dot(camera_up.xyz, camera_up.xyz);
 #ifdef REVERSED_Z
   // Clip volume 0 <= z <= w: z = near clips at w = near and nowhere beyond; ndc z = near / w.
-  gl_Position = vec4(x, y, kNearKm, w);
+  gl_Position = vec4(x, y, kNearDepthKm, w);
 #else
   // ndc z = 1 - 2 near / w in [-1, 1) for w >= near: only the near plane clips; the depth written is
   // the fragment's log depth.
-  gl_Position = vec4(x, y, w - 2.0 * kNearKm, w);
+  gl_Position = vec4(x, y, w - 2.0 * kNearDepthKm, w);
 #endif
 }

@@ -37,13 +37,15 @@ struct LinearImage {
   int height = 0;
   std::vector<float> rgb;  // row 0 at the top
   glm::dvec3 At(int i, int j) const {
-    const std::size_t p = (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 3;
+    const std::size_t p =
+        (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 3;
     return {rgb[p], rgb[p + 1], rgb[p + 2]};
   }
 };
 
 bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 bool Load(const std::string& path, LinearImage* image) {
@@ -131,13 +133,13 @@ int Reference(int argc, char** argv) {
       ++probes;
       if (error > tolerance) {
         ++failed;
-        std::printf("probe (%d, %d): image (%.5g, %.5g, %.5g), reference (%.5g, %.5g, %.5g), error %.3f %%\n", i, j,
-                    actual.r, actual.g, actual.b, expected.r, expected.g, expected.b, 100.0 * error);
+        std::printf("probe (%d, %d): image (%.5g, %.5g, %.5g), reference (%.5g, %.5g, %.5g), error %.3f %%\n",
+                    i, j, actual.r, actual.g, actual.b, expected.r, expected.g, expected.b, 100.0 * error);
       }
     }
   }
-  std::printf("%s: %d probes against the reference, worst error %.3f %% (tolerance %.3f %%)\n", argv[2], probes,
-              100.0 * worst, 100.0 * tolerance);
+  std::printf("%s: %d probes against the reference, worst error %.3f %% (tolerance %.3f %%)\n", argv[2],
+              probes, 100.0 * worst, 100.0 * tolerance);
   return probes >= 8 && failed == 0 ? 0 : 1;
 }
 
@@ -157,7 +159,8 @@ int Scaled(char** argv) {
     if (a.rgb[k] > 0.0f) ++nonzero;
     if (std::abs(b.rgb[k] - expected) > 1e-5 * std::abs(expected) + 1e-30) ++mismatches;
   }
-  std::printf("%zu values, %d non-zero, %d not %g times the first image's\n", a.rgb.size(), nonzero, mismatches, factor);
+  std::printf("%zu values, %d non-zero, %d not %g times the first image's\n", a.rgb.size(), nonzero,
+              mismatches, factor);
   return mismatches == 0 && nonzero > static_cast<int>(a.rgb.size() / 2) ? 0 : 1;
 }
 
@@ -189,8 +192,8 @@ int Disk(int argc, char** argv) {
       }
     }
   }
-  std::printf("inside the disk %d pixels (%d brighter), outside %d (%d changed)\n", inside, inside_brighter, outside,
-              outside_changed);
+  std::printf("inside the disk %d pixels (%d brighter), outside %d (%d changed)\n", inside, inside_brighter,
+              outside, outside_changed);
   return inside >= 4 && inside_brighter == inside && outside_changed == 0 ? 0 : 1;
 }
 
@@ -201,7 +204,9 @@ int main(int argc, char** argv) {
   if (mode == "reference" && argc >= 5) return Reference(argc, argv);
   if (mode == "scaled" && argc == 5) return Scaled(argv);
   if (mode == "disk" && argc >= 5) return Disk(argc, argv);
-  std::fprintf(stderr, "usage: linear_image_check reference IMAGE TOLERANCE PRESET [--set P=V]... | scaled A B FACTOR | "
-                       "disk A B PRESET [--set P=V]...\n");
+  std::fprintf(
+      stderr,
+      "usage: linear_image_check reference IMAGE TOLERANCE PRESET [--set P=V]... | scaled A B FACTOR | "
+      "disk A B PRESET [--set P=V]...\n");
   return 2;
 }

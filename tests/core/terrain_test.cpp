@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <optional>
 #include <utility>
-#include <glm/geometric.hpp>
 
 #include "renderer/core/geometry.h"
 
@@ -31,8 +31,10 @@ TEST(Terrain, PinnedHeightsOfTheDefaultSeed) {
     EXPECT_NEAR(TerrainHeight(t, x, z), 0.6, 1e-12) << x << ", " << z;
   }
   const auto angle = [](int k) { return 2.0 * kPi * k / 256.0; };
-  const double at_7_0 = 1.2 * (0.5 + 0.25 * (std::cos(angle(71)) - std::cos(angle(150))) / (63.0 / 32.0) / 1.4);
-  const double at_0_7 = 1.2 * (0.5 + 0.25 * (std::sin(angle(71)) - std::sin(angle(247))) / (63.0 / 32.0) / 1.4);
+  const double at_7_0 =
+      1.2 * (0.5 + 0.25 * (std::cos(angle(71)) - std::cos(angle(150))) / (63.0 / 32.0) / 1.4);
+  const double at_0_7 =
+      1.2 * (0.5 + 0.25 * (std::sin(angle(71)) - std::sin(angle(247))) / (63.0 / 32.0) / 1.4);
   EXPECT_NEAR(at_7_0, 0.674750119318636, 1e-12);
   EXPECT_NEAR(at_0_7, 0.731088857964170, 1e-12);
   EXPECT_NEAR(TerrainHeight(t, 7.0, 0.0), at_7_0, 1e-12);
@@ -131,7 +133,8 @@ TEST(Terrain, RaysHitTheMeshWhereItsTrianglesAre) {
   // Half-way along a cell edge shared by two triangles: the height there is the edge's midpoint.
   const glm::dvec3 next = mesh.positions[static_cast<std::size_t>(40) * 65 + 24];
   const glm::dvec3 middle = 0.5 * (vertex + next);
-  const std::optional<double> edge = IntersectTerrainMesh(mesh, middle + glm::dvec3(0.0, 3.0, 0.0), {0.0, -1.0, 0.0});
+  const std::optional<double> edge =
+      IntersectTerrainMesh(mesh, middle + glm::dvec3(0.0, 3.0, 0.0), {0.0, -1.0, 0.0});
   ASSERT_TRUE(edge.has_value());
   EXPECT_NEAR(*edge, 3.0, 1e-9);
   // Above every hill looking up or level, and outside the square looking down: no hit.
@@ -146,7 +149,8 @@ TEST(Terrain, RaysHitTheMeshWhereItsTrianglesAre) {
   const glm::dvec3 hit = origin + *slant * direction;
   EXPECT_NEAR(hit.y, TerrainPoint(t, r, hit.x, hit.z).y, 0.05);
   // From inside the hill below the vertex: the surface above.
-  const std::optional<double> up = IntersectTerrainMesh(mesh, vertex - glm::dvec3(0.0, 0.1, 0.0), {0.0, 1.0, 0.0});
+  const std::optional<double> up =
+      IntersectTerrainMesh(mesh, vertex - glm::dvec3(0.0, 0.1, 0.0), {0.0, 1.0, 0.0});
   ASSERT_TRUE(up.has_value());
   EXPECT_NEAR(*up, 0.1, 1e-9);
 }

@@ -128,7 +128,8 @@ std::pair<double, double> MeasureDraws(int draws, int iterations) {
       for (int i = 0; i < draws; ++i) DrawFullscreenTriangle(empty);
     }
     timer.Wait();
-    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     Framebuffer::BindDefault();
     if (frame == 0) continue;  // the first query of a context may count from time 0
     gpu.push_back(*timer.LatestMs("heavy"));
@@ -140,8 +141,8 @@ std::pair<double, double> MeasureDraws(int draws, int iterations) {
 }
 
 // Eight heavy draws measure more than twice as long as one (measured on llvmpipe: 1.8 ms and 13.9 ms;
-// wall 10 ms and 82 ms: llvmpipe's queries see part of its deferred rasterization), and every measurement lies within the wall time of its
-// span (Begin to the end of Wait, which waits for the GPU to finish it).
+// wall 10 ms and 82 ms: llvmpipe's queries see part of its deferred rasterization), and every measurement
+// lies within the wall time of its span (Begin to the end of Wait, which waits for the GPU to finish it).
 TEST_F(GpuTimerTest, MoreWorkMeasuresLongerAndWithinTheWallTime) {
   const auto [one_gpu, one_wall] = MeasureDraws(1, 100);
   const auto [many_gpu, many_wall] = MeasureDraws(8, 100);

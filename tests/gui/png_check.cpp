@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   const double pixels = static_cast<double>(width) * height;
   const double mean = sum / (3.0 * pixels);
   const double fraction = failing / pixels;
-  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n", argv[1],
-              argv[5], mean, fraction);
+  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n",
+              argv[1], argv[5], mean, fraction);
   return mean <= 0.25 && fraction <= 0.001 ? 0 : 1;
 }

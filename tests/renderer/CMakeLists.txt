@@ -5,6 +5,7 @@ add_executable(sky_renderer_tests
   lut_test.cpp
   multiple_scattering_test.cpp
   reference_support.cpp
+  shader_interface_test.cpp
   sky_renderer_test.cpp
   terrain_test.cpp
   golden_test.cpp

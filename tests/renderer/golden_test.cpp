@@ -90,11 +90,12 @@ TEST_P(SunDiskGolden, MatchesGolden) {
   scene.camera.yaw_deg = scene.sun.azimuth_deg;
   scene.camera.pitch_deg = 20.0;
   scene.camera.fov_y_deg = 20.0;
-  ExpectMatchesGolden(std::string("sun-disk.") + MethodName(GetParam()), scene, Projection::kPerspective, kWidth,
-                      kHeight);
+  ExpectMatchesGolden(std::string("sun-disk.") + MethodName(GetParam()), scene, Projection::kPerspective,
+                      kWidth, kHeight);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, SunDiskGolden, ::testing::Values(core::Method::kRaymarch, core::Method::kLut),
+INSTANTIATE_TEST_SUITE_P(Methods, SunDiskGolden,
+                         ::testing::Values(core::Method::kRaymarch, core::Method::kLut),
                          [](const auto& info) { return std::string(MethodName(info.param)); });
 
 // Every built-in has a golden: a new preset without one fails here instead of going untested.

@@ -367,7 +367,8 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   }
 
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran,
+            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
   EXPECT_EQ(renderer.report().skipped, (std::vector<std::string>{kTransmittancePass, kMultipleScatteringPass,
                                                                  kSkyViewPass, kAerialPerspectivePass}));
 
@@ -386,7 +387,8 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
 
   scene.camera.exposure_ev = 1.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran,
+            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
 
   scene.atmosphere.rayleigh.scale_height_km = 7.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);

@@ -165,11 +165,12 @@ TEST_F(GlTest, LutMultipleScatteringMakesNoLight) {
     }
   }
   const glm::dvec3 mean_sigma = glm::sqrt(variance_sum);
-  std::printf("black ground, no absorption: worst probe excess %.2f sigma; mean excess (%.2f, %.2f, %.2f) sigma, "
-              "(%.2f, %.2f, %.2f) %%\n",
-              worst, excess_sum.r / mean_sigma.r, excess_sum.g / mean_sigma.g, excess_sum.b / mean_sigma.b,
-              100.0 * excess_sum.r / path_tracer_sum.r, 100.0 * excess_sum.g / path_tracer_sum.g,
-              100.0 * excess_sum.b / path_tracer_sum.b);
+  std::printf(
+      "black ground, no absorption: worst probe excess %.2f sigma; mean excess (%.2f, %.2f, %.2f) sigma, "
+      "(%.2f, %.2f, %.2f) %%\n",
+      worst, excess_sum.r / mean_sigma.r, excess_sum.g / mean_sigma.g, excess_sum.b / mean_sigma.b,
+      100.0 * excess_sum.r / path_tracer_sum.r, 100.0 * excess_sum.g / path_tracer_sum.g,
+      100.0 * excess_sum.b / path_tracer_sum.b);
   for (int c = 0; c < 3; ++c) EXPECT_LE(excess_sum[c], 3.0 * mean_sigma[c]) << "channel " << c;
 }
 

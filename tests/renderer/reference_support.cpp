@@ -88,7 +88,9 @@ std::vector<NamedScene> ReferenceCases() {
   // Measured figures (median, p95 as fractions): raymarch 256 x 64, then lut (single scattering).
   std::vector<NamedScene> cases;
   const auto add = [&](const std::string& name, const core::Scene& scene, MeasuredError raymarch,
-                       MeasuredError lut) { cases.push_back({name, scene, raymarch, lut}); };
+                       MeasuredError lut) {
+    cases.push_back({name, scene, raymarch, lut});
+  };
   add("earth-clear", Builtin("earth-clear"), {1.00e-4, 1.74e-4}, {2.19e-4, 7.53e-4});
   add("earth-sunset", Builtin("earth-sunset"), {2.17e-4, 2.46e-4}, {4.60e-4, 1.046e-3});
   add("earth-hazy", Builtin("earth-hazy"), {2.96e-4, 1.107e-3}, {1.541e-3, 1.744e-3});
@@ -139,7 +141,10 @@ std::vector<NamedScene> StiffCases() {
       scene.atmosphere.mie.g = g;
       scene.atmosphere.mie.phase = phase;
       cases.push_back({std::string(g > 0 ? "g_plus" : "g_minus") +
-                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"), scene, {}, {}});
+                           (phase == core::MiePhase::kHenyeyGreenstein ? "_hg" : "_cs"),
+                       scene,
+                       {},
+                       {}});
     }
   }
   core::Scene on_ground;

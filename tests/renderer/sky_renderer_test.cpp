@@ -68,7 +68,8 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
     test::MeasuredError measured;
     double factor;
   };
-  const Step steps[] = {{8, 2, {0.3183, 0.4741}, 1.25}, {32, 8, {1.604e-2, 2.821e-2}, 1.25},
+  const Step steps[] = {{8, 2, {0.3183, 0.4741}, 1.25},
+                        {32, 8, {1.604e-2, 2.821e-2}, 1.25},
                         {128, 32, {0.952e-3, 2.279e-3}, 3.0}};
   std::vector<double> medians;
   for (const Step& step : steps) {

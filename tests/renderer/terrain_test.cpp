@@ -15,9 +15,9 @@
 #include "renderer/core/reference_integrator.h"
 #include "renderer/core/terrain.h"
 #include "renderer/expected_radiance.h"
-#include "renderer/sky_renderer.h"
 #include "renderer/gl/gl.h"
 #include "renderer/sky_params.h"
+#include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
 
@@ -252,6 +252,29 @@ TEST_F(GlTest, ReversedZAndLogDepthDrawTheSameTerrain) {
   std::printf("terrain pixels %d, differing values %d\n", terrain, differing);
   EXPECT_GT(terrain, 64 * 36 / 2);
   EXPECT_EQ(differing, 0);
+}
+
+// The terrain pass draws only the chunks inside the view, and the image is what drawing them all gives:
+// the default view (camera at the square's centre looking 40 degrees off the sun, 60 degree field) draws
+// 28 % of the triangles (measured: 36 608 of 130 050), looking straight up none.
+TEST_F(GlTest, TerrainChunksOutsideTheViewAreNotDrawn) {
+  core::Scene scene = DefaultScene();
+  SkyRenderer culled;
+  culled.Render(scene, 64, 36, Projection::kPerspective);
+  SkyRenderer all;
+  all.set_overrides({.no_terrain_culling = true});
+  all.Render(scene, 64, 36, Projection::kPerspective);
+  const std::size_t total = culled.terrain_mesh().index_count() / 3;
+  std::printf("terrain triangles drawn: %zu of %zu (%.1f %%)\n", culled.info().terrain_triangles, total,
+              100.0 * static_cast<double>(culled.info().terrain_triangles) / static_cast<double>(total));
+  EXPECT_EQ(all.info().terrain_triangles, total);
+  EXPECT_LT(culled.info().terrain_triangles, total / 2);
+  EXPECT_GT(culled.info().terrain_triangles, 0u);
+  EXPECT_EQ(culled.ReadLinearRgba(), all.ReadLinearRgba());
+  EXPECT_EQ(culled.ReadTerrainDistanceKm(), all.ReadTerrainDistanceKm());
+  scene.camera.pitch_deg = 90.0;
+  culled.Render(scene, 64, 36, Projection::kPerspective);
+  EXPECT_EQ(culled.info().terrain_triangles, 0u);
 }
 
 // Looking straight down from 10 km (terrain off): the ground is lit by day and dark with the sun
