@@ -3,6 +3,7 @@
 add_library(sky_renderer
   expected_radiance.cpp
   render_size.cpp
+  sampler_binding.cpp
   sky_params.cpp
   sky_renderer.cpp
   terrain_mesh_buffers.cpp

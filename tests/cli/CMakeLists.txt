@@ -77,7 +77,7 @@ endforeach()
 set(SKY_RENDER_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/render_check.sh")
 function(sky_render_test name)
   add_test(NAME cli.render_${name} COMMAND bash "${SKY_RENDER_CHECK}" ${SKY_BIN} ${ARGN})
-  set_tests_properties(cli.render_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+  set_tests_properties(cli.render_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 endfunction()
 sky_render_test(png png 64 36 0 builtin:earth-clear)
 sky_render_test(hdr hdr 48 24 0 builtin:earth-clear --projection equirect)
@@ -103,33 +103,55 @@ sky_cli_test(render_set_bare_word 1 "error: /sun/elevation_deg: must be a number
 sky_cli_test(render_unknown_extension 1 "x\\.jpg: unknown image extension" -- ${SKY_BIN} render builtin:earth-clear -o x.jpg)
 sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such file"
   -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
-set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
-  "^GPU: terrain .*, sky .*, tonemap" "^passes: ran terrain sky tonemap. skipped transmittance_lut" "^GL_RENDERER: "
+  "^GPU: terrain .*, sky .*, tonemap.*, aerial_composite" "^passes: ran terrain aerial_composite sky tonemap. skipped transmittance_lut" "^GL_RENDERER: "
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=raymarch)
-set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_the_lut_passes 0 "^rendered builtin:earth-clear: 8x4 perspective, method lut"
   "^GPU: terrain .*, sky .*, tonemap .*, transmittance_lut "
-  "^passes: ran transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective terrain sky tonemap. skipped none. variant lut sky.*SKY_VIEW_LUT"
+  "^passes: ran transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective terrain aerial_composite sky tonemap. skipped none. variant lut sky.*SKY_VIEW_LUT"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
-set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 # Equirect images draw no terrain, and say so; with terrain off there is no terrain timing.
 sky_cli_test(render_equirect_notes_no_terrain 0 "note: equirect images draw no terrain" "^GPU: sky .*, tonemap"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --projection equirect)
-set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_equirect_notes_no_terrain PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_terrain_off_has_no_terrain_pass 0 "^GPU: sky .*, tonemap" "!^GPU:.*terrain"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /terrain/enabled=false)
-set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.render_terrain_off_has_no_terrain_pass PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 # --set takes one value per use, anywhere on the line, and every use applies.
 sky_render_test(set_before_preset png 8 4 0 --set /sun/elevation_deg=5 builtin:earth-clear --set /mie/g=0.7)
 sky_cli_test(render_every_set_applies 1 "error: /mie/g: must be in"
   -- ${SKY_BIN} render builtin:earth-clear -o x.png --set /sun/elevation_deg=5 --set /mie/g=2)
 
+# The linear outputs decoded: pixels against the CPU oracle with the same overrides (HDR's RGBE keeps 8
+# bits of mantissa: measured worst 0.81 %, held at 1.5 %; EXR is float: held at 3x the measured worst probe,
+# 0.077 % for earth-clear, 0.148 % with the sun moved, 0.47 % for the hazy sky with g = 0.5), an
+# irradiance override that scales every pixel and nothing else, a sun disk that changes its own pixels
+# and no others.
+add_executable(linear_image_check linear_image_check.cpp ${PROJECT_SOURCE_DIR}/tests/app/stb_image_impl.cpp)
+find_package(tinyexr REQUIRED)
+target_link_libraries(linear_image_check PRIVATE sky::renderer sky::presets tinyexr::tinyexr)
+set(SKY_LINEAR_CHECK bash "${CMAKE_CURRENT_SOURCE_DIR}/linear_check.sh" ${SKY_BIN} $<TARGET_FILE:linear_image_check>)
+function(sky_linear_test name)
+  add_test(NAME cli.render_linear_${name} COMMAND ${SKY_LINEAR_CHECK} ${ARGN})
+  set_tests_properties(cli.render_linear_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
+endfunction()
+sky_linear_test(hdr_matches_reference reference hdr 0.015 builtin:earth-clear)
+sky_linear_test(exr_matches_reference reference exr 0.0025 builtin:earth-clear)
+sky_linear_test(exr_set_sun_matches_reference reference exr 0.0045 builtin:earth-clear --set /sun/elevation_deg=5
+  --set /sun/azimuth_deg=120)
+sky_linear_test(exr_set_mie_matches_reference reference exr 0.014 builtin:earth-hazy --set /mie/g=0.5)
+sky_linear_test(set_irradiance_scales_every_pixel scaled)
+sky_linear_test(set_sun_disk_changes_only_the_disk_raymarch disk raymarch)
+sky_linear_test(set_sun_disk_changes_only_the_disk_lut disk lut)
+
 # bench: the JSON report (GL tests: skipped when no OpenGL context can be made), and its usage errors.
 set(SKY_BENCH_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/bench_check.sh")
 function(sky_bench_test name)
   add_test(NAME cli.bench_${name} COMMAND bash "${SKY_BENCH_CHECK}" ${SKY_BIN} ${ARGN})
-  set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+  set_tests_properties(cli.bench_${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 endfunction()
 sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames 3 --warmup 1
   --set /render/method=raymarch)
@@ -141,17 +163,17 @@ sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --fr
   --set /render/method=lut)
 # A lut frame with nothing changed runs no LUT pass (bench_check.sh checks --cold frames run them).
 sky_cli_test(bench_text_reports_the_last_frame 0 "^bench builtin:earth-clear: 16x8 perspective, method lut"
-  "^last frame: ran terrain sky tonemap. skipped transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective. variant lut "
+  "^last frame: ran terrain aerial_composite sky tonemap. skipped transmittance_lut multiple_scattering_lut sky_view_lut aerial_perspective. variant lut "
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --warmup 1 --set /render/method=lut)
-set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --json
   --set /render/method=raymarch --set /render/view_samples=16 --set /render/light_samples=4)
-set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_json_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_text 0 "^bench builtin:earth-clear: 16x8 perspective, method raymarch" "^frame \\(GPU, median\\): "
-  "^passes \\(GPU, median\\): sky .*tonemap" "^GL_RENDERER: "
+  "^passes \\(GPU, median\\): aerial_composite .*sky .*terrain .*tonemap" "^GL_RENDERER: "
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 2 --set /render/method=raymarch)
-set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context")
+set_tests_properties(cli.bench_text PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_help 0 "^Usage: skyeditor bench" "--frames" "--floor" "--json" -- ${SKY_BIN} bench --help)
 sky_cli_test(bench_zero_frames 2 "frames" -- ${SKY_BIN} bench builtin:earth-clear --frames 0)
 sky_cli_test(bench_negative_warmup 2 "warmup" -- ${SKY_BIN} bench builtin:earth-clear --warmup -1)
@@ -166,17 +188,34 @@ sky_cli_test(bench_set_without_equals 2 "--set /mie/g: expected /json/pointer=va
 sky_cli_test(bench_unknown_option 2 "--frobnicate" -- ${SKY_BIN} bench builtin:earth-clear --frobnicate)
 
 # report: a small sweep (CSV rows, errors falling, deterministic error columns, the plot) and the
-# stability suite at a small size (no non-finite pixel, no failed case); usage errors.
+# stability suite at a small size (no non-finite pixel, no failed case, each figure as documented), the
+# documented LUT errors of docs/performance.md; usage errors.
 set(SKY_REPORT_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/report_check.sh")
-foreach(mode sweep stability)
-  add_test(NAME cli.report_${mode} COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode})
-  set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "no OpenGL context"
+set(SKY_REPORT_ARGS_sweep "")
+set(SKY_REPORT_ARGS_stability "${SKY_CLI_DATA}/stability_documented.csv")
+set(SKY_REPORT_ARGS_documented "${PROJECT_SOURCE_DIR}/docs/performance.md")
+foreach(mode sweep stability documented)
+  add_test(NAME cli.report_${mode}
+           COMMAND bash "${SKY_REPORT_CHECK}" ${SKY_BIN} $<TARGET_FILE:png_check> ${mode} ${SKY_REPORT_ARGS_${mode}})
+  set_tests_properties(cli.report_${mode} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
                                                      TIMEOUT 600)
 endforeach()
 sky_cli_test(report_needs_preset 2 "a PRESET is required" -- ${SKY_BIN} report -o x)
 sky_cli_test(report_stability_takes_no_preset 2 "--stability runs its own suite" -- ${SKY_BIN} report builtin:earth-clear --stability -o x)
 sky_cli_test(report_bad_multiple_scattering 2 "multiple-scattering" -- ${SKY_BIN} report builtin:earth-clear -o x --multiple-scattering maybe)
 sky_cli_test(report_unwritable 1 "/proc/skyeditor-report: cannot create the output folder" -- ${SKY_BIN} report builtin:earth-clear -o /proc/skyeditor-report)
+
+# Without an OpenGL context (the EGL vendor library hidden): the GL gtests skip (77), or fail under
+# SKY_REQUIRE_GL=1 as CI runs them; skyeditor says so and exits 1.
+set(SKY_NO_EGL __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent-skyeditor-egl.json)
+sky_cli_test(gl_tests_skip_without_context 77 "skipping the GL tests"
+  -- env -u SKY_REQUIRE_GL ${SKY_NO_EGL} $<TARGET_FILE:sky_gl_tests> --gtest_filter=GpuTimerTest.MisuseThrows)
+sky_cli_test(gl_tests_fail_without_context_when_required 1 "SKY_REQUIRE_GL=1 and the GL tests cannot run"
+  -- env SKY_REQUIRE_GL=1 ${SKY_NO_EGL} $<TARGET_FILE:sky_gl_tests> --gtest_filter=GpuTimerTest.MisuseThrows)
+sky_cli_test(render_without_context 1 "skyeditor render: no OpenGL context"
+  -- env ${SKY_NO_EGL} ${SKY_BIN} render builtin:earth-clear -o x.png --width 8 --height 4)
+set_tests_properties(cli.gl_tests_skip_without_context cli.gl_tests_fail_without_context_when_required
+                     cli.render_without_context PROPERTIES LABELS "cli;gl")
 
 # The GL commands leave llvmpipe's worker threads running at exit (the EGL display is shared and not
 # terminated); LeakSanitizer's exit-time stop-the-world can crash on them ("Tracer caught signal 11"),
