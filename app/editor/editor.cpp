@@ -29,9 +29,11 @@
 #include "app/image_io.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
+#include "presets/file_reader.h"
 #include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/gl/framebuffer.h"
 #include "renderer/gl/query.h"
 #include "renderer/gl/readback.h"
 #include "renderer/gl/texture.h"
@@ -47,6 +49,7 @@ namespace {
 
 constexpr float kInspectorWidth = 430.0f;
 constexpr float kStatusHeight = 28.0f;
+constexpr std::size_t kMaxLayoutBytes = 1u << 20;  // imgui.ini larger than this is ignored unread
 
 // GPU time of each rendered scene frame from a GL_TIMESTAMP pair (the same bracket as `bench`, which
 // also counts llvmpipe's deferred rasterization), read a few frames later without stalling.
@@ -134,7 +137,7 @@ class Editor final : public EditorActions {
   std::string ExportEnvironment(const std::string& path, int width, int height) override;
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
-  void WindowScreenshot(const std::string& path) override { window_shot_ = path; }
+  std::string WindowScreenshot(const std::string& path) override;
   std::string MeasureAccuracy() override;
   bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
   std::string ApplyCheapest(double budget) override;
@@ -142,10 +145,12 @@ class Editor final : public EditorActions {
  private:
   void Start();
   void Shutdown();
+  void SaveLayout();  // ImGui's window layout to imgui.ini in the settings folder
   void Frame();
   void HandleViewportInput();
   void HandleShortcuts();
   void Handle(const std::vector<ui::Intent>& intents);
+  void HandleOne(const ui::Intent& intent);
   void RunGuarded(ui::GuardedAction action, const std::string& argument);
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
@@ -208,7 +213,8 @@ class Editor final : public EditorActions {
   ui::AccuracyPanelState accuracy_state_;
   bool show_accuracy_ = false;
 
-  std::string window_shot_;  // the next frame, UI included, goes to this PNG
+  std::string window_shot_;        // the next frame, UI included, goes to this PNG
+  std::string window_shot_error_;  // why the last one failed, until a script reports it
   std::unique_ptr<EditorScript> script_;
   int pending_frames_ = 0;
   int frames_done_ = 0;
@@ -244,9 +250,13 @@ void Editor::Start() {
     std::error_code error;
     std::filesystem::create_directories(config, error);
     ini_path_ = (config / "imgui.ini").string();
-    ImGui::GetIO().IniFilename = ini_path_.c_str();
-  } else {
-    ImGui::GetIO().IniFilename = nullptr;
+  }
+  // ImGui's own ini reader would fopen a FIFO and block: the layout goes through the guarded reader
+  // and the atomic writer instead (SaveLayout), and ImGui never touches the file itself.
+  ImGui::GetIO().IniFilename = nullptr;
+  if (!ini_path_.empty()) {
+    const presets::ReadResult layout = presets::ReadRegularFile(ini_path_, kMaxLayoutBytes, "an ImGui layout file");
+    if (layout.Ok()) ImGui::LoadIniSettingsFromMemory(layout.text.data(), layout.text.size());
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
   ImGui::StyleColorsDark();
@@ -258,8 +268,18 @@ void Editor::Start() {
   for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) builtin_names_.push_back(info.name);
 }
 
+void Editor::SaveLayout() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.WantSaveIniSettings = false;
+  if (ini_path_.empty()) return;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  presets::WriteFileAtomically(ini_path_, std::string_view(text, size));  // best effort, as ImGui's own
+}
+
 void Editor::Shutdown() {
   if (imgui_ready_) {
+    SaveLayout();
     renderer_.reset();
     capture_renderer_.reset();
     accuracy_renderer_.reset();
@@ -287,6 +307,7 @@ presets::Preset Editor::CurrentPreset() const {
   presets::Preset preset = meta_;
   preset.scene = document_.scene();
   preset.name = document_.name();
+  preset.description = document_.description();
   return preset;
 }
 
@@ -315,7 +336,7 @@ std::string Editor::Open(const std::string& preset) {
   }
   const bool builtin = preset.starts_with(presets::kBuiltinPrefix);
   meta_ = *loaded.preset;
-  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset);
+  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset, meta_.description);
   preset_camera_ = meta_.scene.camera;
   std::string message = "opened " + preset;
   const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
@@ -354,8 +375,9 @@ std::string Editor::Set(const std::string& pointer, const std::string& value, co
     Status(message, true);
     return message;
   }
-  if (pointer == "/name") document_.Rename(result.preset->name);
-  if (pointer == "/description") meta_.description = result.preset->description;
+  // One override changes one of them; each is an undo step that makes the document dirty.
+  if (result.preset->name != document_.name()) document_.Rename(result.preset->name, merge_key);
+  if (result.preset->description != document_.description()) document_.Describe(result.preset->description, merge_key);
   Commit(result.preset->scene, merge_key);
   return {};
 }
@@ -444,75 +466,83 @@ void Editor::RunGuarded(ui::GuardedAction action, const std::string& argument) {
 
 void Editor::Handle(const std::vector<ui::Intent>& intents) {
   for (const ui::Intent& intent : intents) {
-    switch (intent.type) {
-      case ui::IntentType::kNew:
-        RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
-        break;
-      case ui::IntentType::kOpen:
-        if (intent.path.empty()) {
-          dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
-        } else {
-          RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kOpenBuiltin:
-        RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
-                                  document_.Dirty()),
-                   guard_.argument());
-        break;
-      case ui::IntentType::kSave:
-        Save({});
-        break;
-      case ui::IntentType::kSaveAs:
-        if (intent.path.empty()) {
-          const std::string name = document_.path().empty()
-                                       ? DefaultSaveDirectory() + "/untitled.json"
-                                       : document_.path();
-          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
-        } else if (Save(intent.path).empty() && save_then_continue_) {
-          save_then_continue_ = false;
-          RunGuarded(guard_.Discard(), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kUndo:
-        Undo();
-        break;
-      case ui::IntentType::kRedo:
-        Redo();
-        break;
-      case ui::IntentType::kScreenshot:
-        Screenshot({});
-        break;
-      case ui::IntentType::kExportEnvironment:
-        ExportEnvironment(intent.path, intent.width, intent.height);
-        break;
-      case ui::IntentType::kResetCamera: {
-        core::Scene scene = document_.scene();
-        scene.camera = preset_camera_;
-        Commit(scene, {});
-        Status("camera of the preset restored");
-        break;
-      }
-      case ui::IntentType::kQuit:
-        RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
-        break;
-      case ui::IntentType::kUnsavedSave:
-        if (document_.path().empty()) {
-          save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
-          dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
-        } else if (Save({}).empty()) {
-          RunGuarded(guard_.Discard(), guard_.argument());
-        }
-        break;
-      case ui::IntentType::kUnsavedDiscard:
-        RunGuarded(guard_.Discard(), guard_.argument());
-        break;
-      case ui::IntentType::kUnsavedCancel:
-        guard_.Cancel();
-        save_then_continue_ = false;
-        Status("cancelled");
-        break;
+    try {
+      HandleOne(intent);
+    } catch (const std::exception& error) {  // an action that throws fails alone: the document stays
+      Status(std::string("failed: ") + error.what(), true);
     }
+  }
+}
+
+void Editor::HandleOne(const ui::Intent& intent) {
+  switch (intent.type) {
+    case ui::IntentType::kNew:
+      RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
+      break;
+    case ui::IntentType::kOpen:
+      if (intent.path.empty()) {
+        dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
+      } else {
+        RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
+      }
+      break;
+    case ui::IntentType::kOpenBuiltin:
+      RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
+                                document_.Dirty()),
+                 guard_.argument());
+      break;
+    case ui::IntentType::kSave:
+      Save({});
+      break;
+    case ui::IntentType::kSaveAs:
+      if (intent.path.empty()) {
+        const std::string name = document_.path().empty()
+                                     ? DefaultSaveDirectory() + "/untitled.json"
+                                     : document_.path();
+        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
+      } else if (Save(intent.path).empty() && save_then_continue_) {
+        save_then_continue_ = false;
+        RunGuarded(guard_.Discard(), guard_.argument());
+      }
+      break;
+    case ui::IntentType::kUndo:
+      Undo();
+      break;
+    case ui::IntentType::kRedo:
+      Redo();
+      break;
+    case ui::IntentType::kScreenshot:
+      Screenshot({});
+      break;
+    case ui::IntentType::kExportEnvironment:
+      ExportEnvironment(intent.path, intent.width, intent.height);
+      break;
+    case ui::IntentType::kResetCamera: {
+      core::Scene scene = document_.scene();
+      scene.camera = preset_camera_;
+      Commit(scene, {});
+      Status("camera of the preset restored");
+      break;
+    }
+    case ui::IntentType::kQuit:
+      RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
+      break;
+    case ui::IntentType::kUnsavedSave:
+      if (document_.path().empty()) {
+        save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
+        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+      } else if (Save({}).empty()) {
+        RunGuarded(guard_.Discard(), guard_.argument());
+      }
+      break;
+    case ui::IntentType::kUnsavedDiscard:
+      RunGuarded(guard_.Discard(), guard_.argument());
+      break;
+    case ui::IntentType::kUnsavedCancel:
+      guard_.Cancel();
+      save_then_continue_ = false;
+      Status("cancelled");
+      break;
   }
 }
 
@@ -607,10 +637,28 @@ void Editor::RenderScene(int fb_width, int fb_height) {
     return;
   }
   idle_ = false;
-  const int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
-  const int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
+  int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
+  int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
+  // A framebuffer beyond the image limits (a huge or HiDPI window) renders smaller and is scaled up.
+  while (!render::CheckRenderSize(width, height).empty() && (width > 1 || height > 1)) {
+    width = std::max(1, width / 2);
+    height = std::max(1, height / 2);
+  }
   frame_time_.Begin();
-  renderer_->Render(scene, width, height, render::Projection::kPerspective);
+  try {
+    renderer_->Render(scene, width, height, render::Projection::kPerspective);
+  } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    gl::Framebuffer::BindDefault();
+    frame_time_.End();
+    rendered_scene_ = scene;
+    rendered_width_ = fb_width;
+    rendered_height_ = fb_height;
+    full_size_pending_ = false;
+    Status(std::string("rendering failed: ") + error.what(), true);
+    return;
+  }
   frame_time_.End();
   rendered_scene_ = scene;
   rendered_width_ = fb_width;
@@ -712,6 +760,14 @@ std::string Editor::ApplyCheapest(double budget) {
   return {};
 }
 
+std::string Editor::WindowScreenshot(const std::string& path) {
+  const std::optional<ImageFormat> format = ImageFormatFromPath(path);
+  if (format != ImageFormat::kPng) return path + ": a window screenshot is a PNG; use a .png path";
+  window_shot_ = path;
+  window_shot_error_.clear();
+  return {};
+}
+
 void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -725,7 +781,8 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
   if (written.Ok()) {
     Status("window screenshot " + path);
   } else {
-    Status("window screenshot failed: " + written.error, true);
+    window_shot_error_ = "window screenshot failed: " + written.error;
+    Status(window_shot_error_, true);
   }
 }
 
@@ -771,7 +828,7 @@ void Editor::Frame() {
     if (ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                                ImGuiWindowFlags_NoCollapse)) {
       ImGui::TextWrapped("%s", document_.name().c_str());
-      if (!meta_.description.empty()) ImGui::TextDisabled("%s", meta_.description.c_str());
+      if (!document_.description().empty()) ImGui::TextDisabled("%s", document_.description().c_str());
       ImGui::PushItemWidth(-150.0f);
       core::Scene edited = document_.scene();
       const ui::InspectorResult result = ui::DrawInspector(edited, core::Scene{}, inspector_state_);
@@ -857,13 +914,23 @@ void Editor::Frame() {
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb_width, fb_height);
-  if (fb_width > 0 && fb_height > 0) RenderScene(fb_width, fb_height);
+  if (fb_width > 0 && fb_height > 0) {
+    try {
+      RenderScene(fb_width, fb_height);
+    } catch (const std::exception& error) {  // e.g. a GL error in the blit: report it, keep the document
+      while (glGetError() != GL_NO_ERROR) {
+      }
+      gl::Framebuffer::BindDefault();
+      Status(std::string("drawing the viewport failed: ") + error.what(), true);
+    }
+  }
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (!window_shot_.empty()) {
     WriteWindowShot(window_shot_, fb_width, fb_height);
     window_shot_.clear();
   }
   glfwSwapBuffers(window_);
+  if (ImGui::GetIO().WantSaveIniSettings) SaveLayout();
   ++frames_done_;
   renderer_->timer().Poll();
 }
@@ -894,6 +961,11 @@ int Editor::Run() {
   if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) recent_->Add(preset);
   while (!quit_) {
     Frame();
+    if (script_ && !window_shot_error_.empty()) {  // the window screenshot the last command asked for
+      context_.err << "skyeditor: " << script_->Where() << ": " << window_shot_error_ << "\n";
+      exit_code_ = kExitFailure;
+      break;
+    }
     if (script_ && pending_frames_ == 0 && !accuracy_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
