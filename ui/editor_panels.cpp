@@ -213,7 +213,7 @@ void DrawOverlay(const OverlayInfo& info) {
     } else {
       ImGui::TextUnformatted("scene frame: measuring");
     }
-    ImGui::Text("editor frame %.2f ms", info.cpu_frame_ms);
+    ImGui::Text("presented %.0f fps (wall clock), editor frame %.2f ms", info.presented_fps, info.cpu_frame_ms);
     if (info.rendering_idle) ImGui::TextUnformatted("(scene unchanged: not redrawn)");
     for (const auto& [name, ms] : info.passes) ImGui::Text("  %s %.3f ms", name.c_str(), ms);
     ImGui::Text("%d x %d, %s", info.width, info.height, info.method.c_str());

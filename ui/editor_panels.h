@@ -80,7 +80,8 @@ std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_nam
 
 struct OverlayInfo {
   double frame_ms = 0.0;      // the last measured frame (GPU timestamp bracket), 0 when not measured yet
-  double cpu_frame_ms = 0.0;  // wall time of the whole frame, UI included
+  double cpu_frame_ms = 0.0;  // wall time of the editor's work in the last frame, UI included
+  double presented_fps = 0.0;  // frames put on screen in the last second of wall-clock time
   std::vector<std::pair<std::string, double>> passes;  // pass -> ms (GL_TIME_ELAPSED)
   int width = 0;   // the scene's render size
   int height = 0;

@@ -42,6 +42,7 @@
 #include "ui/camera_control.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
+#include "ui/frame_pacing.h"
 #include "ui/inspector.h"
 
 namespace sky::app {
@@ -198,10 +199,17 @@ class Editor final : public EditorActions {
   std::optional<core::Scene> rendered_scene_;
   int rendered_width_ = 0;
   int rendered_height_ = 0;
-  bool full_size_pending_ = false;
+  ui::ProgressiveRender pacing_;  // preview while changing, full size once still for 0.2 s
+  ui::PresentedRate presented_;   // frames per second on screen, from the wall clock
   bool idle_ = false;
+  int settle_frames_ = 0;  // frames to run without waiting after a wait (ImGui settles hover and popups)
+  std::chrono::steady_clock::time_point start_time_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
   double cpu_frame_ms_ = 0.0;
+  // Seconds since the editor started (steady clock).
+  double Now() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
+  }
   std::string title_;
 
   // The Accuracy panel: a measurement in progress (one slice per frame) on its own renderer, its plot.
@@ -570,8 +578,8 @@ void Editor::HandleShortcuts() {
 void Editor::HandleViewportInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const auto now = std::chrono::steady_clock::now();
-  const double dt = std::chrono::duration<double>(now - last_frame_).count();
-  cpu_frame_ms_ = dt * 1000.0;
+  // At most 0.1 s: the first frame after a wait for input does not fly the time it waited.
+  const double dt = std::min(std::chrono::duration<double>(now - last_frame_).count(), 0.1);
   last_frame_ = now;
 
   // Mouse: right-drag looks, Ctrl + left-drag moves the sun, the wheel scales the flying speed.
@@ -628,15 +636,14 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   const bool changed = !rendered_scene_ || *rendered_scene_ != scene || fb_width != rendered_width_ ||
                        fb_height != rendered_height_;
   const bool interactive = options_.frames == 0 && !script_;
-  float scale = 1.0f;
-  if (changed) {
-    scale = interactive ? render_scale_ : 1.0f;
-  } else if (!full_size_pending_) {
+  const ui::ViewportAction action = pacing_.Next(changed, Now(), interactive && render_scale_ < 1.0f);
+  if (action == ui::ViewportAction::kShowLast) {
     idle_ = true;
     renderer_->BlitDisplayToDefault(fb_width, fb_height);
     return;
   }
   idle_ = false;
+  const float scale = action == ui::ViewportAction::kRenderPreview ? render_scale_ : 1.0f;
   int width = std::max(1, static_cast<int>(static_cast<float>(fb_width) * scale));
   int height = std::max(1, static_cast<int>(static_cast<float>(fb_height) * scale));
   // A framebuffer beyond the image limits (a huge or HiDPI window) renders smaller and is scaled up.
@@ -655,7 +662,6 @@ void Editor::RenderScene(int fb_width, int fb_height) {
     rendered_scene_ = scene;
     rendered_width_ = fb_width;
     rendered_height_ = fb_height;
-    full_size_pending_ = false;
     Status(std::string("rendering failed: ") + error.what(), true);
     return;
   }
@@ -663,7 +669,6 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   rendered_scene_ = scene;
   rendered_width_ = fb_width;
   rendered_height_ = fb_height;
-  full_size_pending_ = scale < 1.0f;
   renderer_->BlitDisplayToDefault(fb_width, fb_height);
 }
 
@@ -787,7 +792,20 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
 }
 
 void Editor::Frame() {
-  glfwPollEvents();
+  // An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
+  const bool interactive = options_.frames == 0 && !script_;
+  const bool held = ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_;
+  const double wait_s = ui::WaitTimeoutS({.busy = !interactive || !idle_ || held || accuracy_ || settle_frames_ > 0,
+                                          .full_size_pending = pacing_.full_size_pending(),
+                                          .seconds_until_full = pacing_.SecondsUntilFull(Now())});
+  if (wait_s > 0.0) {
+    glfwWaitEventsTimeout(wait_s);
+    settle_frames_ = 2;
+  } else {
+    glfwPollEvents();
+    if (settle_frames_ > 0) --settle_frames_;
+  }
+  const auto frame_begin = std::chrono::steady_clock::now();
   if (glfwWindowShouldClose(window_)) {
     glfwSetWindowShouldClose(window_, GLFW_FALSE);
     if (options_.frames > 0 || script_) {
@@ -894,6 +912,7 @@ void Editor::Frame() {
     ui::OverlayInfo overlay;
     overlay.frame_ms = frame_time_.latest_ms();
     overlay.cpu_frame_ms = cpu_frame_ms_;
+    overlay.presented_fps = presented_.PerSecond(Now());
     for (const auto& [pass, ms] : renderer_->timer().LatestMsByPass()) overlay.passes.emplace_back(pass, ms);
     overlay.width = renderer_->info().width;
     overlay.height = renderer_->info().height;
@@ -930,6 +949,9 @@ void Editor::Frame() {
     window_shot_.clear();
   }
   glfwSwapBuffers(window_);
+  presented_.Presented(Now());
+  cpu_frame_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_begin).count();
   if (ImGui::GetIO().WantSaveIniSettings) SaveLayout();
   ++frames_done_;
   renderer_->timer().Poll();
