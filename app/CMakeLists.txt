@@ -13,6 +13,13 @@ target_link_libraries(sky_report PUBLIC glm::glm)
 add_library(sky_plot plot.cpp)
 target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
 
+# What pipelines outside the editor use, pure (no GL, no files): the render-test image comparison, cube-map
+# faces, spherical-harmonic irradiance and the Unreal Engine export. A library so tests/app and the golden
+# tests (tests/support) use the same code as the commands.
+add_library(sky_pipeline cube_map.cpp image_compare.cpp spherical_harmonics.cpp)
+target_include_directories(sky_pipeline PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_pipeline PUBLIC sky::core glm::glm)
+
 # skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
 add_executable(skyeditor
   accuracy.cpp
@@ -33,7 +40,7 @@ add_executable(skyeditor
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky::ui sky_image_io sky_report sky_plot CLI11::CLI11
+target_link_libraries(skyeditor PRIVATE sky::presets sky::renderer sky::ui sky_image_io sky_pipeline sky_report sky_plot CLI11::CLI11
                                         nlohmann_json::nlohmann_json glfw)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -108,7 +108,7 @@ EncodedImage EncodeExr(std::span<const float> rgba, int width, int height) {
   header.channels = channels;
   header.pixel_types = pixel_types;
   header.requested_pixel_types = pixel_types;
-  header.compression_type = TINYEXR_COMPRESSIONTYPE_NONE;
+  header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;
 
   unsigned char* memory = nullptr;
   const char* error = nullptr;
@@ -121,6 +121,25 @@ EncodedImage EncodeExr(std::span<const float> rgba, int width, int height) {
   }
   EncodedImage image{std::string(reinterpret_cast<const char*>(memory), size), {}};
   std::free(memory);
+  return image;
+}
+
+DecodedImage DecodeExr(std::string_view bytes) {
+  DecodedImage image;
+  float* rgba = nullptr;
+  const char* error = nullptr;
+  const int status = LoadEXRFromMemory(&rgba, &image.width, &image.height,
+                                       reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), &error);
+  if (status != TINYEXR_SUCCESS) {
+    image.error = std::string("EXR: ") + (error != nullptr ? error : "cannot decode");
+    if (error != nullptr) FreeEXRErrorMessage(error);
+    std::free(rgba);
+    image.width = image.height = 0;
+    return image;
+  }
+  const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
+  image.rgba.assign(rgba, rgba + count);
+  std::free(rgba);
   return image;
 }
 

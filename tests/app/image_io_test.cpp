@@ -67,6 +67,59 @@ TEST(EncodeExr, DecodesToTheSameFloats) {
   std::free(decoded);
 }
 
+// The file says ZIP (lossless), and a smooth sky-like image takes well under its raw float size.
+TEST(EncodeExr, IsZipCompressed) {
+  constexpr int kW = 256;
+  constexpr int kH = 128;
+  std::vector<float> rgba(static_cast<std::size_t>(kW) * kH * 4, 1.0f);
+  for (int j = 0; j < kH; ++j) {
+    for (int i = 0; i < kW; ++i) {
+      float* p = &rgba[(static_cast<std::size_t>(j) * kW + i) * 4];
+      p[0] = 0.02f + 0.0001f * static_cast<float>(j);
+      p[1] = 0.05f;
+      p[2] = 0.1f + 0.00001f * static_cast<float>(i);
+    }
+  }
+  const EncodedImage image = EncodeExr(rgba, kW, kH);
+  ASSERT_TRUE(image.Ok()) << image.error;
+  EXRVersion version;
+  ASSERT_EQ(ParseEXRVersionFromMemory(&version, reinterpret_cast<const unsigned char*>(image.bytes.data()),
+                                      image.bytes.size()),
+            TINYEXR_SUCCESS);
+  EXRHeader header;
+  InitEXRHeader(&header);
+  const char* error = nullptr;
+  ASSERT_EQ(ParseEXRHeaderFromMemory(&header, &version, reinterpret_cast<const unsigned char*>(image.bytes.data()),
+                                     image.bytes.size(), &error),
+            TINYEXR_SUCCESS);
+  EXPECT_EQ(header.compression_type, TINYEXR_COMPRESSIONTYPE_ZIP);
+  FreeEXRHeader(&header);
+  EXPECT_LT(image.bytes.size(), static_cast<std::size_t>(kW) * kH * 12 / 2);
+  const DecodedImage decoded = DecodeExr(image.bytes);
+  ASSERT_TRUE(decoded.Ok()) << decoded.error;
+  EXPECT_EQ(decoded.rgba, rgba);
+}
+
+TEST(DecodeExr, ReadsWhatEncodeExrWrote) {
+  const std::vector<float> rgba = TestRadiance();
+  const DecodedImage decoded = DecodeExr(EncodeExr(rgba, kWidth, kHeight).bytes);
+  ASSERT_TRUE(decoded.Ok()) << decoded.error;
+  EXPECT_EQ(decoded.width, kWidth);
+  EXPECT_EQ(decoded.height, kHeight);
+  ASSERT_EQ(decoded.rgba.size(), rgba.size());
+  for (std::size_t i = 0; i < rgba.size(); ++i) {
+    if (i % 4 != 3) {
+      EXPECT_EQ(decoded.rgba[i], rgba[i]) << i;
+    }
+  }
+}
+
+TEST(DecodeExr, RejectsWhatIsNoExr) {
+  const DecodedImage decoded = DecodeExr("not an EXR file");
+  EXPECT_FALSE(decoded.Ok());
+  EXPECT_EQ(decoded.error.rfind("EXR: ", 0), 0u) << decoded.error;
+}
+
 TEST(EncodeHdr, DecodesWithinRgbePrecision) {
   const std::vector<float> rgba = TestRadiance();
   const EncodedImage image = EncodeHdr(rgba, kWidth, kHeight);

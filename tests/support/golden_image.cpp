@@ -1,10 +1,14 @@
-// Golden-image comparison; see golden_image.h. stb's functions are static to this file so the test
+// Golden-image comparison through the render tests' comparison (app/image_compare.h); see golden_image.h. stb's functions are static to this file so the test
 // binaries can also link the application's own image code.
 #include "tests/support/golden_image.h"
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
+#include <limits>
+
+#include "app/image_compare.h"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -15,6 +19,18 @@
 #include <stb/stb_image_write.h>
 
 namespace sky::testing {
+
+app::CompareTolerance ToCompareTolerance(const GoldenTolerance& tolerance) {
+  app::CompareTolerance limits;
+  limits.floor = 255.0;
+  limits.pixel_threshold = tolerance.pixel_threshold / 255.0;
+  limits.max_failing_fraction = tolerance.max_failing_fraction;
+  limits.max_mean = tolerance.max_mean_difference / 255.0;
+  limits.max_error = tolerance.max_difference / 255.0;
+  limits.max_median = std::numeric_limits<double>::infinity();
+  limits.max_p99 = std::numeric_limits<double>::infinity();
+  return limits;
+}
 
 bool WritePng(const std::filesystem::path& path, const Rgba8Image& image) {
   return stbi_write_png(path.c_str(), image.width, image.height, 4, image.pixels.data(), image.width * 4) != 0;
@@ -52,31 +68,17 @@ GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::p
                      golden.string() + " (" + std::to_string(expected.width) + "x" + std::to_string(expected.height) + ")";
     return result;
   }
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
-  Rgba8Image diff{image.width, image.height, std::vector<std::uint8_t>(pixels * 4, 255)};
-  double sum = 0.0;
-  std::size_t failing = 0;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    int pixel_max = 0;
-    for (int c = 0; c < 3; ++c) {
-      const int d = std::abs(int(image.pixels[p * 4 + c]) - int(expected.pixels[p * 4 + c]));
-      sum += d;
-      pixel_max = std::max(pixel_max, d);
-      diff.pixels[p * 4 + c] = static_cast<std::uint8_t>(std::min(255, d * 4));
-    }
-    result.max_difference = std::max(result.max_difference, pixel_max);
-    if (pixel_max > tolerance.pixel_threshold) {
-      ++failing;
-      diff.pixels[p * 4 + 0] = 255;
-      diff.pixels[p * 4 + 1] = 0;
-      diff.pixels[p * 4 + 2] = 255;
-    }
-  }
-  result.mean_difference = sum / (3.0 * pixels);
-  result.failing_fraction = double(failing) / pixels;
-  result.ok = result.mean_difference <= tolerance.max_mean_difference &&
-              result.failing_fraction <= tolerance.max_failing_fraction &&
-              result.max_difference <= tolerance.max_difference;
+  // The statistics are app/image_compare.h's, with a floor of 255: errors are 8-bit steps / 255.
+  const std::vector<float> actual = app::ToFloat(image.pixels);
+  const std::vector<float> approved = app::ToFloat(expected.pixels);
+  const app::CompareTolerance limits = ToCompareTolerance(tolerance);
+  const app::CompareStats stats =
+      app::CompareImages(actual, approved, image.width, image.height, limits.floor, limits.pixel_threshold);
+  result.mean_difference = stats.mean * 255.0;
+  result.max_difference = static_cast<int>(std::lround(stats.max * 255.0));
+  result.failing_fraction = stats.failing_fraction;
+  const bool within = app::ExceededLimits(stats, limits).empty();
+  result.ok = within;
   const std::string figures = "mean difference " + std::to_string(result.mean_difference) + " (max " +
                               std::to_string(tolerance.max_mean_difference) + "), largest " +
                               std::to_string(result.max_difference) + " (max " +
@@ -92,7 +94,9 @@ GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::p
   const auto actual_path = diff_dir / (stem + ".actual.png");
   const auto diff_path = diff_dir / (stem + ".diff.png");
   WritePng(actual_path, image);
-  WritePng(diff_path, diff);
+  WritePng(diff_path, Rgba8Image{image.width, image.height,
+                                 app::FalseColourDiff(actual, approved, image.width, image.height, limits.floor,
+                                                      limits.pixel_threshold)});
   result.message = golden.string() + ": " + figures + "; wrote " + actual_path.string() + " and " +
                    diff_path.string() + " (SKY_UPDATE_GOLDEN=1 accepts the new image)";
   return result;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "app/image_compare.h"
+
 namespace sky::testing {
 
 struct Rgba8Image {
@@ -32,10 +34,14 @@ struct GoldenResult {
   std::string message;  // what failed, with the figures and the diff image's path
 };
 
-// Compares `image` with the PNG at `golden`. On failure writes `diff_dir`/NAME.actual.png and
-// NAME.diff.png (differences amplified 4x, failing pixels in magenta).
+// Compares `image` with the PNG at `golden` through app/image_compare.h (the comparison `skyeditor test`
+// uses), with errors in 8-bit steps (a floor of 255). On failure writes `diff_dir`/NAME.actual.png and
+// NAME.diff.png (app::FalseColourDiff: the error on a log scale, failing pixels in magenta).
 GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::path& golden,
                                const std::filesystem::path& diff_dir, const GoldenTolerance& tolerance = {});
+
+// `tolerance` as app/image_compare.h's limits on errors of steps / 255 (median and p99 unlimited).
+app::CompareTolerance ToCompareTolerance(const GoldenTolerance& tolerance);
 
 bool WritePng(const std::filesystem::path& path, const Rgba8Image& image);
 bool ReadPng(const std::filesystem::path& path, Rgba8Image* image);
