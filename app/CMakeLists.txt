@@ -26,6 +26,7 @@ add_executable(skyeditor
   bench_command.cpp
   capture.cpp
   cli.cpp
+  cube_capture.cpp
   editor/config_store.cpp
   editor/editor.cpp
   editor/editor_script.cpp
@@ -36,6 +37,7 @@ add_executable(skyeditor
   report_command.cpp
   scene_options.cpp
   stability_suite.cpp
+  test_command.cpp
   validate_command.cpp
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")

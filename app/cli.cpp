@@ -43,6 +43,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       RegisterRenderCommand(app),
       RegisterBenchCommand(app),
       RegisterReportCommand(app),
+      RegisterTestCommand(app),
   };
 
   try {
@@ -78,7 +79,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   if (!editor.preset.empty() && !editor.preset.starts_with("builtin:") &&
       editor.preset.find_first_of("./") == std::string::npos && !std::filesystem::exists(editor.preset)) {
     err << "skyeditor: \"" << editor.preset
-        << "\" is not a command and no preset file (commands: validate, presets, render, bench, report; see --help)\n";
+        << "\" is not a command and no preset file (commands: validate, presets, render, bench, report, test; see --help)\n";
     return kExitUsage;
   }
   return RunEditor(editor, context);

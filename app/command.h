@@ -30,5 +30,6 @@ Command RegisterPresetsCommand(CLI::App& root);
 Command RegisterRenderCommand(CLI::App& root);
 Command RegisterBenchCommand(CLI::App& root);
 Command RegisterReportCommand(CLI::App& root);
+Command RegisterTestCommand(CLI::App& root);
 
 }  // namespace sky::app

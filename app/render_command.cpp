@@ -1,5 +1,6 @@
 // `skyeditor render PRESET -o OUT`: renders a preset headless (EGL, no X) with the sky renderer and
-// writes a PNG (display image) or HDR/EXR (linear radiance), atomically, so no partial file is left.
+// writes a PNG (display image) or HDR/EXR (linear radiance), atomically, so no partial file is left;
+// --projection cube writes six faces (app/cube_capture.h).
 #include <iomanip>
 #include <memory>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "app/capture.h"
+#include "app/cube_capture.h"
 #include "app/command.h"
 #include "app/image_io.h"
 #include "app/scene_options.h"
@@ -20,6 +22,8 @@ namespace {
 struct RenderOptions : SceneOptions {
   std::string preset;
   std::string output;
+  std::string cube_layout = "cross";
+  bool height_given = false;
 };
 
 std::string FormatMs(const gl::GpuTimer& timer, const char* pass) {
@@ -39,6 +43,10 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(options.output);
   if (!format) return fail(options.output + ": unknown image extension (use .png, .hdr or .exr)");
 
+  if (IsCube(options) && options.height_given && options.height != options.width) {
+    context.err << "skyeditor render: --projection cube: faces are square, --width sets their size; drop --height\n";
+    return kExitUsage;
+  }
   int exit_code = kExitOk;
   const std::optional<core::Scene> loaded = LoadScene("render", options.preset, options, context, &exit_code);
   if (!loaded) return exit_code;
@@ -54,9 +62,16 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   render::RenderInfo renderer_info;
   render::FrameReport report;
   std::string error;
+  std::vector<std::string> cube_files;
   try {
     render::SkyRenderer renderer;
-    renderer.Render(scene, options.width, options.height, projection);
+    if (IsCube(options)) {
+      error = RenderCubeMapFiles(renderer, scene, options.width,
+                                 options.cube_layout == "faces" ? CubeLayout::kFaces : CubeLayout::kCross,
+                                 options.output, &cube_files);
+    } else {
+      renderer.Render(scene, options.width, options.height, projection);
+    }
     renderer.timer().Wait();
     sky_ms = FormatMs(renderer.timer(), "sky");
     tonemap_ms = FormatMs(renderer.timer(), "tonemap");
@@ -68,15 +83,16 @@ int Run(const RenderOptions& options, const CommandContext& context) {
         lut_ms += ", " + FormatMs(renderer.timer(), pass.c_str());
       }
     }
-    error = WriteRenderedImage(renderer, *format, options.output);
+    if (!IsCube(options)) error = WriteRenderedImage(renderer, *format, options.output);
   } catch (const std::exception& exception) {
     return fail(std::string("rendering failed: ") + exception.what());
   }
   if (!error.empty()) return fail(error);
 
   const int light_samples = scene.render.light_samples;
-  context.out << "rendered " << options.preset << ": " << options.width << "x" << options.height << " "
-              << render::ProjectionName(projection);
+  context.out << "rendered " << options.preset << ": " << options.width << "x"
+              << (IsCube(options) ? options.width : options.height) << " "
+              << (IsCube(options) ? "cube (6 faces, +X -X +Y -Y +Z -Z)" : render::ProjectionName(projection));
   if (scene.render.method == core::Method::kLut) {
     context.out << ", method lut (Hillaire 2020, multiple scattering "
                 << (scene.render.multiple_scattering ? "on" : "off") << "), " << scene.render.view_samples
@@ -87,8 +103,8 @@ int Run(const RenderOptions& options, const CommandContext& context) {
                 << (light_samples == 0 ? " (light march off: sun path treated as unattenuated)" : "") << "\n";
   }
   if (scene.terrain.enabled && !renderer_info.terrain) {
-    context.out
-        << "note: equirect images draw no terrain (only the planet's ground); terrain.enabled is ignored\n";
+    context.out << "note: " << (IsCube(options) ? "cube maps" : "equirect images")
+                << " draw no terrain (only the planet's ground); terrain.enabled is ignored\n";
   }
   context.out << "GPU: " << (renderer_info.terrain ? terrain_ms + ", " : std::string()) << sky_ms << ", "
               << tonemap_ms << lut_ms << "\n";
@@ -100,8 +116,12 @@ int Run(const RenderOptions& options, const CommandContext& context) {
   context.out << "passes: ran " << joined(report.ran) << "; skipped " << joined(report.skipped)
               << "; variant " << report.variant_key << "\n";
   context.out << "GL_RENDERER: " << gl_context->renderer() << "\n";
-  context.out << "wrote " << options.output << " (" << ImageFormatName(*format)
-              << (IsLinear(*format) ? ", linear radiance" : ", tone-mapped sRGB") << ")\n";
+  if (!IsCube(options)) cube_files = {options.output};
+  for (const std::string& file : cube_files) {
+    context.out << "wrote " << file << " (" << ImageFormatName(*format)
+                << (IsLinear(*format) ? ", linear radiance" : ", tone-mapped sRGB")
+                << (IsCube(options) && options.cube_layout == "cross" ? ", horizontal cross" : "") << ")\n";
+  }
   return kExitOk;
 }
 
@@ -118,11 +138,20 @@ Command RegisterRenderCommand(CLI::App& root) {
                    "Output image: .png (tone-mapped display image), .hdr or .exr (linear radiance)")
       ->type_name("OUT")
       ->required();
-  AddSceneOptions(command, options.get());
+  AddSceneOptions(command, options.get(), /*with_cube=*/true);
+  command
+      ->add_option("--cube-layout", options->cube_layout,
+                   "With --projection cube: cross (one 4x3 horizontal-cross image) or faces (OUT_px, OUT_nx, "
+                   "OUT_py, OUT_ny, OUT_pz, OUT_nz)")
+      ->check(CLI::IsMember({"cross", "faces"}))
+      ->capture_default_str();
   command->footer(
       "Terrain is drawn in perspective images only. Exit codes: 0 written, 1 the render or the "
       "write failed (nothing is written), 2 bad command line.");
-  return {command, [options](const CommandContext& context) { return Run(*options, context); }};
+  return {command, [options, command](const CommandContext& context) {
+            options->height_given = command->count("--height") > 0;
+            return Run(*options, context);
+          }};
 }
 
 }  // namespace sky::app

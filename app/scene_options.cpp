@@ -6,15 +6,18 @@
 
 namespace sky::app {
 
-void AddSceneOptions(CLI::App* command, SceneOptions* options) {
+void AddSceneOptions(CLI::App* command, SceneOptions* options, bool with_cube) {
   command->add_option("--width", options->width, "Image width in pixels")
       ->check(CLI::Range(1, 16384))
       ->capture_default_str();
   command->add_option("--height", options->height, "Image height in pixels")
       ->check(CLI::Range(1, 16384))
       ->capture_default_str();
-  command->add_option("--projection", options->projection, "perspective (the preset's camera) or equirect")
-      ->check(CLI::IsMember({"perspective", "equirect"}))
+  command
+      ->add_option("--projection", options->projection,
+                   with_cube ? "perspective (the preset's camera), equirect or cube (six faces, --width each)"
+                             : "perspective (the preset's camera) or equirect")
+      ->check(with_cube ? CLI::IsMember({"perspective", "equirect", "cube"}) : CLI::IsMember({"perspective", "equirect"}))
       ->capture_default_str();
   command
       ->add_option("--set", options->overrides,

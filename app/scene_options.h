@@ -22,9 +22,11 @@ struct SceneOptions {
   std::vector<std::string> overrides;  // "/json/pointer=value", in order
 };
 
-// Adds --width, --height, --projection and the repeatable --set to `command`.
-void AddSceneOptions(CLI::App* command, SceneOptions* options);
+// Adds --width, --height, --projection and the repeatable --set to `command`; `with_cube` also accepts
+// --projection cube (six perspective faces, app/cube_capture.h).
+void AddSceneOptions(CLI::App* command, SceneOptions* options, bool with_cube = false);
 render::Projection ProjectionOf(const SceneOptions& options);
+inline bool IsCube(const SceneOptions& options) { return options.projection == "cube"; }
 
 // Loads `preset` (a path or builtin:NAME), applies the --set overrides and validates the result,
 // printing every diagnostic as "PRESET: error: ..." on context.err. Returns the scene, or the exit

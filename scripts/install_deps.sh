@@ -10,6 +10,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev libegl-dev libepoxy-dev libtinyexr-dev
   libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
+  libxml2-utils
 )
 
 missing=()

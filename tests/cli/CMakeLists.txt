@@ -228,3 +228,34 @@ foreach(test IN LISTS sky_cli_tests)
   endif()
 endforeach()
 
+
+# Pipelines outside the editor (docs/cli.md): skyeditor test (exit codes, baselines, sidecar tolerances,
+# JUnit XML read back with xmllint), cube maps (files and layout; pixels against the CPU oracle through each
+# texel's direction, so a misplaced or mirrored face fails), and their usage errors.
+set(SKY_PIPELINE_CHECK bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_check.sh" ${SKY_BIN})
+target_link_libraries(linear_image_check PRIVATE sky_pipeline)
+set(sky_pipeline_gl_tests)
+function(sky_pipeline_gl_test name)
+  add_test(NAME cli.${name} COMMAND ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
+                                              ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endfunction()
+sky_pipeline_gl_test(test_flow ${SKY_PIPELINE_CHECK} test-flow)
+sky_pipeline_gl_test(render_cube_files ${SKY_PIPELINE_CHECK} cube-files)
+sky_pipeline_gl_test(render_linear_cube_exr_matches_reference ${SKY_LINEAR_CHECK} cube exr 0.0025 builtin:earth-clear
+                     --set /sun/azimuth_deg=120 --set /sun/elevation_deg=20)
+sky_pipeline_gl_test(render_linear_cube_hdr_matches_reference ${SKY_LINEAR_CHECK} cube hdr 0.015 builtin:earth-sunset)
+# A baseline approved under GL 4.5 passes under Mesa capped at GL 3.3 (the default tolerances).
+sky_pipeline_gl_test(test_passes_across_gl_versions bash -c
+  "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" test builtin:earth-sunset --width 48 --height 27 --baseline $d --update && MESA_GL_VERSION_OVERRIDE=3.3 \"$0\" test builtin:earth-sunset --width 48 --height 27 --baseline $d"
+  ${SKY_BIN})
+sky_cli_test(test_help 0 "^Usage: skyeditor test" "--baseline" "--update" "--junit" "--max-p99" -- ${SKY_BIN} test --help)
+sky_cli_test(test_needs_baseline 2 "--baseline.*required" -- ${SKY_BIN} test builtin:earth-clear)
+sky_cli_test(test_needs_preset 2 "presets.*required" -- ${SKY_BIN} test --baseline x)
+sky_cli_test(test_bad_tolerance 2 "--max-p99" -- ${SKY_BIN} test builtin:earth-clear --baseline x --max-p99 -1)
+sky_cli_test(test_zero_floor 2 "--floor must be > 0" -- ${SKY_BIN} test builtin:earth-clear --baseline x --floor 0)
+sky_cli_test(test_shared_baseline_name 2 "would share the baseline a\\.exr" -- ${SKY_BIN} test x/a.json y/a.json --baseline x)
+sky_cli_test(test_bad_set 2 "--set /mie/g: expected /json/pointer=value" -- ${SKY_BIN} test builtin:earth-clear --baseline x --set /mie/g)
+sky_cli_test(test_cube_is_not_offered 2 "projection" -- ${SKY_BIN} test builtin:earth-clear --baseline x --projection cube)
+sky_cli_test(render_cube_needs_square 2 "faces are square" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --width 16 --height 8)
+sky_cli_test(render_bad_cube_layout 2 "cube-layout" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --cube-layout sphere)

@@ -4,6 +4,8 @@
 #   linear_check.sh SKYEDITOR CHECKER reference EXT TOLERANCE PRESET [--set P=V]...
 #     a 48x24 equirect of PRESET with the overrides (raymarch 128 x 32, single scattering, no disk) against
 #     the CPU oracle of the same preset and overrides: an override the renderer ignored fails here.
+#   linear_check.sh SKYEDITOR CHECKER cube EXT TOLERANCE PRESET [--set P=V]...
+#     the same for a cube map (--projection cube, 16-pixel faces, one horizontal cross).
 #   linear_check.sh SKYEDITOR CHECKER scaled
 #     the sun's irradiance 1 and 2.5 (EXR): every value 2.5 times, nowhere else different.
 #   linear_check.sh SKYEDITOR CHECKER disk METHOD
@@ -27,6 +29,15 @@ case $mode in
             --set /render/multiple_scattering=false --set /sun/show_disk=false)
     render "$preset" "$@" "${pinned[@]}" -o "$dir/out.$ext"
     "$check" reference "$dir/out.$ext" "$tolerance" "$preset" "$@" "${pinned[@]}" || fail "pixels"
+    ;;
+  cube)
+    ext=$1 tolerance=$2 preset=$3
+    shift 3
+    pinned=(--set /render/method=raymarch --set /render/view_samples=128 --set /render/light_samples=32
+            --set /render/multiple_scattering=false --set /sun/show_disk=false)
+    "$bin" render "$preset" "$@" "${pinned[@]}" --projection cube --width 16 -o "$dir/out.$ext" 2>&1 ||
+      fail "render exit code $?"
+    "$check" cube "$dir/out.$ext" "$tolerance" "$preset" "$@" "${pinned[@]}" || fail "pixels"
     ;;
   scaled)
     render builtin:earth-clear --set '/sun/irradiance=[1, 1, 1]' -o "$dir/a.exr"

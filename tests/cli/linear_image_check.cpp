@@ -3,6 +3,9 @@
 //     an equirect image against the CPU oracle (render::ExpectedRadiance, single scattering, no sun disk) of
 //     PRESET with the same overrides, at every 6th pixel more than 5 degrees from the sun: each probe's
 //     relative RGB error at most TOLERANCE.
+//   linear_image_check cube IMAGE TOLERANCE PRESET [--set POINTER=VALUE]...
+//     the same for a horizontal-cross cube map (app/cube_map.h: each texel's direction from OpenGL's face
+//     table), so a face in the wrong place or orientation fails; the six empty cells must be black.
 //   linear_image_check scaled A B FACTOR
 //     B = FACTOR x A in every channel of every pixel (within 1e-5 relative).
 //   linear_image_check disk A B PRESET [--set ...]
@@ -18,11 +21,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "app/cube_map.h"
 #include "presets/builtin_presets.h"
 #include "presets/overrides.h"
 #include "renderer/core/geometry.h"
@@ -108,9 +113,27 @@ double RelativeDifference(const glm::dvec3& a, const glm::dvec3& b) {
   return scale > 0.0 ? glm::length(a - b) / scale : 0.0;
 }
 
-int Reference(int argc, char** argv) {
+// The direction of pixel (i, j) of `image`: equirect, or a horizontal cross (nullopt in its empty cells).
+std::optional<glm::dvec3> PixelDirection(const LinearImage& image, bool cube, int i, int j) {
+  if (!cube) return sky::render::EquirectDirection(i, j, image.width, image.height);
+  const int size = image.width / sky::app::kCrossColumns;
+  for (const sky::app::CubeFace face : sky::app::kCubeFaces) {
+    const sky::app::CrossCell cell = sky::app::CrossCellOf(face);
+    if (i / size == cell.column && j / size == cell.row) {
+      return sky::app::CubeFaceDirection(face, i % size, j % size, size);
+    }
+  }
+  return std::nullopt;
+}
+
+int Reference(int argc, char** argv, bool cube) {
   LinearImage image;
   if (!Load(argv[2], &image)) return 2;
+  if (cube && image.width * sky::app::kCrossRows != image.height * sky::app::kCrossColumns) {
+    std::printf("%s: %dx%d is no 4:3 horizontal cross\n", argv[2], image.width, image.height);
+    return 1;
+  }
+  int lit_empty_cells = 0;
   const double tolerance = std::atof(argv[3]);
   sky::core::Scene scene;
   if (!LoadScene(argc, argv, 4, &scene)) return 2;
@@ -121,7 +144,12 @@ int Reference(int argc, char** argv) {
   double worst = 0.0;
   for (int j = 3; j < image.height; j += 6) {
     for (int i = 3; i < image.width; i += 6) {
-      const glm::dvec3 direction = sky::render::EquirectDirection(i, j, image.width, image.height);
+      const std::optional<glm::dvec3> pixel_direction = PixelDirection(image, cube, i, j);
+      if (!pixel_direction) {
+        if (glm::length(image.At(i, j)) != 0.0) ++lit_empty_cells;
+        continue;
+      }
+      const glm::dvec3 direction = *pixel_direction;
       if (glm::dot(direction, sun) > std::cos(sky::core::Radians(5.0))) continue;
       const glm::dvec3 expected = sky::render::ExpectedRadiance(reference, scene, direction);
       if (glm::length(expected) < 1e-6) continue;  // night side: nothing to compare
@@ -138,7 +166,8 @@ int Reference(int argc, char** argv) {
   }
   std::printf("%s: %d probes against the reference, worst error %.3f %% (tolerance %.3f %%)\n", argv[2], probes,
               100.0 * worst, 100.0 * tolerance);
-  return probes >= 8 && failed == 0 ? 0 : 1;
+  if (lit_empty_cells > 0) std::printf("%d probes in the cross's empty cells are not black\n", lit_empty_cells);
+  return probes >= 8 && failed == 0 && lit_empty_cells == 0 ? 0 : 1;
 }
 
 int Scaled(char** argv) {
@@ -198,10 +227,11 @@ int Disk(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
-  if (mode == "reference" && argc >= 5) return Reference(argc, argv);
+  if (mode == "reference" && argc >= 5) return Reference(argc, argv, false);
+  if (mode == "cube" && argc >= 5) return Reference(argc, argv, true);
   if (mode == "scaled" && argc == 5) return Scaled(argv);
   if (mode == "disk" && argc >= 5) return Disk(argc, argv);
-  std::fprintf(stderr, "usage: linear_image_check reference IMAGE TOLERANCE PRESET [--set P=V]... | scaled A B FACTOR | "
+  std::fprintf(stderr, "usage: linear_image_check reference|cube IMAGE TOLERANCE PRESET [--set P=V]... | scaled A B FACTOR | "
                        "disk A B PRESET [--set P=V]...\n");
   return 2;
 }

@@ -2,7 +2,7 @@
 # Renders into a fresh temporary folder and checks the file the command leaves there:
 #   render_check.sh SKYEDITOR EXT WIDTH HEIGHT EXPECTED_CODE [RENDER ARGS...]
 # EXPECTED_CODE 0: exit 0 and OUT.EXT exists with the size (PNG IHDR, HDR resolution line, EXR magic and
-# at least WIDTH*HEIGHT*12 bytes of float RGB); otherwise: that exit code and nothing at all in the folder.
+# ZIP compression; its pixels are decoded by linear_image_check); otherwise: that exit code and nothing at all in the folder.
 # The command's output is printed, so ctest can skip on "no OpenGL context".
 set -u
 bin=$1 ext=$2 width=$3 height=$4 expected=$5
@@ -34,8 +34,9 @@ case "$ext" in
   exr)
     magic=$(od -An -tx1 -N4 "$out" | tr -d ' \n')
     [ "$magic" = "762f3101" ] || fail "not an OpenEXR file"
-    size=$(stat -c %s "$out")
-    [ "$size" -ge $(( width * height * 12 )) ] || fail "EXR has $size bytes, fewer than ${width}x${height} float RGB"
+    # The header's compression attribute: name, type "compression", size 1, value 3 (ZIP_COMPRESSION).
+    head -c 4096 "$out" | od -An -tx1 -v | tr -d ' \n' |
+      grep -q "636f6d7072657373696f6e00636f6d7072657373696f6e000100000003" || fail "EXR is not ZIP-compressed"
     ;;
 esac
 echo "ok: $out ${width}x${height}"
