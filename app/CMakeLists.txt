@@ -30,12 +30,14 @@ add_executable(skyeditor
   editor/config_store.cpp
   editor/editor.cpp
   editor/editor_script.cpp
+  export_sh_command.cpp
   frame_timing.cpp
   main.cpp
   presets_command.cpp
   render_command.cpp
   report_command.cpp
   scene_options.cpp
+  sh_export.cpp
   stability_suite.cpp
   test_command.cpp
   validate_command.cpp

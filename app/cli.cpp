@@ -44,6 +44,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       RegisterBenchCommand(app),
       RegisterReportCommand(app),
       RegisterTestCommand(app),
+      RegisterExportShCommand(app),
   };
 
   try {
@@ -79,7 +80,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   if (!editor.preset.empty() && !editor.preset.starts_with("builtin:") &&
       editor.preset.find_first_of("./") == std::string::npos && !std::filesystem::exists(editor.preset)) {
     err << "skyeditor: \"" << editor.preset
-        << "\" is not a command and no preset file (commands: validate, presets, render, bench, report, test; see --help)\n";
+        << "\" is not a command and no preset file (commands: validate, presets, render, bench, report, test, export-sh, export; see --help)\n";
     return kExitUsage;
   }
   return RunEditor(editor, context);

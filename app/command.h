@@ -31,5 +31,6 @@ Command RegisterRenderCommand(CLI::App& root);
 Command RegisterBenchCommand(CLI::App& root);
 Command RegisterReportCommand(CLI::App& root);
 Command RegisterTestCommand(CLI::App& root);
+Command RegisterExportShCommand(CLI::App& root);
 
 }  // namespace sky::app

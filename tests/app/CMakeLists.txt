@@ -6,10 +6,11 @@ sky_add_gtest(app_tests app
   image_compare_test.cpp
   image_io_test.cpp
   spherical_harmonics_test.cpp
+  ${PROJECT_SOURCE_DIR}/app/sh_export.cpp
   plot_test.cpp
   report_test.cpp
   stb_image_impl.cpp
 )
 find_package(tinyexr REQUIRED)
-target_link_libraries(app_tests PRIVATE sky_image_io sky_pipeline sky_plot sky_report sky::renderer tinyexr::tinyexr)
+target_link_libraries(app_tests PRIVATE sky_image_io sky_pipeline sky_plot sky_report sky::renderer nlohmann_json::nlohmann_json tinyexr::tinyexr)
 target_compile_definitions(app_tests PRIVATE SKY_PLOT_EXAMPLE_PATH="${CMAKE_CURRENT_BINARY_DIR}/plot_example.png")

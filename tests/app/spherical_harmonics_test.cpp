@@ -10,6 +10,9 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/sh_export.h"
 
 #include "renderer/sky_params.h"
 
@@ -96,6 +99,33 @@ TEST(EvaluateShBasis, IsOrthonormal) {
         Equirect([&](const glm::dvec3& w) { return glm::dvec3(EvaluateShBasis(w)[k]); }), kWidth, kHeight);
     for (int q = 0; q < kShCount; ++q) EXPECT_NEAR(sh[q].r, q == k ? 1.0 : 0.0, 1e-4) << k << " " << q;
   }
+}
+
+}  // namespace
+}  // namespace sky::app
+
+namespace sky::app {
+namespace {
+
+// The export-sh document parses as JSON, names its conventions, and holds the coefficients it was given
+// (radiance) and A_l times them (irradiance).
+TEST(ShIrradianceJson, HoldsBothSetsOfCoefficients) {
+  ShRgb radiance{};
+  for (int k = 0; k < kShCount; ++k) radiance[k] = glm::dvec3(0.1 * (k + 1), -0.01 * k, 1e-3);
+  const nlohmann::json json = nlohmann::json::parse(ShIrradianceJson("a \"b\".json", radiance, 64, 32));
+  EXPECT_EQ(json.at("format"), "skyeditor-sh-irradiance");
+  EXPECT_EQ(json.at("preset"), "a \"b\".json");
+  EXPECT_EQ(json.at("order").size(), 9u);
+  EXPECT_EQ(json.at("map").at("width"), 64);
+  ASSERT_EQ(json.at("irradiance").size(), 9u);
+  ASSERT_EQ(json.at("radiance").size(), 9u);
+  for (int k = 0; k < kShCount; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(json["radiance"][k][c].get<double>(), radiance[k][c], 1e-9);
+      EXPECT_NEAR(json["irradiance"][k][c].get<double>(), kCosineLobe[ShBand(k)] * radiance[k][c], 1e-8);
+    }
+  }
+  EXPECT_NE(json.at("irradiance_is").get<std::string>().find("pi/4"), std::string::npos);
 }
 
 }  // namespace

@@ -259,3 +259,23 @@ sky_cli_test(test_bad_set 2 "--set /mie/g: expected /json/pointer=value" -- ${SK
 sky_cli_test(test_cube_is_not_offered 2 "projection" -- ${SKY_BIN} test builtin:earth-clear --baseline x --projection cube)
 sky_cli_test(render_cube_needs_square 2 "faces are square" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --width 16 --height 8)
 sky_cli_test(render_bad_cube_layout 2 "cube-layout" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --cube-layout sphere)
+# export-sh (literal brackets in the regexes are '.': an unbalanced [ would join CMake list items): the
+# document and its conventions; a black atmosphere over a black ground has no irradiance;
+# usage errors and an unwritable output.
+set(SKY_BLACK_SKY --set /rayleigh/scattering_per_km=[0,0,0] --set /mie/scattering_per_km=[0,0,0]
+                  --set /planet/ground_albedo=[0,0,0])
+sky_cli_test(export_sh_prints_json 0 "\"format\": \"skyeditor-sh-irradiance\"" "\"preset\": \"builtin:earth-clear\""
+  "\"irradiance_is\": \".*pi/4" "^  \"irradiance\": .$" "^    .0\\.[0-9]+, 0\\.[0-9]+, 0\\.[0-9]+.,$"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 32)
+sky_cli_test(export_sh_black_sky_is_zero 0 "^    .0, 0, 0.,?$" "!^    .-?[0-9.]*[1-9]"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 32 ${SKY_BLACK_SKY})
+sky_cli_test(export_sh_to_file 0 "^wrote .*sh\\.json \\(order-2 SH irradiance, JSON\\)$"
+  -- bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" export-sh builtin:mars --map-width 16 -o $d/sh.json && grep -q skyeditor-sh-irradiance $d/sh.json" ${SKY_BIN})
+sky_cli_test(export_sh_unwritable 1 "/nonexistent-skyeditor-dir/sh\\.json: .*No such file"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 16 -o /nonexistent-skyeditor-dir/sh.json)
+set_tests_properties(cli.export_sh_prints_json cli.export_sh_black_sky_is_zero cli.export_sh_to_file
+                     cli.export_sh_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+sky_cli_test(export_sh_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export-sh ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(export_sh_needs_preset 2 "preset.*required" -- ${SKY_BIN} export-sh)
+sky_cli_test(export_sh_bad_width 2 "map-width" -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 2)
