@@ -16,7 +16,7 @@ target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
 # What pipelines outside the editor use, pure (no GL, no files): the render-test image comparison, cube-map
 # faces, spherical-harmonic irradiance and the Unreal Engine export. A library so tests/app and the golden
 # tests (tests/support) use the same code as the commands.
-add_library(sky_pipeline cube_map.cpp image_compare.cpp spherical_harmonics.cpp)
+add_library(sky_pipeline cube_map.cpp image_compare.cpp spherical_harmonics.cpp unreal_export.cpp)
 target_include_directories(sky_pipeline PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_pipeline PUBLIC sky::core glm::glm)
 
@@ -30,6 +30,7 @@ add_executable(skyeditor
   editor/config_store.cpp
   editor/editor.cpp
   editor/editor_script.cpp
+  export_command.cpp
   export_sh_command.cpp
   frame_timing.cpp
   main.cpp

@@ -45,6 +45,7 @@ int RunCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
       RegisterReportCommand(app),
       RegisterTestCommand(app),
       RegisterExportShCommand(app),
+      RegisterExportCommand(app),
   };
 
   try {

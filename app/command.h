@@ -32,5 +32,6 @@ Command RegisterBenchCommand(CLI::App& root);
 Command RegisterReportCommand(CLI::App& root);
 Command RegisterTestCommand(CLI::App& root);
 Command RegisterExportShCommand(CLI::App& root);
+Command RegisterExportCommand(CLI::App& root);
 
 }  // namespace sky::app

@@ -279,3 +279,20 @@ set_tests_properties(cli.export_sh_prints_json cli.export_sh_black_sky_is_zero c
 sky_cli_test(export_sh_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export-sh ${SKY_CLI_DATA}/broken.json)
 sky_cli_test(export_sh_needs_preset 2 "preset.*required" -- ${SKY_BIN} export-sh)
 sky_cli_test(export_sh_bad_width 2 "map-width" -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 2)
+# export --format unreal / unreal-python (GL-free): the T3D block on stdout, warnings and notes on stderr,
+# the script, a file written, exit codes.
+sky_cli_test(export_unreal 0 "^Begin Object Class=/Script/Engine\\.SkyAtmosphereComponent " "^   BottomRadius=6360\\.0+$"
+  "^   RayleighScatteringScale=0\\.0331000000$" "^   MieAnisotropy=0\\.8000000000$" "^End Object$"
+  "builtin:earth-clear: warning: mie\\.phase: the preset uses Cornette-Shanks" "builtin:earth-clear: note: sun: "
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal)
+sky_cli_test(export_unreal_set 0 "^   MieAnisotropy=0\\.5000000000$" "!Cornette-Shanks"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal --set /mie/g=0.5 --set /mie/phase=henyey-greenstein)
+sky_cli_test(export_unreal_python 0 "^import unreal$" "\"mie_anisotropy\": 0\\.8000000000," "set_editor_property\\(name, value\\)"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal-python)
+sky_cli_test(export_unreal_to_file 0 "^wrote .*sky\\.t3d \\(Unreal Engine SkyAtmosphere, T3D properties\\)$"
+  -- bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" export builtin:mars --format unreal -o $d/sky.t3d && grep -q '^   BottomRadius=3390' $d/sky.t3d" ${SKY_BIN})
+sky_cli_test(export_unreal_unwritable 1 "/nonexistent-skyeditor-dir/sky\\.t3d: .*No such file"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal -o /nonexistent-skyeditor-dir/sky.t3d)
+sky_cli_test(export_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export ${SKY_CLI_DATA}/broken.json --format unreal)
+sky_cli_test(export_needs_format 2 "--format.*required" -- ${SKY_BIN} export builtin:earth-clear)
+sky_cli_test(export_unknown_format 2 "--format" -- ${SKY_BIN} export builtin:earth-clear --format unity)
