@@ -30,6 +30,7 @@ add_executable(skyeditor
   editor/config_store.cpp
   editor/editor.cpp
   editor/editor_script.cpp
+  editor/pipeline_export.cpp
   export_command.cpp
   export_sh_command.cpp
   frame_timing.cpp

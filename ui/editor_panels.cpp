@@ -22,6 +22,8 @@ bool Shown(FileDialogMode mode, const DirectoryEntry& entry) {
   if (entry.is_directory) return true;
   const std::string_view ext = Extension(entry.name);
   if (mode == FileDialogMode::kExportEnvironment) return ext == ".hdr" || ext == ".exr";
+  if (mode == FileDialogMode::kExportCubeMap) return ext == ".hdr" || ext == ".exr" || ext == ".png";
+  if (mode == FileDialogMode::kExportUnreal) return ext == ".t3d" || ext == ".txt" || ext == ".py";
   return ext == ".json";
 }
 
@@ -44,6 +46,12 @@ const char* Title(FileDialogMode mode) {
       return "Save preset as";
     case FileDialogMode::kExportEnvironment:
       return "Export environment map (equirect, linear radiance)";
+    case FileDialogMode::kExportCubeMap:
+      return "Export cube map (horizontal cross: .png display image, .hdr or .exr linear radiance)";
+    case FileDialogMode::kExportSh:
+      return "Export SH irradiance (order 2, JSON)";
+    case FileDialogMode::kExportUnreal:
+      return "Export Unreal SkyAtmosphere (.t3d properties, or .py editor script)";
     case FileDialogMode::kClosed:
       break;
   }
@@ -82,9 +90,18 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) intents.push_back({IntentType::kSaveAs, {}});
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) intents.push_back({IntentType::kScreenshot, {}});
-    if (ImGui::MenuItem("Export environment map...")) {
-      dialog.mode = FileDialogMode::kExportEnvironment;
-      dialog.needs_listing = true;
+    if (ImGui::BeginMenu("Export")) {
+      const auto entry = [&](const char* label, FileDialogMode mode) {
+        if (ImGui::MenuItem(label)) {
+          dialog.mode = mode;
+          dialog.needs_listing = true;
+        }
+      };
+      entry("Environment map (equirect)...", FileDialogMode::kExportEnvironment);
+      entry("Cube map...", FileDialogMode::kExportCubeMap);
+      entry("SH irradiance (JSON)...", FileDialogMode::kExportSh);
+      entry("Unreal SkyAtmosphere...", FileDialogMode::kExportUnreal);
+      ImGui::EndMenu();
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) intents.push_back({IntentType::kQuit, {}});
@@ -126,7 +143,8 @@ std::vector<Intent> DrawFileDialog(FileDialogState& dialog) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted(dialog.directory.c_str());
-  const float footer = ImGui::GetFrameHeightWithSpacing() * (dialog.mode == FileDialogMode::kExportEnvironment ? 3.2f : 2.2f);
+  const bool sized = dialog.mode == FileDialogMode::kExportEnvironment || dialog.mode == FileDialogMode::kExportCubeMap;
+  const float footer = ImGui::GetFrameHeightWithSpacing() * (sized ? 3.2f : 2.2f);
   ImGui::BeginChild("entries", ImVec2(0.0f, -footer), true);
   if (!dialog.listing_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", dialog.listing_error.c_str());
   std::string enter_directory;
@@ -156,6 +174,11 @@ std::vector<Intent> DrawFileDialog(FileDialogState& dialog) {
     dialog.export_width = std::clamp(dialog.export_width, 8, 16384);
     dialog.export_height = std::clamp(dialog.export_height, 4, 8192);
   }
+  if (dialog.mode == FileDialogMode::kExportCubeMap) {
+    ImGui::SetNextItemWidth(200.0f);
+    ImGui::InputInt("face size", &dialog.cube_face_size, 64, 256);
+    dialog.cube_face_size = std::clamp(dialog.cube_face_size, 4, 8192);
+  }
   ImGui::SetNextItemWidth(-120.0f);
   const bool entered = ImGui::InputText("path", &dialog.path, ImGuiInputTextFlags_EnterReturnsTrue);
   const bool ok = ImGui::Button("OK") || entered;
@@ -171,6 +194,15 @@ std::vector<Intent> DrawFileDialog(FileDialogState& dialog) {
         break;
       case FileDialogMode::kExportEnvironment:
         intents.push_back({IntentType::kExportEnvironment, dialog.path, dialog.export_width, dialog.export_height});
+        break;
+      case FileDialogMode::kExportCubeMap:
+        intents.push_back({IntentType::kExportCubeMap, dialog.path, dialog.cube_face_size, dialog.cube_face_size});
+        break;
+      case FileDialogMode::kExportSh:
+        intents.push_back({IntentType::kExportSh, dialog.path});
+        break;
+      case FileDialogMode::kExportUnreal:
+        intents.push_back({IntentType::kExportUnreal, dialog.path});
         break;
       case FileDialogMode::kClosed:
         break;

@@ -20,6 +20,9 @@ enum class IntentType {
   kRedo,
   kScreenshot,
   kExportEnvironment,  // path, width, height
+  kExportCubeMap,      // path, width: the face size
+  kExportSh,           // path
+  kExportUnreal,       // path
   kResetCamera,
   kQuit,
   kUnsavedSave,     // the unsaved-changes dialog's answers
@@ -47,7 +50,7 @@ struct MenuState {
 };
 
 // The kinds of file the dialog picks.
-enum class FileDialogMode { kClosed, kOpen, kSaveAs, kExportEnvironment };
+enum class FileDialogMode { kClosed, kOpen, kSaveAs, kExportEnvironment, kExportCubeMap, kExportSh, kExportUnreal };
 
 struct DirectoryEntry {
   std::string name;
@@ -63,6 +66,7 @@ struct FileDialogState {
   bool needs_listing = false;
   int export_width = 2048;  // kExportEnvironment: equirect size
   int export_height = 1024;
+  int cube_face_size = 512;  // kExportCubeMap
 
   void Open(FileDialogMode new_mode, std::string start_directory, std::string start_path);
 };

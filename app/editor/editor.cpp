@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -26,6 +27,7 @@
 #include "app/capture.h"
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
+#include "app/editor/pipeline_export.h"
 #include "app/image_io.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
@@ -132,6 +134,7 @@ class Editor final : public EditorActions {
   void New() override;
   std::string Screenshot(const std::string& path) override;
   std::string ExportEnvironment(const std::string& path, int width, int height) override;
+  std::string ExportPipeline(const std::string& kind, const std::string& path, int size) override;
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
   void WindowScreenshot(const std::string& path) override { window_shot_ = path; }
@@ -425,6 +428,18 @@ std::string Editor::ExportEnvironment(const std::string& path, int width, int he
   return {};
 }
 
+std::string Editor::ExportPipeline(const std::string& kind, const std::string& path, int size) {
+  const std::map<std::string, PipelineExport> kinds = {
+      {"cube", PipelineExport::kCubeMap}, {"sh", PipelineExport::kSh}, {"unreal", PipelineExport::kUnreal}};
+  const auto found = kinds.find(kind);
+  if (found == kinds.end()) return "export-pipeline: unknown kind " + kind + " (cube, sh, unreal)";
+  if (size < 1 || size > 8192) return "export-pipeline: the face size must be 1 to 8192";
+  const PipelineExportResult result =
+      ExportForPipeline(CaptureRenderer(), document_.scene(), document_.name(), found->second, path, size);
+  Status(result.error.empty() ? result.status : "export failed: " + result.error, !result.error.empty());
+  return result.error;
+}
+
 void Editor::RunGuarded(ui::GuardedAction action, const std::string& argument) {
   switch (action) {
     case ui::GuardedAction::kNew:
@@ -485,6 +500,15 @@ void Editor::Handle(const std::vector<ui::Intent>& intents) {
         break;
       case ui::IntentType::kExportEnvironment:
         ExportEnvironment(intent.path, intent.width, intent.height);
+        break;
+      case ui::IntentType::kExportCubeMap:
+        ExportPipeline("cube", intent.path, intent.width);
+        break;
+      case ui::IntentType::kExportSh:
+        ExportPipeline("sh", intent.path, 1);
+        break;
+      case ui::IntentType::kExportUnreal:
+        ExportPipeline("unreal", intent.path, 1);
         break;
       case ui::IntentType::kResetCamera: {
         core::Scene scene = document_.scene();

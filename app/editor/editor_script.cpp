@@ -19,6 +19,7 @@ const std::map<std::string, std::pair<std::size_t, std::size_t>>& Commands() {
       {"expect-dirty", {1, 1}}, {"mark", {0, 0}},       {"expect-marked", {0, 0}}, {"frames", {1, 1}},
       {"screenshot", {1, 1}},  {"window-screenshot", {1, 1}}, {"measure-accuracy", {0, 0}},
       {"apply-cheapest", {1, 1}},  {"export", {3, 3}},      {"expect-fail", {1, 64}},
+      {"export-pipeline", {2, 3}},
   };
   return commands;
 }
@@ -151,6 +152,13 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       return editor.ExportEnvironment(w[1], std::stoi(w[2]), std::stoi(w[3]));
     } catch (const std::exception&) {
       return "export: width and height must be numbers";
+    }
+  }
+  if (command == "export-pipeline") {  // export-pipeline cube|sh|unreal PATH [FACE_SIZE]
+    try {
+      return editor.ExportPipeline(w[1], w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
+    } catch (const std::exception&) {
+      return "export-pipeline: the face size must be a number";
     }
   }
   if (command == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged

@@ -27,6 +27,9 @@ class EditorActions {
   virtual void New() = 0;
   virtual std::string Screenshot(const std::string& path) = 0;
   virtual std::string ExportEnvironment(const std::string& path, int width, int height) = 0;
+  // File > Export for other pipelines (app/editor/pipeline_export.h): `kind` "cube" (a horizontal cross,
+  // `size` pixels a face), "sh" (JSON) or "unreal" (.py script, else T3D).
+  virtual std::string ExportPipeline(const std::string& kind, const std::string& path, int size) = 0;
   virtual const ui::Document& document() const = 0;
   virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command
   virtual void WindowScreenshot(const std::string& path) = 0;  // the next frame with its UI, as PNG

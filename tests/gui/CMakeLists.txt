@@ -1,10 +1,11 @@
 # Editor tests (label gui): the GLFW editor under xvfb-run — it starts, renders frames, saves a
-# screenshot and exits by itself; a scripted session edits, undoes, saves and reopens a preset.
+# screenshot and exits by itself; a scripted session edits, undoes, saves and reopens a preset; another
+# exports a cube map, the SH irradiance and Unreal's SkyAtmosphere from File > Export's actions.
 # One at a time: concurrent `xvfb-run -a` can pick the same display number.
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE sky_test_support)
 
-foreach(case screenshot session)
+foreach(case screenshot session pipeline)
   add_test(NAME gui.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui.sh" $<TARGET_FILE:skyeditor> $<TARGET_FILE:png_check>
                    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/presets" ${case})

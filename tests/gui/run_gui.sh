@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
 #   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
-# Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt).
+# Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt),
+# pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
+# what the command line writes).
 # What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
 # viewport's screenshots within the golden images' tolerance (png_check --like), the environment map
 # byte for byte.
@@ -53,6 +55,19 @@ case $case in
     [ -s session.json ] || fail "no saved preset"
     grep -q '"g": 0.7' session.json || fail "the saved preset does not hold the edit"
     ls skyeditor-*.png >/dev/null 2>&1 && fail "a named screenshot was written without F12"
+    ;;
+  pipeline)
+    cp "$data/pipeline_session.txt" .
+    "${xvfb[@]}" "$skyeditor" --size 320x180 --script pipeline_session.txt || fail "editor exit code $?"
+    "$skyeditor" render builtin:earth-sunset -o cli-cross.exr --projection cube --width 16 >/dev/null || fail "render"
+    cmp -s cross.exr cli-cross.exr || fail "the exported cube map differs from render --projection cube"
+    "$skyeditor" export-sh builtin:earth-sunset -o cli-sh.json >/dev/null || fail "export-sh"
+    diff <(sed -n '/"irradiance"/,$p' sh.json) <(sed -n '/"irradiance"/,$p' cli-sh.json) >/dev/null ||
+      fail "the exported SH coefficients differ from export-sh's"
+    "$skyeditor" export builtin:earth-sunset --format unreal -o cli-sky.t3d 2>/dev/null >/dev/null || fail "export"
+    cmp -s sky.t3d cli-sky.t3d || fail "the exported T3D differs from export --format unreal"
+    grep -q "^import unreal$" sky.py || fail "sky.py is not the Python script"
+    [ ! -e sky.txt ] || fail "a bad kind wrote a file"
     ;;
   *) fail "unknown case $case" ;;
 esac
