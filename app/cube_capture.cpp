@@ -22,8 +22,9 @@ std::vector<std::string> CubeFacePaths(const std::string& path) {
   return paths;
 }
 
-std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size, CubeLayout layout,
-                               const std::string& path, std::vector<std::string>* written) {
+std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
+                               CubeLayout layout, const std::string& path,
+                               std::vector<std::string>* written) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(path);
   if (!format) return path + ": unknown image extension (use .png, .hdr or .exr)";
   const bool linear = IsLinear(*format);
@@ -70,7 +71,8 @@ std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene&
     files.emplace_back(path, encode(cross, cross8, size * kCrossColumns, size * kCrossRows));
   } else {
     const std::vector<std::string> paths = CubeFacePaths(path);
-    for (std::size_t f = 0; f < 6; ++f) files.emplace_back(paths[f], encode(linear_faces[f], display_faces[f], size, size));
+    for (std::size_t f = 0; f < 6; ++f)
+      files.emplace_back(paths[f], encode(linear_faces[f], display_faces[f], size, size));
   }
   for (const auto& [file, image] : files) {
     if (!image.Ok()) return file + ": " + image.error;

@@ -20,7 +20,7 @@ std::vector<std::string> CubeFacePaths(const std::string& path);
 // views; terrain is not drawn, as in equirect images) and writes them to `path` (the cross) or to
 // CubeFacePaths(path). Appends each file written to `written`. Returns an error naming the path, empty on
 // success; a failed write leaves the files already written (each one whole).
-std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size, CubeLayout layout,
-                               const std::string& path, std::vector<std::string>* written);
+std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
+                               CubeLayout layout, const std::string& path, std::vector<std::string>* written);
 
 }  // namespace sky::app

@@ -26,7 +26,8 @@ int Run(const ExportOptions& options, const CommandContext& context) {
   const UnrealExport exported = ToUnreal(*scene);
   const std::string text = options.format == "unreal-python" ? FormatUnrealPython(exported.component)
                                                              : FormatUnrealT3d(exported.component);
-  for (const std::string& warning : exported.warnings) context.err << options.preset << ": warning: " << warning << "\n";
+  for (const std::string& warning : exported.warnings)
+    context.err << options.preset << ": warning: " << warning << "\n";
   for (const std::string& note : exported.notes) context.err << options.preset << ": note: " << note << "\n";
   if (options.output.empty()) {
     context.out << text;
@@ -46,20 +47,24 @@ int Run(const ExportOptions& options, const CommandContext& context) {
 
 Command RegisterExportCommand(CLI::App& root) {
   auto options = std::make_shared<ExportOptions>();
-  CLI::App* command =
-      root.add_subcommand("export", "Write a preset's atmosphere for an engine (Unreal Engine's SkyAtmosphere)");
-  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")->type_name("PRESET")->required();
+  CLI::App* command = root.add_subcommand(
+      "export", "Write a preset's atmosphere for an engine (Unreal Engine's SkyAtmosphere)");
+  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")
+      ->type_name("PRESET")
+      ->required();
   command
-      ->add_option("--format", options->format,
-                   "unreal: the component's properties as Unreal's editor copies them (T3D); unreal-python: an "
-                   "editor script that sets them on the selected SkyAtmosphere")
+      ->add_option(
+          "--format", options->format,
+          "unreal: the component's properties as Unreal's editor copies them (T3D); unreal-python: an "
+          "editor script that sets them on the selected SkyAtmosphere")
       ->check(CLI::IsMember({"unreal", "unreal-python"}))
       ->required();
   command->add_option("-o,--output", options->output, "Write to FILE (atomically) instead of stdout")
       ->type_name("FILE");
   command
-      ->add_option("--set", options->overrides,
-                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); repeatable")
+      ->add_option(
+          "--set", options->overrides,
+          "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); repeatable")
       ->type_name("POINTER=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)

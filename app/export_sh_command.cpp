@@ -1,6 +1,6 @@
 // `skyeditor export-sh PRESET`: renders the preset's environment map (equirect, linear radiance, no sun
-// disk) headless and prints its order-2 spherical-harmonic radiance and irradiance (app/spherical_harmonics.h)
-// as JSON, on stdout or atomically into a file.
+// disk) headless and prints its order-2 spherical-harmonic radiance and irradiance
+// (app/spherical_harmonics.h) as JSON, on stdout or atomically into a file.
 #include <algorithm>
 #include <memory>
 #include <optional>
@@ -29,7 +29,8 @@ int Run(const ExportShOptions& options, const CommandContext& context) {
     return kExitFailure;
   };
   int exit_code = kExitOk;
-  const std::optional<core::Scene> scene = LoadScene("export-sh", options.preset, options, context, &exit_code);
+  const std::optional<core::Scene> scene =
+      LoadScene("export-sh", options.preset, options, context, &exit_code);
   if (!scene) return exit_code;
   std::optional<gl::HeadlessContext> gl_context;
   if (!MakeContext("export-sh", context, &gl_context)) return kExitFailure;
@@ -57,15 +58,18 @@ Command RegisterExportShCommand(CLI::App& root) {
   auto options = std::make_shared<ExportShOptions>();
   CLI::App* command = root.add_subcommand(
       "export-sh", "Print the order-2 spherical-harmonic irradiance of a preset's environment map as JSON");
-  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")->type_name("PRESET")->required();
+  command->add_option("preset", options->preset, "Preset file, or builtin:NAME")
+      ->type_name("PRESET")
+      ->required();
   command->add_option("-o,--output", options->output, "Write the JSON to FILE (atomically) instead of stdout")
       ->type_name("FILE");
   command->add_option("--map-width", options->map_width, "Width of the equirect map projected (height W/2)")
       ->check(CLI::Range(8, 8192))
       ->capture_default_str();
   command
-      ->add_option("--set", options->overrides,
-                   "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); repeatable")
+      ->add_option(
+          "--set", options->overrides,
+          "Override a preset field: /json/pointer=value (JSON, or a bare word as a string); repeatable")
       ->type_name("POINTER=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)

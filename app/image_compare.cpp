@@ -15,7 +15,8 @@ double ChannelError(float actual, float expected, double floor) {
   return std::abs(a - e) / std::max(std::abs(e), floor);
 }
 
-double PixelError(std::span<const float> actual, std::span<const float> expected, std::size_t p, double floor) {
+double PixelError(std::span<const float> actual, std::span<const float> expected, std::size_t p,
+                  double floor) {
   double error = 0.0;
   for (std::size_t c = 0; c < 3; ++c) {
     error = std::max(error, ChannelError(actual[p * 4 + c], expected[p * 4 + c], floor));
@@ -72,7 +73,8 @@ CompareStats CompareImages(std::span<const float> actual, std::span<const float>
 std::vector<std::string> ExceededLimits(const CompareStats& stats, const CompareTolerance& tolerance) {
   std::vector<std::string> exceeded;
   const auto check = [&](const char* name, double value, double limit) {
-    if (!(value <= limit)) exceeded.push_back(std::string(name) + " " + Percent(value) + " > " + Percent(limit));
+    if (!(value <= limit))
+      exceeded.push_back(std::string(name) + " " + Percent(value) + " > " + Percent(limit));
   };
   check("median", stats.median, tolerance.max_median);
   check("p99", stats.p99, tolerance.max_p99);
@@ -109,7 +111,8 @@ std::vector<std::uint8_t> FalseColourDiff(std::span<const float> actual, std::sp
     const int stop = std::min(3, static_cast<int>(position));
     const double t = position - stop;
     for (int c = 0; c < 3; ++c) {
-      out[c] = static_cast<std::uint8_t>(std::lround(kStops[stop][c] + t * (kStops[stop + 1][c] - kStops[stop][c])));
+      out[c] = static_cast<std::uint8_t>(
+          std::lround(kStops[stop][c] + t * (kStops[stop + 1][c] - kStops[stop][c])));
     }
   }
   return diff;

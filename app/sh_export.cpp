@@ -30,7 +30,8 @@ std::string Coefficients(const ShRgb& sh) {
   std::string text = "[\n";
   for (int k = 0; k < kShCount; ++k) {
     char row[128];
-    std::snprintf(row, sizeof row, "    [%.9g, %.9g, %.9g]%s\n", sh[k].r, sh[k].g, sh[k].b, k + 1 < kShCount ? "," : "");
+    std::snprintf(row, sizeof row, "    [%.9g, %.9g, %.9g]%s\n", sh[k].r, sh[k].g, sh[k].b,
+                  k + 1 < kShCount ? "," : "");
     text += row;
   }
   return text + "  ]";
@@ -44,10 +45,12 @@ std::string ShIrradianceJson(const std::string& preset, const ShRgb& radiance, i
   json << "{\n"
        << "  \"format\": \"skyeditor-sh-irradiance\",\n"
        << "  \"preset\": " << JsonString(preset) << ",\n"
-       << "  \"basis\": \"real spherical harmonics l <= 2, normalised over the sphere (Ramamoorthi and Hanrahan "
+       << "  \"basis\": \"real spherical harmonics l <= 2, normalised over the sphere (Ramamoorthi and "
+          "Hanrahan "
           "2001, eq. 3): 0.282095; 0.488603 y, z, x; 1.092548 xy, yz; 0.315392 (3z^2 - 1); 1.092548 xz; "
           "0.546274 (x^2 - y^2)\",\n"
-       << "  \"order\": [\"0,0\", \"1,-1\", \"1,0\", \"1,1\", \"2,-2\", \"2,-1\", \"2,0\", \"2,1\", \"2,2\"],\n"
+       << "  \"order\": [\"0,0\", \"1,-1\", \"1,0\", \"1,1\", \"2,-2\", \"2,-1\", \"2,0\", \"2,1\", "
+          "\"2,2\"],\n"
        << "  \"axes\": \"world: +Y up, azimuth 0 along -Z, 90 along +X (docs/conventions.md)\",\n"
        << "  \"units\": \"radiance per unit of the sun's irradiance, times sun.irradiance\",\n"
        << "  \"content\": \"sky and the planet's ground over the whole sphere; no sun disk (add the sun as a "

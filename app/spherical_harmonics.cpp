@@ -8,7 +8,8 @@
 namespace sky::app {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-// The normalisations exactly: 1/2 sqrt(1/pi), sqrt(3/(4 pi)), 1/2 sqrt(15/pi), 1/4 sqrt(5/pi), 1/4 sqrt(15/pi).
+// The normalisations exactly:
+// 1/2 sqrt(1/pi), sqrt(3/(4 pi)), 1/2 sqrt(15/pi), 1/4 sqrt(5/pi), 1/4 sqrt(15/pi).
 const double kY0 = 0.5 / std::sqrt(kPi);
 const double kY1 = std::sqrt(3.0 / (4.0 * kPi));
 const double kY2 = 0.5 * std::sqrt(15.0 / kPi);
@@ -17,8 +18,15 @@ const double kY22 = 0.25 * std::sqrt(15.0 / kPi);
 }  // namespace
 
 ShBasis EvaluateShBasis(const glm::dvec3& d) {
-  return {kY0,           kY1 * d.y,       kY1 * d.z, kY1 * d.x, kY2 * d.x * d.y, kY2 * d.y * d.z,
-          kY20 * (3.0 * d.z * d.z - 1.0), kY2 * d.x * d.z, kY22 * (d.x * d.x - d.y * d.y)};
+  return {kY0,
+          kY1 * d.y,
+          kY1 * d.z,
+          kY1 * d.x,
+          kY2 * d.x * d.y,
+          kY2 * d.y * d.z,
+          kY20 * (3.0 * d.z * d.z - 1.0),
+          kY2 * d.x * d.z,
+          kY22 * (d.x * d.x - d.y * d.y)};
 }
 
 glm::dvec3 EquirectTexelDirection(int i, int j, int width, int height) {

@@ -35,8 +35,8 @@ glm::dvec3 EquirectTexelDirection(int i, int j, int width, int height);
 // A_2 = pi / 4 (Ramamoorthi & Hanrahan 2001, eq. 8 and 9): E(n) = sum E_lm Y_lm(n) is the irradiance on a
 // surface with normal n (no 1/pi: divide by pi for the outgoing radiance of a white Lambertian surface).
 ShRgb IrradianceFromRadiance(const ShRgb& radiance);
-inline constexpr std::array<double, 3> kCosineLobe = {3.14159265358979323846, 2.0 * 3.14159265358979323846 / 3.0,
-                                                      3.14159265358979323846 / 4.0};
+inline constexpr std::array<double, 3> kCosineLobe = {
+    3.14159265358979323846, 2.0 * 3.14159265358979323846 / 3.0, 3.14159265358979323846 / 4.0};
 // The band l of coefficient index k (0, 1, 1, 1, 2, 2, 2, 2, 2).
 int ShBand(int index);
 

@@ -141,8 +141,8 @@ std::string JunitXml(const std::vector<CaseResult>& results) {
   }
   std::ostringstream xml;
   const std::string counts = "tests=\"" + std::to_string(results.size()) + "\" failures=\"" +
-                             std::to_string(failures) + "\" errors=\"0\" skipped=\"0\" time=\"" + Seconds(total) +
-                             "\"";
+                             std::to_string(failures) + "\" errors=\"0\" skipped=\"0\" time=\"" +
+                             Seconds(total) + "\"";
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml << "<testsuites name=\"skyeditor test\" " << counts << ">\n";
   xml << "  <testsuite name=\"skyeditor test\" " << counts << ">\n";
@@ -152,8 +152,8 @@ std::string JunitXml(const std::vector<CaseResult>& results) {
     if (result.passed) {
       xml << ">\n      <system-out>" << XmlEscape(result.summary) << "</system-out>\n    </testcase>\n";
     } else {
-      xml << ">\n      <failure type=\"" << result.kind << "\" message=\"" << XmlEscape(result.summary) << "\">"
-          << XmlEscape(result.detail) << "</failure>\n    </testcase>\n";
+      xml << ">\n      <failure type=\"" << result.kind << "\" message=\"" << XmlEscape(result.summary)
+          << "\">" << XmlEscape(result.detail) << "</failure>\n    </testcase>\n";
     }
   }
   xml << "  </testsuite>\n</testsuites>\n";
@@ -200,12 +200,14 @@ CaseResult RunCase(const TestOptions& options, const std::string& preset, const 
   }
 
   CompareTolerance tolerance = options.tolerance;
-  const std::string sidecar_error = ApplySidecar(baseline_dir / (result.name + ".tolerance.json"), &tolerance);
+  const std::string sidecar_error =
+      ApplySidecar(baseline_dir / (result.name + ".tolerance.json"), &tolerance);
   if (!sidecar_error.empty()) return fail("error", sidecar_error, "");
 
   std::error_code ignored;
   if (!fs::exists(baseline, ignored)) {
-    return fail("missing-baseline", "no baseline " + baseline.string() + " (run with --update to create it)", "");
+    return fail("missing-baseline", "no baseline " + baseline.string() + " (run with --update to create it)",
+                "");
   }
   std::string read_error;
   const std::optional<std::string> bytes = ReadFile(baseline, &read_error);
@@ -214,14 +216,14 @@ CaseResult RunCase(const TestOptions& options, const std::string& preset, const 
   if (!approved.Ok()) return fail("error", baseline.string() + ": " + approved.error, "");
   if (approved.width != options.width || approved.height != options.height) {
     return fail("mismatch",
-                "rendered " + std::to_string(options.width) + "x" + std::to_string(options.height) + ", but " +
-                    baseline.string() + " is " + std::to_string(approved.width) + "x" +
+                "rendered " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                    ", but " + baseline.string() + " is " + std::to_string(approved.width) + "x" +
                     std::to_string(approved.height),
                 "");
   }
 
-  const CompareStats stats = CompareImages(actual, approved.rgba, options.width, options.height, tolerance.floor,
-                                           tolerance.pixel_threshold);
+  const CompareStats stats = CompareImages(actual, approved.rgba, options.width, options.height,
+                                           tolerance.floor, tolerance.pixel_threshold);
   const std::vector<std::string> exceeded = ExceededLimits(stats, tolerance);
   if (exceeded.empty()) {
     result.passed = true;
@@ -248,8 +250,8 @@ CaseResult RunCase(const TestOptions& options, const std::string& preset, const 
   std::string wrote = "wrote " + actual_exr.string() + ", " + actual_png.string() + ", " + diff_png.string();
   for (const std::string& message : errors) wrote += "; " + message;
   return fail("mismatch", limits + "; " + FormatStats(stats) + "; " + wrote,
-              "exceeded: " + limits + "\nstatistics: " + FormatStats(stats) + "\nbaseline: " + baseline.string() +
-                  "\n" + wrote);
+              "exceeded: " + limits + "\nstatistics: " + FormatStats(stats) +
+                  "\nbaseline: " + baseline.string() + "\n" + wrote);
 }
 
 int Run(const TestOptions& options, const CommandContext& context) {
@@ -299,8 +301,9 @@ int Run(const TestOptions& options, const CommandContext& context) {
       }
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    context.out << (result.passed ? (result.kind == "updated" ? "UPDATED " : "PASS ") : "FAIL ") << result.name
-                << " (" << result.preset << "): " << result.summary << " [" << Seconds(result.seconds) << " s]\n";
+    context.out << (result.passed ? (result.kind == "updated" ? "UPDATED " : "PASS ") : "FAIL ")
+                << result.name << " (" << result.preset << "): " << result.summary << " ["
+                << Seconds(result.seconds) << " s]\n";
     results.push_back(result);
   }
 
@@ -326,13 +329,17 @@ Command RegisterTestCommand(CLI::App& root) {
   options->height = 144;
   CLI::App* command = root.add_subcommand(
       "test", "Render presets headless and compare them with approved images (render tests for CI)");
-  command->add_option("presets", options->presets, "Preset files, or builtin:NAME")->type_name("PRESET")->required();
+  command->add_option("presets", options->presets, "Preset files, or builtin:NAME")
+      ->type_name("PRESET")
+      ->required();
   command->add_option("--baseline", options->baseline_dir, "Folder of the approved images NAME.exr")
       ->type_name("DIR")
       ->required();
   command->add_flag("--update", options->update, "Write (replace) the approved images instead of comparing");
   command->add_option("--junit", options->junit, "Also write the results as JUnit XML")->type_name("FILE");
-  command->add_option("--diff-dir", options->diff_dir, "Where a failure's images go (default: the baseline folder)")
+  command
+      ->add_option("--diff-dir", options->diff_dir,
+                   "Where a failure's images go (default: the baseline folder)")
       ->type_name("DIR");
   AddSceneOptions(command, options.get());
   const auto fraction = [&](const char* name, double* value, const char* help) {
@@ -348,7 +355,8 @@ Command RegisterTestCommand(CLI::App& root) {
   fraction("--max-mean", &tolerance.max_mean, "Largest mean channel error (default: no limit)");
   command->footer(
       "Errors are fractions (0.002 = 0.2 %). DIR/NAME.tolerance.json overrides them for one preset "
-      "(docs/cli.md). Exit codes: 0 every preset passed, 1 any failed or had no baseline, 2 bad command line.");
+      "(docs/cli.md). Exit codes: 0 every preset passed, 1 any failed or had no baseline, 2 bad command "
+      "line.");
   return {command, [options](const CommandContext& context) { return Run(*options, context); }};
 }
 

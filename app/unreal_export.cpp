@@ -74,7 +74,8 @@ UnrealExport ToUnreal(const core::Scene& scene) {
   u.atmosphere_height_km = atmosphere.planet.atmosphere_height_km;
   for (int c = 0; c < 3; ++c) u.ground_albedo_srgb8[c] = LinearToSrgb8(atmosphere.planet.ground_albedo[c]);
   u.multi_scattering_factor = scene.render.multiple_scattering ? 1.0 : 0.0;
-  SplitCoefficient(atmosphere.rayleigh.scattering_per_km, &u.rayleigh_scattering, &u.rayleigh_scattering_scale);
+  SplitCoefficient(atmosphere.rayleigh.scattering_per_km, &u.rayleigh_scattering,
+                   &u.rayleigh_scattering_scale);
   u.rayleigh_exponential_distribution_km = atmosphere.rayleigh.scale_height_km;
   SplitCoefficient(atmosphere.mie.scattering_per_km, &u.mie_scattering, &u.mie_scattering_scale);
   SplitCoefficient(atmosphere.mie.absorption_per_km, &u.mie_absorption, &u.mie_absorption_scale);
@@ -87,9 +88,10 @@ UnrealExport ToUnreal(const core::Scene& scene) {
 
   std::vector<std::string>& w = result.warnings;
   if (atmosphere.mie.phase == core::MiePhase::kCornetteShanks) {
-    w.push_back("mie.phase: the preset uses Cornette-Shanks; Unreal's MieAnisotropy drives a Henyey-Greenstein "
-                "phase, whose forward peak and backscatter differ at the same g (set mie.phase to "
-                "\"henyey-greenstein\" here to preview Unreal's)");
+    w.push_back(
+        "mie.phase: the preset uses Cornette-Shanks; Unreal's MieAnisotropy drives a Henyey-Greenstein "
+        "phase, whose forward peak and backscatter differ at the same g (set mie.phase to "
+        "\"henyey-greenstein\" here to preview Unreal's)");
   }
   for (int c = 0; c < 3; ++c) {
     const double quantised = Srgb8ToLinear(u.ground_albedo_srgb8[c]);
@@ -101,8 +103,9 @@ UnrealExport ToUnreal(const core::Scene& scene) {
     }
   }
   if (atmosphere.ozone.peak_altitude_km < atmosphere.ozone.half_width_km) {
-    w.push_back("ozone: the tent reaches below the ground (peak " + Number(atmosphere.ozone.peak_altitude_km).substr(0, 6) +
-                " km, half width " + Number(atmosphere.ozone.half_width_km).substr(0, 6) +
+    w.push_back("ozone: the tent reaches below the ground (peak " +
+                Number(atmosphere.ozone.peak_altitude_km).substr(0, 6) + " km, half width " +
+                Number(atmosphere.ozone.half_width_km).substr(0, 6) +
                 " km); not checked whether Unreal clamps its lower half the same way");
   }
   if (atmosphere.mie.g < 0.0) {
@@ -111,13 +114,16 @@ UnrealExport ToUnreal(const core::Scene& scene) {
                 "not verified)");
   }
   std::vector<std::string>& n = result.notes;
-  n.push_back("sun: not part of the component; on the DirectionalLight set Atmosphere Sun Light, SourceAngle " +
-              Number(2.0 * scene.sun.angular_radius_deg).substr(0, 6) +
-              " (degrees, the disk's diameter) and its rotation from sun.elevation_deg " +
-              Number(scene.sun.elevation_deg).substr(0, 6) + " (pitch -elevation) and sun.azimuth_deg; the "
-              "irradiance's scale and colour do not carry over (radiance here is per unit sun irradiance)");
-  n.push_back("not exported: camera, terrain, render settings (method, samples, tone map, exposure): Unreal has "
-              "its own");
+  n.push_back(
+      "sun: not part of the component; on the DirectionalLight set Atmosphere Sun Light, SourceAngle " +
+      Number(2.0 * scene.sun.angular_radius_deg).substr(0, 6) +
+      " (degrees, the disk's diameter) and its rotation from sun.elevation_deg " +
+      Number(scene.sun.elevation_deg).substr(0, 6) +
+      " (pitch -elevation) and sun.azimuth_deg; the "
+      "irradiance's scale and colour do not carry over (radiance here is per unit sun irradiance)");
+  n.push_back(
+      "not exported: camera, terrain, render settings (method, samples, tone map, exposure): Unreal has "
+      "its own");
   return result;
 }
 
@@ -170,13 +176,14 @@ std::string FormatUnrealPython(const UnrealSkyAtmosphere& u) {
      << "import unreal\n\n"
      << "properties = {\n"
      << "    \"bottom_radius\": " << Number(u.bottom_radius_km) << ",\n"
-     << "    \"ground_albedo\": unreal.Color(r=" << u.ground_albedo_srgb8[0] << ", g=" << u.ground_albedo_srgb8[1]
-     << ", b=" << u.ground_albedo_srgb8[2] << ", a=255),\n"
+     << "    \"ground_albedo\": unreal.Color(r=" << u.ground_albedo_srgb8[0]
+     << ", g=" << u.ground_albedo_srgb8[1] << ", b=" << u.ground_albedo_srgb8[2] << ", a=255),\n"
      << "    \"atmosphere_height\": " << Number(u.atmosphere_height_km) << ",\n"
      << "    \"multi_scattering_factor\": " << Number(u.multi_scattering_factor) << ",\n"
      << "    \"rayleigh_scattering_scale\": " << Number(u.rayleigh_scattering_scale) << ",\n"
      << "    \"rayleigh_scattering\": " << PyColor(u.rayleigh_scattering) << ",\n"
-     << "    \"rayleigh_exponential_distribution\": " << Number(u.rayleigh_exponential_distribution_km) << ",\n"
+     << "    \"rayleigh_exponential_distribution\": " << Number(u.rayleigh_exponential_distribution_km)
+     << ",\n"
      << "    \"mie_scattering_scale\": " << Number(u.mie_scattering_scale) << ",\n"
      << "    \"mie_scattering\": " << PyColor(u.mie_scattering) << ",\n"
      << "    \"mie_absorption_scale\": " << Number(u.mie_absorption_scale) << ",\n"
@@ -198,7 +205,8 @@ std::string FormatUnrealPython(const UnrealSkyAtmosphere& u) {
      << "for component in components:\n"
      << "    for name, value in properties.items():\n"
      << "        component.set_editor_property(name, value)\n"
-     << "    unreal.log(\"skyeditor: set \" + str(len(properties)) + \" properties on \" + component.get_name())\n";
+     << "    unreal.log(\"skyeditor: set \" + str(len(properties)) + \" properties on \" + "
+        "component.get_name())\n";
   return py.str();
 }
 
@@ -256,7 +264,8 @@ std::optional<UnrealSkyAtmosphere> ParseUnrealT3d(std::string_view text, std::st
       }
     } else if (key == "OtherTentDistribution") {
       if (!ParseStruct(value, &fields) || !ParseDouble(fields["TipAltitude"], &u.tent_tip_altitude_km) ||
-          !ParseDouble(fields["TipValue"], &u.tent_tip_value) || !ParseDouble(fields["Width"], &u.tent_width_km)) {
+          !ParseDouble(fields["TipValue"], &u.tent_tip_value) ||
+          !ParseDouble(fields["Width"], &u.tent_width_km)) {
         return bad();
       }
     }

@@ -1,7 +1,7 @@
 // Unreal Engine's SkyAtmosphere component (USkyAtmosphereComponent, Engine/Classes/Components/
 // SkyAtmosphereComponent.h; the same model, Hillaire 2020) from a preset's atmosphere: the property values
-// with their unit conversions, what does not map (warnings), the text Unreal's editor pastes, and the way back.
-// Pure (no GL, no files).
+// with their unit conversions, what does not map (warnings), the text Unreal's editor pastes, and the way
+// back. Pure (no GL, no files).
 #pragma once
 
 #include <array>
@@ -19,11 +19,11 @@ namespace sky::app {
 // The component's properties (Unreal's names), in Unreal's units: lengths in km, coefficients as a colour
 // (its largest channel 1) times a scale in 1/km. The defaults are the component's (Earth).
 struct UnrealSkyAtmosphere {
-  double bottom_radius_km = 6360.0;                        // BottomRadius
-  double atmosphere_height_km = 60.0;                      // AtmosphereHeight
+  double bottom_radius_km = 6360.0;                          // BottomRadius
+  double atmosphere_height_km = 60.0;                        // AtmosphereHeight
   std::array<int, 3> ground_albedo_srgb8 = {170, 170, 170};  // GroundAlbedo: FColor, 8-bit sRGB, R G B
-  double multi_scattering_factor = 1.0;                    // MultiScatteringFactor
-  glm::dvec3 rayleigh_scattering{0.175287, 0.409607, 1.0};  // RayleighScattering (colour)
+  double multi_scattering_factor = 1.0;                      // MultiScatteringFactor
+  glm::dvec3 rayleigh_scattering{0.175287, 0.409607, 1.0};   // RayleighScattering (colour)
   double rayleigh_scattering_scale = 0.0331;                 // RayleighScatteringScale (1/km)
   double rayleigh_exponential_distribution_km = 8.0;         // RayleighExponentialDistribution
   glm::dvec3 mie_scattering{1.0, 1.0, 1.0};                  // MieScattering (colour)
@@ -59,13 +59,13 @@ UnrealExport ToUnreal(const core::Scene& scene);
 // not to the atmosphere (factor > 0: on).
 core::Atmosphere AtmosphereFromUnreal(const UnrealSkyAtmosphere& component, const core::Atmosphere& base);
 
-// The component as Unreal's editor copies it (T3D): "Begin Object Class=/Script/Engine.SkyAtmosphereComponent"
-// ... "End Object", one Name=Value line per property (FLinearColor (R=,G=,B=,A=), FColor (B=,G=,R=,A=),
+// The component in the text form Unreal's editor copies (T3D): a "Begin Object Class=..." ... "End Object"
+// block, one Name=Value line per property (FLinearColor (R=,G=,B=,A=), FColor (B=,G=,R=,A=),
 // FTentDistribution (TipAltitude=,TipValue=,Width=)).
 std::string FormatUnrealT3d(const UnrealSkyAtmosphere& component);
 
 // A Python script for Unreal's editor (Tools > Execute Python Script) that sets these properties on the
-// SkyAtmosphere component of each selected actor, through set_editor_property (unreal.SkyAtmosphereComponent).
+// SkyAtmosphere component of each selected actor (unreal.SkyAtmosphereComponent.set_editor_property).
 std::string FormatUnrealPython(const UnrealSkyAtmosphere& component);
 
 // Reads FormatUnrealT3d's text back (any order of lines; unknown properties ignored). nullopt with `error`

@@ -19,8 +19,8 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
     case PipelineExport::kCubeMap: {
       std::vector<std::string> written;
       result.error = RenderCubeMapFiles(renderer, scene, size, CubeLayout::kCross, path, &written);
-      result.status = "cube map " + path + " (" + std::to_string(size) + " pixels a face, horizontal cross, " +
-                      "OpenGL +X -X +Y -Y +Z -Z)";
+      result.status = "cube map " + path + " (" + std::to_string(size) +
+                      " pixels a face, horizontal cross, " + "OpenGL +X -X +Y -Y +Z -Z)";
       break;
     }
     case PipelineExport::kSh: {
@@ -42,9 +42,11 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
       const presets::WriteResult written = presets::WriteFileAtomically(
           path, python ? FormatUnrealPython(exported.component) : FormatUnrealT3d(exported.component));
       result.error = written.error;
-      result.status = "Unreal SkyAtmosphere " + path + (python ? " (editor Python script)" : " (T3D properties)") +
-                      (exported.warnings.empty() ? "" : "; " + std::to_string(exported.warnings.size()) +
-                                                            " warning(s), first: " + exported.warnings.front());
+      result.status = "Unreal SkyAtmosphere " + path +
+                      (python ? " (editor Python script)" : " (T3D properties)") +
+                      (exported.warnings.empty() ? ""
+                                                 : "; " + std::to_string(exported.warnings.size()) +
+                                                       " warning(s), first: " + exported.warnings.front());
       break;
     }
   }

@@ -45,7 +45,8 @@ TEST(CubeFaceCamera, MirroredPerspectiveRenderIsTheFace) {
       for (int i = 0; i < kSize; ++i) {
         const glm::dvec3 rendered = render::PerspectiveDirection(camera, i, j, kSize, kSize);
         const glm::dvec3 texel = CubeFaceDirection(face, kSize - 1 - i, j, kSize);
-        EXPECT_NEAR(glm::length(rendered - texel), 0.0, 1e-12) << CubeFaceSuffix(face) << " " << i << "," << j;
+        EXPECT_NEAR(glm::length(rendered - texel), 0.0, 1e-12)
+            << CubeFaceSuffix(face) << " " << i << "," << j;
       }
     }
   }
@@ -91,8 +92,9 @@ TEST(AssembleCross, PlacesFacesSoEdgesMeet) {
       EXPECT_LT(std::acos(glm::dot(direction(x - 1, row), direction(x, row))), limit) << edge << " " << k;
     }
     const int column = kSize + k;
-    EXPECT_LT(std::acos(glm::dot(direction(column, kSize - 1), direction(column, kSize))), limit);          // +Y|+Z
-    EXPECT_LT(std::acos(glm::dot(direction(column, 2 * kSize - 1), direction(column, 2 * kSize))), limit);  // +Z|-Y
+    EXPECT_LT(std::acos(glm::dot(direction(column, kSize - 1), direction(column, kSize))), limit);  // +Y|+Z
+    EXPECT_LT(std::acos(glm::dot(direction(column, 2 * kSize - 1), direction(column, 2 * kSize))),
+              limit);  // +Z|-Y
   }
 }
 

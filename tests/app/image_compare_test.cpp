@@ -39,7 +39,7 @@ TEST(CompareImages, RankStatisticsOfARamp) {
   EXPECT_NEAR(stats.p99, 0.098, 1e-6);     // rank 99
   EXPECT_NEAR(stats.max, 0.099, 1e-6);
   EXPECT_NEAR(stats.mean, 0.0495 / 3.0, 1e-6);  // one channel of three
-  EXPECT_EQ(stats.failing_pixels, 9u);         // 0.091 .. 0.099
+  EXPECT_EQ(stats.failing_pixels, 9u);          // 0.091 .. 0.099
   EXPECT_NEAR(stats.failing_fraction, 0.09, 1e-12);
 
   CompareTolerance tolerance;

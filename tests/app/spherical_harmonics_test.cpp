@@ -56,7 +56,8 @@ TEST(ProjectEquirect, ConstantSky) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(radiance[k][c], 0.0, 5e-5 * sky[c]) << k;
   }
   const ShRgb irradiance = IrradianceFromRadiance(radiance);
-  for (const glm::dvec3 n : {glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0), glm::normalize(glm::dvec3(1, 2, -3))}) {
+  for (const glm::dvec3 n :
+       {glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0), glm::normalize(glm::dvec3(1, 2, -3))}) {
     const glm::dvec3 e = EvaluateSh(irradiance, n);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(e[c], kPi * sky[c], 1e-4 * sky[c]);
   }

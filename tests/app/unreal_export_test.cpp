@@ -68,7 +68,8 @@ TEST_P(UnrealRoundTrip, AtmosphereSurvives) {
   const core::Scene& scene = loaded.preset->scene;
   const core::Atmosphere& a = scene.atmosphere;
   std::string error;
-  const std::optional<UnrealSkyAtmosphere> parsed = ParseUnrealT3d(FormatUnrealT3d(ToUnreal(scene).component), &error);
+  const std::optional<UnrealSkyAtmosphere> parsed =
+      ParseUnrealT3d(FormatUnrealT3d(ToUnreal(scene).component), &error);
   ASSERT_TRUE(parsed.has_value()) << error;
   const core::Atmosphere b = AtmosphereFromUnreal(*parsed, core::Atmosphere{});
   const auto near = [](double x, double y) { return std::abs(x - y) <= 1e-6 * std::abs(y) + 2e-10; };
@@ -142,17 +143,19 @@ TEST(FormatUnrealT3d, ObjectBlockWithUnrealsTextSyntax) {
 
 TEST(ParseUnrealT3d, NamesTheLineOfABadValue) {
   std::string error;
-  EXPECT_FALSE(ParseUnrealT3d("Begin Object\n   MieAnisotropy=0.8\n   MieScattering=(R=1,G=x,B=1)\n", &error));
+  EXPECT_FALSE(
+      ParseUnrealT3d("Begin Object\n   MieAnisotropy=0.8\n   MieScattering=(R=1,G=x,B=1)\n", &error));
   EXPECT_EQ(error, "line 3: MieScattering: cannot read \"(R=1,G=x,B=1)\"");
 }
 
 TEST(FormatUnrealPython, SetsEveryProperty) {
   const std::string py = FormatUnrealPython(ToUnreal(core::Scene{}).component);
-  for (const char* name : {"bottom_radius", "ground_albedo", "atmosphere_height", "multi_scattering_factor",
-                           "rayleigh_scattering_scale", "rayleigh_scattering", "rayleigh_exponential_distribution",
-                           "mie_scattering_scale", "mie_scattering", "mie_absorption_scale", "mie_absorption",
-                           "mie_anisotropy", "mie_exponential_distribution", "other_absorption_scale",
-                           "other_absorption", "other_tent_distribution"}) {
+  for (const char* name :
+       {"bottom_radius", "ground_albedo", "atmosphere_height", "multi_scattering_factor",
+        "rayleigh_scattering_scale", "rayleigh_scattering", "rayleigh_exponential_distribution",
+        "mie_scattering_scale", "mie_scattering", "mie_absorption_scale", "mie_absorption", "mie_anisotropy",
+        "mie_exponential_distribution", "other_absorption_scale", "other_absorption",
+        "other_tent_distribution"}) {
     EXPECT_NE(py.find(std::string("\"") + name + "\""), std::string::npos) << name;
   }
   EXPECT_NE(py.find("set_editor_property(name, value)"), std::string::npos);
