@@ -1,6 +1,7 @@
 // `skyeditor test PRESET... --baseline DIR`: renders each preset headless and compares its linear radiance
 // with the approved image DIR/NAME.exr (app/image_compare.h), or with --update approves the new renders;
 // per-preset tolerances from DIR/NAME.tolerance.json; JUnit XML for CI; diff images beside a failure.
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -77,8 +77,7 @@ GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::p
   result.mean_difference = stats.mean * 255.0;
   result.max_difference = static_cast<int>(std::lround(stats.max * 255.0));
   result.failing_fraction = stats.failing_fraction;
-  const bool within = app::ExceededLimits(stats, limits).empty();
-  result.ok = within;
+  result.ok = app::ExceededLimits(stats, limits).empty();
   const std::string figures = "mean difference " + std::to_string(result.mean_difference) + " (max " +
                               std::to_string(tolerance.max_mean_difference) + "), largest " +
                               std::to_string(result.max_difference) + " (max " +
