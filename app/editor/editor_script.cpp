@@ -16,7 +16,7 @@ namespace sky::app {
 namespace {
 
 // How a command's arguments are checked, beyond their number.
-enum class Form { kAny, kBoolean, kFrames, kPercent, kExport };
+enum class Form { kAny, kBoolean, kFrames, kPercent, kExport, kPipelineExport };
 
 struct CommandSpec {
   std::size_t min_arguments;
@@ -44,6 +44,7 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"apply-cheapest", {1, 1, Form::kPercent}},
       {"export", {3, 3, Form::kExport}},
       {"expect-fail", {1, 64, Form::kAny}},
+      {"export-pipeline", {2, 3, Form::kPipelineExport}},
   };
   return commands;
 }
@@ -115,6 +116,15 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
           return command + ": the " + (i == 2 ? "width" : "height") + " must be a whole number from 1 to " +
                  std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[i]);
         }
+      }
+      return {};
+    case Form::kPipelineExport:  // export-pipeline cube|sh|unreal PATH [FACE_SIZE]
+      if (w[1] != "cube" && w[1] != "sh" && w[1] != "unreal") {
+        return command + ": expected cube, sh or unreal, got " + Quoted(w[1]);
+      }
+      if (w.size() > 3 && !DecimalInRange(w[3], 1, render::kMaxImageDimension)) {
+        return command + ": the face size must be a whole number from 1 to " +
+               std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[3]);
       }
       return {};
   }
@@ -263,6 +273,9 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
   if (command == "export") {
     return editor.ExportEnvironment(w[1], *DecimalInRange(w[2], 1, render::kMaxImageDimension),
                                     *DecimalInRange(w[3], 1, render::kMaxImageDimension));
+  }
+  if (command == "export-pipeline") {  // export-pipeline cube|sh|unreal PATH [FACE_SIZE], checked above
+    return editor.ExportPipeline(w[1], w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
   }
   if (command == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged
     const std::string before = DocumentJson(editor.document());

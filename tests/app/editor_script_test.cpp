@@ -65,6 +65,14 @@ TEST(CheckScriptCommand, ArgumentFormsAreChecked) {
         << percent;
   }
   EXPECT_EQ(CheckScriptCommand(Words("apply-cheapest 2.5")), "");
+  EXPECT_EQ(CheckScriptCommand(Words("export-pipeline cube c.exr 100000")),
+            "export-pipeline: the face size must be a whole number from 1 to 16384, got \"100000\"");
+  EXPECT_EQ(CheckScriptCommand(Words("export-pipeline sphere s.exr")),
+            "export-pipeline: expected cube, sh or unreal, got \"sphere\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail export-pipeline cube c.exr x")),
+            "expect-fail: export-pipeline: the face size must be a whole number from 1 to 16384, got \"x\"");
+  EXPECT_EQ(CheckScriptCommand(Words("export-pipeline cube c.exr 64")), "");
+  EXPECT_EQ(CheckScriptCommand(Words("export-pipeline sh sh.json")), "");
 }
 
 TEST(CheckScriptCommand, UnknownAndNestedExpectFailAreErrors) {
@@ -114,8 +122,13 @@ class FakeEditor : public EditorActions {
     budget_ = budget;
     return {};
   }
+  std::string ExportPipeline(const std::string&, const std::string&, int size) override {
+    pipeline_size = size;
+    return {};
+  }
 
   int frames = 0;
+  int pipeline_size = 0;
   int exported_width = 0;
   int exported_height = 0;
   double budget_ = 0.0;
