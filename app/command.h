@@ -44,5 +44,8 @@ Command RegisterPresetsCommand(CLI::App& root);
 Command RegisterRenderCommand(CLI::App& root);
 Command RegisterBenchCommand(CLI::App& root);
 Command RegisterReportCommand(CLI::App& root);
+Command RegisterTestCommand(CLI::App& root);
+Command RegisterExportShCommand(CLI::App& root);
+Command RegisterExportCommand(CLI::App& root);
 
 }  // namespace sky::app

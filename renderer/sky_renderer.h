@@ -111,7 +111,9 @@ class SkyRenderer {
   // the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"), each timed. The
   // targets are re-created only when the size changes, the terrain mesh only when the terrain or the planet
   // radius change. Equirect images draw no terrain (its triangles would need splitting at the seam and
-  // poles), only the planet's ground. Throws std::invalid_argument for a non-positive size.
+  // poles), only the planet's ground.
+  // Throws std::invalid_argument, before any GL allocation, for a size that CheckRenderSize
+  // (renderer/render_size.h) refuses.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
 
   // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).

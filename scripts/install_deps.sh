@@ -11,6 +11,7 @@ packages=(
   libegl-mesa0 libgl1-mesa-dri
   xvfb xauth
   clang libclang-rt-14-dev
+  libxml2-utils
 )
 
 missing=()

@@ -20,6 +20,9 @@ enum class IntentType {
   kRedo,
   kScreenshot,
   kExportEnvironment,  // path, width, height
+  kExportCubeMap,      // path, width: the face size
+  kExportSh,           // path
+  kExportUnreal,       // path
   kResetCamera,
   kQuit,
   kUnsavedSave,     // the unsaved-changes dialog's answers
@@ -47,7 +50,7 @@ struct MenuState {
 };
 
 // The kinds of file the dialog picks.
-enum class FileDialogMode { kClosed, kOpen, kSaveAs, kExportEnvironment };
+enum class FileDialogMode { kClosed, kOpen, kSaveAs, kExportEnvironment, kExportCubeMap, kExportSh, kExportUnreal };
 
 struct DirectoryEntry {
   std::string name;
@@ -63,6 +66,7 @@ struct FileDialogState {
   bool needs_listing = false;
   int export_width = 2048;  // kExportEnvironment: equirect size
   int export_height = 1024;
+  int cube_face_size = 512;  // kExportCubeMap
 
   void Open(FileDialogMode new_mode, std::string start_directory, std::string start_path);
 };
@@ -80,7 +84,8 @@ std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_nam
 
 struct OverlayInfo {
   double frame_ms = 0.0;      // the last measured frame (GPU timestamp bracket), 0 when not measured yet
-  double cpu_frame_ms = 0.0;  // wall time of the whole frame, UI included
+  double cpu_frame_ms = 0.0;  // wall time of the editor's work in the last frame, UI included
+  double presented_fps = 0.0;  // frames put on screen in the last second of wall-clock time
   std::vector<std::pair<std::string, double>> passes;  // pass -> ms (GL_TIME_ELAPSED)
   int width = 0;   // the scene's render size
   int height = 0;

@@ -253,3 +253,71 @@ foreach(sig TERM HUP)
   set_tests_properties(cli.signal_${sig}_during_write PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${sky_reliability_gl_skip}"
                                                                  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endforeach()
+
+# Pipelines outside the editor (docs/cli.md): skyeditor test (exit codes, baselines, sidecar tolerances,
+# JUnit XML read back with xmllint), cube maps (files and layout; pixels against the CPU oracle through each
+# texel's direction, so a misplaced or mirrored face fails), and their usage errors.
+set(SKY_PIPELINE_CHECK bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_check.sh" ${SKY_BIN})
+target_link_libraries(linear_image_check PRIVATE sky_pipeline)
+set(sky_pipeline_gl_tests)
+function(sky_pipeline_gl_test name)
+  add_test(NAME cli.${name} COMMAND ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
+                                              ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endfunction()
+sky_pipeline_gl_test(test_flow ${SKY_PIPELINE_CHECK} test-flow)
+sky_pipeline_gl_test(render_cube_files ${SKY_PIPELINE_CHECK} cube-files)
+sky_pipeline_gl_test(render_linear_cube_exr_matches_reference ${SKY_LINEAR_CHECK} cube exr 0.0025 builtin:earth-clear
+                     --set /sun/azimuth_deg=120 --set /sun/elevation_deg=20)
+sky_pipeline_gl_test(render_linear_cube_hdr_matches_reference ${SKY_LINEAR_CHECK} cube hdr 0.015 builtin:earth-sunset)
+# A baseline approved under GL 4.5 passes under Mesa capped at GL 3.3 (the default tolerances).
+sky_pipeline_gl_test(test_passes_across_gl_versions bash -c
+  "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" test builtin:earth-sunset --width 48 --height 27 --baseline $d --update && MESA_GL_VERSION_OVERRIDE=3.3 \"$0\" test builtin:earth-sunset --width 48 --height 27 --baseline $d"
+  ${SKY_BIN})
+sky_cli_test(test_help 0 "^Usage: skyeditor test" "--baseline" "--update" "--junit" "--max-p99" -- ${SKY_BIN} test --help)
+sky_cli_test(test_needs_baseline 2 "--baseline.*required" -- ${SKY_BIN} test builtin:earth-clear)
+sky_cli_test(test_needs_preset 2 "presets.*required" -- ${SKY_BIN} test --baseline x)
+sky_cli_test(test_bad_tolerance 2 "--max-p99" -- ${SKY_BIN} test builtin:earth-clear --baseline x --max-p99 -1)
+sky_cli_test(test_zero_floor 2 "--floor must be > 0" -- ${SKY_BIN} test builtin:earth-clear --baseline x --floor 0)
+sky_cli_test(test_shared_baseline_name 2 "would share the baseline a\\.exr" -- ${SKY_BIN} test x/a.json y/a.json --baseline x)
+sky_cli_test(test_bad_set 2 "--set /mie/g: expected /json/pointer=value" -- ${SKY_BIN} test builtin:earth-clear --baseline x --set /mie/g)
+sky_cli_test(test_cube_is_not_offered 2 "projection" -- ${SKY_BIN} test builtin:earth-clear --baseline x --projection cube)
+sky_cli_test(render_cube_needs_square 2 "faces are square" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --width 16 --height 8)
+sky_cli_test(render_bad_cube_layout 2 "cube-layout" -- ${SKY_BIN} render builtin:earth-clear -o x.png --projection cube --cube-layout sphere)
+# export-sh (literal brackets in the regexes are '.': an unbalanced [ would join CMake list items): the
+# document and its conventions; a black atmosphere over a black ground has no irradiance;
+# usage errors and an unwritable output.
+set(SKY_BLACK_SKY --set /rayleigh/scattering_per_km=[0,0,0] --set /mie/scattering_per_km=[0,0,0]
+                  --set /planet/ground_albedo=[0,0,0])
+sky_cli_test(export_sh_prints_json 0 "\"format\": \"skyeditor-sh-irradiance\"" "\"preset\": \"builtin:earth-clear\""
+  "\"irradiance_is\": \".*pi/4" "^  \"irradiance\": .$" "^    .0\\.[0-9]+, 0\\.[0-9]+, 0\\.[0-9]+.,$"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 32)
+sky_cli_test(export_sh_black_sky_is_zero 0 "^    .0, 0, 0.,?$" "!^    .-?[0-9.]*[1-9]"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 32 ${SKY_BLACK_SKY})
+sky_cli_test(export_sh_to_file 0 "^wrote .*sh\\.json \\(order-2 SH irradiance, JSON\\)$"
+  -- bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" export-sh builtin:mars --map-width 16 -o $d/sh.json && grep -q skyeditor-sh-irradiance $d/sh.json" ${SKY_BIN})
+sky_cli_test(export_sh_unwritable 1 "/nonexistent-skyeditor-dir/sh\\.json: .*No such file"
+  -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 16 -o /nonexistent-skyeditor-dir/sh.json)
+set_tests_properties(cli.export_sh_prints_json cli.export_sh_black_sky_is_zero cli.export_sh_to_file
+                     cli.export_sh_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}"
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+sky_cli_test(export_sh_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export-sh ${SKY_CLI_DATA}/broken.json)
+sky_cli_test(export_sh_needs_preset 2 "preset.*required" -- ${SKY_BIN} export-sh)
+sky_cli_test(export_sh_bad_width 2 "map-width" -- ${SKY_BIN} export-sh builtin:earth-clear --map-width 2)
+# export --format unreal / unreal-python (GL-free): the T3D block on stdout, warnings and notes on stderr,
+# the script, a file written, exit codes.
+sky_cli_test(export_unreal 0 "^Begin Object Class=/Script/Engine\\.SkyAtmosphereComponent " "^   BottomRadius=6360\\.0+$"
+  "^   RayleighScatteringScale=0\\.0331000000$" "^   MieAnisotropy=0\\.8000000000$" "^End Object$"
+  "builtin:earth-clear: warning: mie\\.phase: the preset uses Cornette-Shanks" "builtin:earth-clear: note: sun: "
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal)
+sky_cli_test(export_unreal_set 0 "^   MieAnisotropy=0\\.5000000000$" "!Cornette-Shanks"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal --set /mie/g=0.5 --set /mie/phase=henyey-greenstein)
+sky_cli_test(export_unreal_python 0 "^import unreal$" "\"mie_anisotropy\": 0\\.8000000000," "set_editor_property\\(name, value\\)"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal-python)
+sky_cli_test(export_unreal_to_file 0 "^wrote .*sky\\.t3d \\(Unreal Engine SkyAtmosphere, T3D properties\\)$"
+  -- bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$0\" export builtin:mars --format unreal -o $d/sky.t3d && grep -q '^   BottomRadius=3390' $d/sky.t3d" ${SKY_BIN})
+sky_cli_test(export_unreal_unwritable 1 "/nonexistent-skyeditor-dir/sky\\.t3d: .*No such file"
+  -- ${SKY_BIN} export builtin:earth-clear --format unreal -o /nonexistent-skyeditor-dir/sky.t3d)
+sky_cli_test(export_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export ${SKY_CLI_DATA}/broken.json --format unreal)
+sky_cli_test(export_needs_format 2 "--format.*required" -- ${SKY_BIN} export builtin:earth-clear)
+sky_cli_test(export_unknown_format 2 "--format" -- ${SKY_BIN} export builtin:earth-clear --format unity)

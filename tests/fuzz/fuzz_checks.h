@@ -99,6 +99,11 @@ class NullEditor : public app::EditorActions {
     if (!(budget > 0.0 && budget <= 1.0)) problem = "apply-cheapest budget out of range";
     return {};
   }
+  std::string ExportPipeline(const std::string& kind, const std::string&, int size) override {
+    if (kind != "cube" && kind != "sh" && kind != "unreal") problem = "export-pipeline kind not checked";
+    if (size < 1 || size > 16384) problem = "export-pipeline size out of range";
+    return {};
+  }
   std::string problem;
 
  private:
