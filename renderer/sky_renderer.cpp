@@ -288,7 +288,15 @@ void SkyRenderer::InvalidateLuts() {
   for (LutTarget& lut : luts_) lut.built_for.reset();
 }
 
-void SkyRenderer::BindSamplers(const gl::Program& program) const {
+void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass) const {
+  // The pass table lists what each pass reads: a program reading anything else is a table out of date.
+  const std::vector<std::string>& reads = Pass(pass).reads;
+  for (const std::string& sampler : program.samplers()) {
+    if (std::find(reads.begin(), reads.end(), sampler) == reads.end()) {
+      throw gl::GlError("pass " + std::string(pass) + ": program " + program.label() + " reads sampler \"" +
+                        sampler + "\", which its row of the pass table does not list");
+    }
+  }
   render::BindSamplers(
       program,
       [this](std::string_view sampler) -> const gl::Texture* {
@@ -311,7 +319,7 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
   const auto scope = timer_.Measure(pass);
   program.Use();
   gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
-  BindSamplers(program);
+  BindSamplers(program, pass);
   program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
                   static_cast<float>(depth), 0.0f);
   glViewport(0, 0, width, height);
@@ -463,7 +471,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
-      BindSamplers(*terrain_program);
+      BindSamplers(*terrain_program, kTerrainPass);
       info_.terrain_triangles = terrain_mesh_.Draw(params, !overrides_.no_terrain_culling);
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
@@ -479,7 +487,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glBlendFunc(GL_ONE, GL_SRC1_COLOR);
       composite_program->Use();
       gl::BindUniformBlock(*composite_program, "SkyParams", kSkyParamsBinding, params_);
-      BindSamplers(*composite_program);
+      BindSamplers(*composite_program, kAerialCompositePass);
       gl::DrawFullscreenTriangle(empty_);
       glDisable(GL_BLEND);
       // Mesa refuses later draws into two or more buffers while a dual-source factor is set, enabled or not.
@@ -497,7 +505,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const auto scope = timer_.Measure(kSkyPass);
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
-    BindSamplers(sky);
+    BindSamplers(sky, kSkyPass);
     gl::DrawFullscreenTriangle(empty_);
     report_.ran.emplace_back(kSkyPass);
   }
@@ -506,7 +514,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const auto scope = timer_.Measure(kTonemapPass);
     display_target_.Bind();
     tonemap.Use();
-    BindSamplers(tonemap);
+    BindSamplers(tonemap, kTonemapPass);
     tonemap.SetFloat("exposure_scale", static_cast<float>(std::exp2(scene.camera.exposure_ev)));
     gl::DrawFullscreenTriangle(empty_);
     report_.ran.emplace_back(kTonemapPass);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "renderer/core/scene.h"
@@ -173,8 +174,9 @@ class SkyRenderer {
   void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
                   bool sky_view, bool terrain);
   // Points every active sampler of `program` at its texture (the LUTs that exist, the terrain's distance,
-  // the HDR image); throws gl::GlError naming a sampler that has none, which would silently read unit 0.
-  void BindSamplers(const gl::Program& program) const;
+  // the HDR image); throws gl::GlError naming a sampler that has none, which would silently read unit 0,
+  // or one that `pass`'s row of the pass table does not list among what it reads.
+  void BindSamplers(const gl::Program& program, std::string_view pass) const;
   void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
                    int depth);
 
