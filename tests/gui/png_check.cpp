@@ -1,13 +1,16 @@
 // png_check FILE WIDTH HEIGHT [--like REFERENCE]: exits 0 when FILE is a PNG of that size whose pixels are
 // not all the same (a blank or failed render is uniform) and, with --like, that matches REFERENCE (another
 // PNG of the same size: mean channel difference at most a quarter step, at most 0.1 % of the pixels more
-// than 4 steps off in any channel, the golden images' tolerance); otherwise prints why and exits 1.
+// than 4 steps off in any channel, as the golden images, through the same comparison); otherwise prints why
+// and exits 1.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
+#include "app/image_compare.h"
 #include "tests/support/golden_image.h"
 
 namespace {
@@ -57,21 +60,19 @@ int main(int argc, char** argv) {
                 reference.width, reference.height);
     return 1;
   }
-  double sum = 0.0;
-  int failing = 0;
-  for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-    int worst = 0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const int difference = std::abs(image.pixels[i + c] - reference.pixels[i + c]);
-      sum += difference;
-      worst = std::max(worst, difference);
-    }
-    if (worst > 4) ++failing;
-  }
-  const double pixels = static_cast<double>(width) * height;
-  const double mean = sum / (3.0 * pixels);
-  const double fraction = failing / pixels;
-  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n",
-              argv[1], argv[5], mean, fraction);
-  return mean <= 0.25 && fraction <= 0.001 ? 0 : 1;
+  // The golden images' tolerance through the one comparison (app/image_compare.h), 8-bit steps / 255.
+  sky::testing::GoldenTolerance golden;
+  golden.max_mean_difference = 0.25;
+  golden.pixel_threshold = 4;
+  golden.max_failing_fraction = 0.001;
+  golden.max_difference = 255;
+  const sky::app::CompareTolerance tolerance = sky::testing::ToCompareTolerance(golden);
+  const sky::app::CompareStats stats =
+      sky::app::CompareImages(sky::app::ToFloat(image.pixels), sky::app::ToFloat(reference.pixels), width, height,
+                              tolerance.floor, tolerance.pixel_threshold);
+  const std::vector<std::string> exceeded = sky::app::ExceededLimits(stats, tolerance);
+  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n", argv[1],
+              argv[5], 255.0 * stats.mean, stats.failing_fraction);
+  for (const std::string& limit : exceeded) std::printf("png_check: exceeded: %s\n", limit.c_str());
+  return exceeded.empty() ? 0 : 1;
 }

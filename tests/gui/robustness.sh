@@ -6,18 +6,7 @@
 # Exit 77 (skipped) only when xvfb-run is missing, and 1 then with SKY_REQUIRE_GL=1 (CI).
 set -u
 skyeditor=$1 presets=$2 case=$3
-if ! command -v xvfb-run >/dev/null; then
-  if [ "${SKY_REQUIRE_GL:-}" = 1 ]; then
-    echo "FAIL: xvfb-run not found (scripts/install_deps.sh installs xvfb) and SKY_REQUIRE_GL=1"
-    exit 1
-  fi
-  echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
-  exit 77
-fi
-work=$(mktemp -d /tmp/skyeditor-gui.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-export XDG_CONFIG_HOME="$work/config"
+source "$(dirname "$0")/gui_common.sh"
 fail() { echo "FAIL: $case: $*"; exit 1; }
 # editor EXPECTED_CODE ARGS...: runs the editor at 64x64, prints its output into $output. The editor's
 # exit code is printed inside xvfb-run, which can fail its own clean-up when a program exits at once.

@@ -10,18 +10,7 @@
 # Exit 77 (skipped) only when xvfb-run is missing, and 1 then with SKY_REQUIRE_GL=1 (CI).
 set -u
 skyeditor=$1 png_check=$2 data=$3 presets=$4 case=$5
-if ! command -v xvfb-run >/dev/null; then
-  if [ "${SKY_REQUIRE_GL:-}" = 1 ]; then
-    echo "FAIL: xvfb-run not found (scripts/install_deps.sh installs xvfb) and SKY_REQUIRE_GL=1"
-    exit 1
-  fi
-  echo "xvfb-run not found (scripts/install_deps.sh installs xvfb): skipped"
-  exit 77
-fi
-work=$(mktemp -d /tmp/skyeditor-gui.XXXXXX)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-export XDG_CONFIG_HOME="$work/config"
+source "$(dirname "$0")/gui_common.sh"
 xvfb=(xvfb-run -a -s "-screen 0 1280x800x24")
 fail() { echo "FAIL: $*"; exit 1; }
 
