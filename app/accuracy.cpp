@@ -130,9 +130,7 @@ void AccuracyMeasurement::MakeProbes(render::SkyRenderer& renderer) {
       probes_.push_back({i, j, direction, std::isfinite(d) ? std::optional<double>(d) : std::nullopt});
     }
   }
-  if (scene_.terrain.enabled && !options_.multiple_scattering) {
-    mesh_ = core::BuildTerrainMesh(scene_.terrain, scene_.atmosphere.planet.radius_km, core::kTerrainMeshResolution);
-  }
+  if (scene_.terrain.enabled && !options_.multiple_scattering) mesh_ = renderer.terrain_mesh().mesh();
   probes_made_ = true;
   reference_done_ = probes_.empty();
 }
@@ -143,8 +141,17 @@ void AccuracyMeasurement::ReferenceSlice() {
     const core::ReferenceIntegrator reference(scene_.atmosphere);
     for (; next_probe_ < end; ++next_probe_) {
       Probe& probe = probes_[next_probe_];
-      probe.reference = render::ExpectedRadiance(reference, scene_, probe.direction, probe.terrain_km,
-                                                 mesh_ ? &*mesh_ : nullptr);
+      // The normal the rasterizer interpolated there: the same triangles' (the smooth surface's where the
+      // CPU's ray misses them, a silhouette pixel).
+      std::optional<glm::dvec3> normal;
+      if (probe.terrain_km && mesh_) {
+        if (const auto hit =
+                core::IntersectTerrainMesh(*mesh_, render::RenderedCameraKm(scene_), probe.direction)) {
+          normal = hit->normal;
+        }
+      }
+      probe.reference =
+          render::ExpectedRadiance(reference, scene_, probe.direction, probe.terrain_km, normal);
     }
   } else {
     core::PathTracerOptions pt_options;

@@ -31,6 +31,10 @@ bool IsSection(std::string_view key) {
   return std::find(sections.begin(), sections.end(), key) != sections.end();
 }
 
+// Version 1 presets before the planet-wide terrain had terrain.extent_km, the tile's side; the largest
+// hills spanned 0.35 of it.
+constexpr double kRetiredFeatureFraction = 0.35;
+
 bool IsTopLevelKey(std::string_view key) {
   return key == "format" || key == "version" || key == "name" || key == "description";
 }
@@ -141,6 +145,7 @@ class DocumentReader {
     }
     for (auto it = value.begin(); it != value.end(); ++it) {
       const std::string pointer = PointerOf(section, it.key());
+      if (Migrate(pointer, it.value(), value, scene)) continue;
       const FieldDescriptor* field = FindField(pointer);
       if (field == nullptr) {
         Unknown(pointer);
@@ -149,6 +154,30 @@ class DocumentReader {
         ReadField(*field, it.value(), pointer, scene);
       }
     }
+  }
+
+  // Fields of older presets that this build reads differently (docs/presets.md, "Retired fields"): true
+  // when `pointer` is one, with a warning that says what became of it; they are not saved back.
+  bool Migrate(const std::string& pointer, const Json& value, const Json& section, core::Scene& scene) {
+    if (pointer == "/terrain/extent_km") {
+      // The 40 km tile became a planet-wide terrain: its side set the hills' size (0.35 of it).
+      if (section.contains("feature_km")) {
+        Warning(pointer, "retired (the terrain now covers the planet); ignored, /terrain/feature_km is set");
+      } else if (value.is_number() && std::isfinite(value.get<double>()) && value.get<double>() > 0.0) {
+        const double feature = std::clamp(kRetiredFeatureFraction * value.get<double>(), 0.035, 350.0);
+        scene.terrain.feature_km = feature;
+        Warning(pointer, "retired (the terrain now covers the planet); read as /terrain/feature_km = " +
+                             FormatNumber(feature) + " (0.35 x " + Describe(value) + ")");
+      } else {
+        Error(pointer, "must be a positive number, got " + Describe(value));
+      }
+      return true;
+    }
+    if (pointer == "/terrain/albedo") {
+      Warning(pointer, "retired: the terrain and the planet's ground share /planet/ground_albedo; ignored");
+      return true;
+    }
+    return false;
   }
 
   void ReadField(const FieldDescriptor& field, const Json& value, const std::string& pointer,
@@ -239,6 +268,10 @@ class DocumentReader {
   void Unknown(const std::string& pointer) {
     diagnostics_.push_back(
         {Severity::kWarning, pointer, "unknown key, ignored (kept when the preset is saved)"});
+  }
+
+  void Warning(const std::string& pointer, std::string message) {
+    diagnostics_.push_back({Severity::kWarning, pointer, std::move(message)});
   }
 
   void Error(const std::string& pointer, std::string message) {

@@ -22,7 +22,7 @@ glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const cor
 
 glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
                             const glm::dvec3& direction, std::optional<double> terrain_distance_km,
-                            const core::TerrainMesh* terrain_mesh) {
+                            std::optional<glm::dvec3> terrain_normal) {
   const glm::dvec3 camera = RenderedCameraKm(scene);
   const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
   core::ReferenceIntegrator::Segment segment{};
@@ -32,17 +32,15 @@ glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const co
     const double t = *terrain_distance_km;
     const glm::dvec3 point = camera + t * direction;
     glm::dvec3 normal;
-    if (terrain_mesh != nullptr) {
-      // The grid position below the point: TerrainPoint moved (x, z) outward by the factor (1 + h / R).
-      const double height = glm::length(point - core::PlanetCenter(radius)) - radius;
-      const double scale = radius / (radius + height);
-      normal = core::InterpolatedMeshNormal(*terrain_mesh, scene.terrain, point.x * scale, point.z * scale);
+    if (terrain_normal) {
+      normal = *terrain_normal;
     } else {
-      const double step = 0.25 * core::TerrainGridStepKm(scene.terrain, core::kTerrainMeshResolution);
-      normal = core::TerrainNormal(scene.terrain, radius, point.x, point.z, step);
+      const glm::dvec2 below = core::SurfaceCoordinates(radius, point);
+      normal = core::TerrainNormal(scene.terrain, radius, below.x, below.y);
     }
     glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance, t);
-    const glm::dvec3 surface = SurfaceRadiance(reference, scene, point, normal, scene.terrain.albedo);
+    const glm::dvec3 surface =
+        SurfaceRadiance(reference, scene, point, normal, scene.atmosphere.planet.ground_albedo);
     const glm::dvec3 begin = in_atmosphere ? segment.origin + std::min(segment.t_begin, t) * direction : point;
     return radiance + surface * reference.Transmittance(begin, point);
   }

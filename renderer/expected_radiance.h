@@ -15,12 +15,13 @@
 namespace sky::render {
 
 // Radiance from RenderedCameraKm(scene) along the unit `direction` for the scene's sun. With
-// `terrain_distance_km`, the ray ends on the terrain there, with the terrain's albedo and the normal the
-// renderer interpolates across `terrain_mesh` (core::InterpolatedMeshNormal), or without a mesh the
-// smooth surface's (core::TerrainNormal); otherwise it ends on the planet's ground or in space.
+// `terrain_distance_km`, the ray ends on the terrain there, with the ground's albedo and `terrain_normal`
+// (the normal the rasterizer interpolates, core::IntersectTerrainMesh's), or without one the smooth
+// surface's (core::TerrainNormal); otherwise it ends on the planet's ground or in space.
 glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                            const glm::dvec3& direction, std::optional<double> terrain_distance_km = std::nullopt,
-                            const core::TerrainMesh* terrain_mesh = nullptr);
+                            const glm::dvec3& direction,
+                            std::optional<double> terrain_distance_km = std::nullopt,
+                            std::optional<glm::dvec3> terrain_normal = std::nullopt);
 
 // Radiance leaving a Lambertian surface point lit by the sun through the air, per the renderer's model:
 // albedo / pi x E x T_sun(p) x (max(0, N.L) + kAmbientFraction x (1 + N.up) / 2).

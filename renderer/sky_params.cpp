@@ -41,9 +41,10 @@ glm::dvec3 RenderedCameraKm(const core::Scene& scene) {
   // surface below the camera (the mesh between vertices differs from the exact height by metres).
   double floor_radius = radius;
   if (scene.terrain.enabled) {
-    const double height =
-        core::TerrainHeight(scene.terrain, scene.camera.position_km.x, scene.camera.position_km.z);
-    if (height > 0.0) floor_radius = radius + height + kCameraAboveTerrainKm;
+    const glm::dvec2 below = core::SurfaceCoordinates(radius, scene.camera.position_km);
+    const double height = core::TerrainHeight(scene.terrain, below.x, below.y);
+    // The margin grows with the height from 0 on the plains (where the mesh is the sphere) to its full size.
+    if (height > 0.0) floor_radius = radius + height + std::min(height, kCameraAboveTerrainKm);
   }
   if (r0 < floor_radius) {
     from_center = r0 > 0.0 ? from_center * (floor_radius / r0) : glm::dvec3(0.0, floor_radius, 0.0);
@@ -89,7 +90,6 @@ SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Project
   params.viewport = glm::vec4(static_cast<float>(width), static_cast<float>(height), 0.0f, 0.0f);
   params.camera_position_km = Vec4(RenderedCameraKm(scene), 0.0);
   params.ground_albedo = Vec4(atmosphere.planet.ground_albedo, kAmbientFraction);
-  params.terrain_albedo = Vec4(scene.terrain.albedo, 0.0);
   params.lut_params = glm::vec4(static_cast<float>(kAerialPerspectiveDepthKm), 0.0f, 0.0f, 0.0f);
   return params;
 }

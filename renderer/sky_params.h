@@ -31,12 +31,11 @@ struct alignas(16) SkyParams {
                                     // 1 equirect); w: sun disk shown (0 or 1)
   glm::vec4 viewport;               // xy: target size (pixels)
   glm::vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km)
-  glm::vec4 ground_albedo;          // rgb: planet ground albedo; w: ambient fraction kAmbientFraction
-  glm::vec4 terrain_albedo;         // rgb: terrain albedo; w: unused
+  glm::vec4 ground_albedo;  // rgb: planet ground and terrain albedo; w: ambient fraction kAmbientFraction
   glm::vec4 lut_params;             // x: aerial-perspective volume depth kAerialPerspectiveDepthKm (km);
                                     // yzw: unused
 };
-static_assert(sizeof(SkyParams) == 17 * 16);
+static_assert(sizeof(SkyParams) == 16 * 16);
 
 // Every member of the block by its GLSL name, with its C++ offset: a GL test compares each with the
 // offset the driver reports for the std140 block (tests/renderer/shader_interface_test.cpp).
@@ -60,7 +59,6 @@ inline constexpr UniformMember kSkyParamsMembers[] = {
     {"viewport", offsetof(SkyParams, viewport)},
     {"camera_position_km", offsetof(SkyParams, camera_position_km)},
     {"ground_albedo", offsetof(SkyParams, ground_albedo)},
-    {"terrain_albedo", offsetof(SkyParams, terrain_albedo)},
     {"lut_params", offsetof(SkyParams, lut_params)},
 };
 static_assert(offsetof(SkyParams, camera_forward) == 16);
@@ -70,8 +68,8 @@ static_assert(offsetof(SkyParams, planet) == 160);
 static_assert(offsetof(SkyParams, samples) == 176);
 static_assert(offsetof(SkyParams, viewport) == 192);
 static_assert(offsetof(SkyParams, camera_position_km) == 208);
-static_assert(offsetof(SkyParams, terrain_albedo) == 240);
-static_assert(offsetof(SkyParams, lut_params) == 256);
+static_assert(offsetof(SkyParams, ground_albedo) == 224);
+static_assert(offsetof(SkyParams, lut_params) == 240);
 
 // The LUT method's aerial-perspective volume reaches this far from the camera (km); terrain beyond it
 // marches its view ray instead (Hillaire 2020's demo: 32 slices of 4 km nominal).
@@ -101,12 +99,12 @@ inline constexpr std::string_view kSharedConstantsChunk = "<shared constants>";
 std::string SharedConstantsGlsl();
 
 // The camera position the renderer uses (km, relative to the scene origin, double): moved onto the
-// ground if below it, and with terrain enabled to kCameraAboveTerrainKm above the terrain if below that.
+// ground if below it, and with terrain enabled above the terrain below it by min(height,
+// kCameraAboveTerrainKm) if below that (on the plains, where the terrain is the ground, by nothing).
 glm::dvec3 RenderedCameraKm(const core::Scene& scene);
 
-// The block for `scene` drawn at width x height. The camera is moved onto the ground if below it, and
-// with terrain enabled to kCameraAboveTerrainKm above the terrain if below that; its position relative
-// to the planet centre and its altitude are computed in double first.
+// The block for `scene` drawn at width x height, for the camera RenderedCameraKm places; its position
+// relative to the planet centre and its altitude are computed in double first.
 SkyParams MakeSkyParams(const core::Scene& scene, int width, int height, Projection projection);
 
 // The view direction through the centre of pixel (column i, row j; row 0 at the top), in double,

@@ -423,7 +423,9 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     terrain_key = TerrainProgramKey(defines, lut, reversed_z);
     terrain_program = &programs_.Get(*terrain_key);
     composite_program = &programs_.Get(AerialCompositeProgramKey(defines, lut));
-    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km);
+    core::TerrainView view = TerrainViewOf(params, !overrides_.no_terrain_culling);
+    view.position_km = RenderedCameraKm(scene);  // in double (the block holds float)
+    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km, view);
   }
   report_.variant_key =
       std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";
@@ -472,7 +474,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
       BindSamplers(*terrain_program, kTerrainPass);
-      info_.terrain_triangles = terrain_mesh_.Draw(params, !overrides_.no_terrain_culling);
+      info_.terrain_triangles = terrain_mesh_.Draw();
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);

@@ -33,7 +33,7 @@ struct RenderInfo {
   int light_samples = 0;  // 0: light march off (raymarch: sun path treated as unattenuated) or lut
   bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
   bool reversed_z = false;  // the terrain's depth: reversed-Z float (clip control), else log depth
-  std::size_t terrain_triangles = 0;  // drawn: the chunks inside the view (TerrainMeshBuffers::Draw)
+  std::size_t terrain_triangles = 0;  // drawn: the level-of-detail nodes in view (TerrainMeshBuffers::Draw)
 };
 
 const char* ProjectionName(Projection projection);
@@ -95,7 +95,7 @@ struct RendererOverrides {
   bool full_variants = false;     // never prune: no NO_MIE / NO_OZONE, SUN_DISK always compiled in
   bool direct_sky_march = false;  // lut: march every sky pixel even where the sky-view LUT would serve
   bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
-  bool no_terrain_culling = false;  // draw every terrain chunk, in view or not
+  bool no_terrain_culling = false;  // select terrain nodes by distance alone, in view or not
 };
 
 class SkyRenderer {
@@ -110,11 +110,10 @@ class SkyRenderer {
   // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
   // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
   // the pixels the terrain left uncovered (stencil), and the tone-map pass ("tonemap"), each timed. The
-  // targets are re-created only when the size changes, the terrain mesh only when the terrain or the planet
-  // radius change. Equirect images draw no terrain (its triangles would need splitting at the seam and
-  // poles), only the planet's ground.
-  // Throws std::invalid_argument, before any GL allocation, for a size that CheckRenderSize
-  // (renderer/render_size.h) refuses.
+  // targets are re-created only when the size changes, the terrain's level-of-detail mesh only when the
+  // camera, the terrain or the planet radius change. Equirect images draw no terrain (its triangles would
+  // need splitting at the seam and poles), only the planet's ground. Throws std::invalid_argument, before any
+  // GL allocation, for a size that CheckRenderSize (renderer/render_size.h) refuses.
   void Render(const core::Scene& scene, int width, int height, Projection projection);
 
   // Forgets what the LUTs were built for, so the next Render rebuilds every LUT it needs (benchmarks).

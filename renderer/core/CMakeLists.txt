@@ -7,6 +7,7 @@ add_library(sky_core
   reference_integrator.cpp
   scene_fields.cpp
   terrain.cpp
+  terrain_lod.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")

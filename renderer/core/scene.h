@@ -65,9 +65,9 @@ struct Camera {
 struct Terrain {
   bool enabled = true;
   std::uint32_t seed = 1;
-  double extent_km = 40.0;  // side of the square heightfield centred on the origin
+  double feature_km = 14.0;  // wavelength of the largest hills (the noise's coarsest octave)
   double max_height_km = 1.2;
-  Rgb albedo{0.07, 0.09, 0.05};  // grass and scrub
+  // The terrain covers the planet and shares its albedo (Planet::ground_albedo): renderer/core/terrain.h.
   bool operator==(const Terrain&) const = default;
 };
 

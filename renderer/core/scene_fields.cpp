@@ -90,7 +90,8 @@ constexpr std::array kFields{
     Number("/planet/atmosphere_height_km", "km", 0.001, kMaxLengthKm,
            "Height of the top of the atmosphere above the ground",
            [](Scene& s) { return &s.atmosphere.planet.atmosphere_height_km; }),
-    Rgb("/planet/ground_albedo", "", 0, 1, "Diffuse (Lambertian) albedo of the planet's ground",
+    Rgb("/planet/ground_albedo", "", 0, 1,
+        "Diffuse (Lambertian) albedo of the planet's ground and the terrain",
         [](Scene& s) { return &s.atmosphere.planet.ground_albedo; }),
     // rayleigh -> Scene::atmosphere.rayleigh
     Rgb("/rayleigh/scattering_per_km", "1/km", 0, kMaxCoefficientPerKm,
@@ -155,12 +156,11 @@ constexpr std::array kFields{
         "/terrain/seed", 0, 4294967295.0, "Seed of the terrain noise",
         [](const Scene& s) { return static_cast<std::int64_t>(s.terrain.seed); },
         [](Scene& s, std::int64_t v) { s.terrain.seed = static_cast<std::uint32_t>(v); }),
-    Number("/terrain/extent_km", "km", 0.1, 1000, "Side of the square heightfield centred on the origin",
-           [](Scene& s) { return &s.terrain.extent_km; }),
+    Number("/terrain/feature_km", "km", 0.035, 350,
+           "Wavelength of the largest hills (the terrain covers the planet)",
+           [](Scene& s) { return &s.terrain.feature_km; }),
     Number("/terrain/max_height_km", "km", 0, 20, "Highest terrain altitude",
            [](Scene& s) { return &s.terrain.max_height_km; }),
-    Rgb("/terrain/albedo", "", 0, 1, "Diffuse albedo of the terrain",
-        [](Scene& s) { return &s.terrain.albedo; }),
     // render
     Enum(
         "/render/method", kMethodChoices, "Sky rendering method",

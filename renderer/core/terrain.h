@@ -1,8 +1,17 @@
-// The terrain: a seeded fractal heightfield on the planet's surface around the origin, and the grid
-// mesh the renderer draws. GL-free; the same height function serves CPU tests and references.
+// The terrain: a seeded fractal heightfield over the whole planet, and the triangle meshes drawn and
+// ray-traced from it. GL-free; the same height function serves the renderer, the CPU tests and the
+// references. The level-of-detail mesh that follows the camera is in renderer/core/terrain_lod.h.
+//
+// Terrain coordinates (x, z), km, are arc lengths on the planet's sphere around the scene origin (the
+// azimuthal equidistant map centred on the origin): the ground point at distance s from the origin, along
+// the great circle that leaves the origin in the horizontal unit direction (e_x, e_z), has (x, z) = s e.
+// Near the origin they are the scene's x and z (they differ by s^3 / 6R^2: 3 cm at 20 km on Earth); the
+// disk |(x, z)| <= pi R covers the planet, its rim the antipode.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <vector>
@@ -11,43 +20,68 @@
 
 namespace sky::core {
 
-// Height in km above the planet's surface at horizontal position (x, z) km: fractal gradient noise
-// (6 octaves, lacunarity 2, gain 0.5) scaled into [0, max_height_km], faded to 0 over the outer
-// 30% of the square of side extent_km so the terrain meets the ground without a step. 0 outside.
-double TerrainHeight(const Terrain& terrain, double x_km, double z_km);
+// The unit direction from the planet's centre to the ground point at terrain coordinates (x, z).
+glm::dvec3 SurfaceDirection(double planet_radius_km, double x_km, double z_km);
+// The terrain coordinates of the ground point below `point` (scene coordinates, km): SurfaceDirection's
+// inverse, (0, 0) at the antipode's direction too.
+glm::dvec2 SurfaceCoordinates(double planet_radius_km, const glm::dvec3& point);
 
-// The point of the terrain surface above (x, z): the planet's curvature is included, so the
-// terrain's edge lies exactly on the sphere of radius `planet_radius_km` around (0, -R, 0).
-glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double x_km, double z_km);
-
-// The unit surface normal at (x, z): central differences of TerrainPoint over +-step_km (the mesh uses
-// a quarter of its grid step, so its vertex normals are these).
-glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double x_km, double z_km, double step_km);
-
-// The grid step (km) of a mesh of `resolution` vertices per side, and the resolution the renderer uses.
-inline constexpr int kTerrainMeshResolution = 256;
-double TerrainGridStepKm(const Terrain& terrain, int resolution);
-
-struct TerrainMesh {
-  std::vector<glm::dvec3> positions;  // km, scene coordinates
-  std::vector<glm::dvec3> normals;    // unit
-  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from above
-  int resolution = 0;                  // vertices per side
+// Height above the sphere and its derivatives along x and z (km per km).
+struct TerrainSample {
+  double height_km = 0.0;
+  double d_dx = 0.0;
+  double d_dz = 0.0;
 };
 
-// A (resolution x resolution) grid over the terrain square, resolution >= 2.
-TerrainMesh BuildTerrainMesh(const Terrain& terrain, double planet_radius_km, int resolution);
+// The height field: fractal gradient noise (6 octaves, the coarsest of wavelength terrain.feature_km,
+// lacunarity 2, gain 0.5) normalised into n in [-1, 1], and h = max_height x ramp(n - 0.1) / 0.9, where
+// ramp is 0 below -0.1, the line beyond +0.1 and the parabola joining them (C1): where the noise is
+// negative (about half of the planet) the terrain is the planet's ground itself, hills rise from there.
+// `cell_km` band-limits it for a grid of that cell size: octave o (wavelength feature / 2^o) is weighted by
+// smoothstep(2, 4, wavelength / cell), so a coarse grid never samples detail it cannot hold, and with every
+// octave gone the terrain is the bare sphere. cell 0: all detail.
+TerrainSample SampleTerrain(const Terrain& terrain, double x_km, double z_km, double cell_km = 0.0);
+double TerrainHeight(const Terrain& terrain, double x_km, double z_km);  // all detail
 
-// The normal a rasterizer interpolates across `mesh` (built from `terrain`) at grid position (x, z):
-// the barycentric blend of the vertex normals of the triangle holding (x, z), normalized. Outside the
-// square, the nearest edge cell's.
-glm::dvec3 InterpolatedMeshNormal(const TerrainMesh& mesh, const Terrain& terrain, double x_km, double z_km);
+// The surface point (scene coordinates, km) and unit normal at terrain coordinates (x, z), band-limited
+// for `cell_km` as SampleTerrain is; the normal is the cross product of the surface's exact derivatives.
+glm::dvec3 TerrainPoint(const Terrain& terrain, double planet_radius_km, double x_km, double z_km,
+                        double cell_km = 0.0);
+glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double x_km, double z_km,
+                         double cell_km = 0.0);
 
-// The nearest intersection of the ray origin + t * direction (t > 0, unit direction) with the triangles
-// of `mesh`, as the rasterizer would find it: the distance t in km, or nothing. Independent of the GPU's
-// depth buffer (the terrain oracle's hit points come from here). Each grid cell's box is tested before its
-// two triangles (Moller and Trumbore 1997's ray-triangle test, in double).
-std::optional<double> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
-                                           const glm::dvec3& direction);
+// A triangle mesh of the terrain (scene coordinates, km), its triangles in groups with bounding boxes.
+struct TerrainMesh {
+  std::vector<glm::dvec3> positions;
+  std::vector<glm::dvec3> normals;     // unit, one per vertex; the rasterizer interpolates them
+  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from above
+  struct Group {
+    std::size_t first_index = 0;
+    std::size_t index_count = 0;
+    glm::dvec3 lo{0.0};  // box of the group's vertices
+    glm::dvec3 hi{0.0};
+  };
+  std::vector<Group> groups;
+  std::size_t triangle_count() const noexcept { return indices.size() / 3; }
+};
+
+// A (resolution x resolution) vertex grid over the square of side `side_km` centred on terrain coordinates
+// (x0, z0), with all the terrain's detail (cell 0), in groups of 16 x 16 cells. The reference grids of the
+// level-of-detail tests. resolution >= 2.
+TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, double x0_km, double z0_km,
+                             double side_km, int resolution);
+
+// Where a ray meets a mesh: the distance and the normal the rasterizer interpolates there (the barycentric
+// blend of the hit triangle's vertex normals, normalised).
+struct TerrainHit {
+  double distance_km = 0.0;
+  glm::dvec3 normal{0.0, 1.0, 0.0};
+};
+
+// The nearest intersection of origin + t * direction (t > 0, unit direction) with the triangles of `mesh`,
+// as the rasterizer finds it, or nothing. Each group's box is tested before its triangles (Moller and
+// Trumbore 1997's ray-triangle test, in double). The terrain oracle's hit points come from here.
+std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
+                                               const glm::dvec3& direction);
 
 }  // namespace sky::core

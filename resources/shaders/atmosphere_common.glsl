@@ -19,8 +19,7 @@ layout(std140) uniform SkyParams {
                                // 1 equirect); w: sun disk shown (0 or 1)
   vec4 viewport;               // xy: target size (pixels); zw: unused
   vec4 camera_position_km;     // xyz: the clamped camera relative to the scene origin (km); w: unused
-  vec4 ground_albedo;          // rgb: the planet's ground albedo (unitless); w: ambient fraction (unitless)
-  vec4 terrain_albedo;         // rgb: the terrain's albedo (unitless); w: unused
+  vec4 ground_albedo;          // rgb: the planet's ground and terrain albedo (unitless); w: ambient fraction
   vec4 lut_params;             // x: aerial-perspective volume depth (km); yzw: unused
 };
 

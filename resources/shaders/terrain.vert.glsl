@@ -1,17 +1,18 @@
-// Terrain pass vertex stage: positions (km, relative to the scene origin, in float: the terrain
-// spans at most 1000 km, so float keeps ~0.03 m there) made camera-relative and projected with the
-// perspective camera of the SkyParams block, with an infinite far plane and the near plane at 1 m.
+// Terrain pass vertex stage: positions (km, relative to the camera: the level-of-detail mesh is rebuilt
+// for each camera position in double and uploaded camera-relative, so float is exact where it matters,
+// renderer/terrain_mesh_buffers.h) projected with the perspective camera of the SkyParams block, with an
+// infinite far plane and the near plane at 1 m.
 // REVERSED_Z (glClipControl with a [0, 1] depth range, a float depth buffer cleared to 0, test GREATER):
 // depth = near / w, relative precision constant with distance, and the early depth test stays on. Without
 // it (GL 3.3 drivers lacking ARB_clip_control) the fragment stage writes a log depth (LOG_DEPTH).
-layout(location = 0) in vec3 position_km;
+layout(location = 0) in vec3 position_km;  // minus the camera
 layout(location = 1) in vec3 normal;
 
 out vec3 from_camera_km;  // the vertex minus the camera (km)
 out vec3 surface_normal;
 
 void main() {
-  vec3 relative = position_km - camera_position_km.xyz;
+  vec3 relative = position_km;
   from_camera_km = relative;
   surface_normal = normal;
   // A direction forward + x right' + y up' lands at ndc (x, y), right' and up' scaled by the field of view.

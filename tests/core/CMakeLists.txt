@@ -5,6 +5,7 @@ sky_add_gtest(core_tests core
   single_scattering_test.cpp
   extreme_test.cpp
   terrain_test.cpp
+  terrain_lod_test.cpp
   path_tracer_test.cpp
 )
 target_link_libraries(core_tests PRIVATE sky::core Boost::headers)

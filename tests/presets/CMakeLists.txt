@@ -6,6 +6,7 @@ sky_add_gtest(presets_tests presets
   corpus_test.cpp
   file_reader_test.cpp
   hardening_test.cpp
+  migration_test.cpp
   overrides_test.cpp
   preset_fields_test.cpp
   preset_test.cpp

@@ -75,10 +75,15 @@ TEST(BuiltinPresets, EachLoadsCleanlyAndRoundTrips) {
   }
 }
 
-TEST(BuiltinPresets, EarthClearIsTheSceneDefaults) {
+// Field for field the defaults but for the ground's albedo: land (grass and scrub, 0.1/0.12/0.07) where the
+// defaults keep the references' grey 0.3 (the terrain and the ground share it since the terrain covers the
+// planet, and 0.3 reads as snow).
+TEST(BuiltinPresets, EarthClearIsTheSceneDefaultsOnLand) {
   const LoadResult loaded = LoadBuiltinPreset(kDefaultBuiltinPreset);
   ASSERT_TRUE(loaded.Ok()) << Dump(loaded.diagnostics);
-  EXPECT_EQ(loaded.preset->scene, core::Scene{});
+  core::Scene expected;
+  expected.atmosphere.planet.ground_albedo = {0.1, 0.12, 0.07};
+  EXPECT_EQ(loaded.preset->scene, expected);
 }
 
 TEST(BuiltinPresets, EachDiffersFromTheDefaultsWhereItsNameSays) {
@@ -91,14 +96,17 @@ TEST(BuiltinPresets, EachDiffersFromTheDefaultsWhereItsNameSays) {
   const core::Scene sunset = scene("earth-sunset");
   EXPECT_GT(sunset.sun.elevation_deg, 0.0);
   EXPECT_LE(sunset.sun.elevation_deg, 5.0);
-  EXPECT_EQ(sunset.atmosphere, defaults.atmosphere);
+  EXPECT_EQ(sunset.atmosphere.planet.ground_albedo, scene("earth-clear").atmosphere.planet.ground_albedo);
+  core::Atmosphere sunset_air = sunset.atmosphere;
+  sunset_air.planet.ground_albedo = defaults.atmosphere.planet.ground_albedo;
+  EXPECT_EQ(sunset_air, defaults.atmosphere);
 
   const core::Scene hazy = scene("earth-hazy");
   EXPECT_GT(hazy.atmosphere.mie.scattering_per_km.g, 5 * defaults.atmosphere.mie.scattering_per_km.g);
 
   const core::Scene orbit = scene("earth-orbit");
   EXPECT_GE(orbit.camera.position_km.y, 300.0);
-  EXPECT_FALSE(orbit.terrain.enabled);
+  EXPECT_TRUE(orbit.terrain.enabled);      // the planet-wide terrain, seen from orbit
   EXPECT_LT(orbit.camera.pitch_deg, 0.0);  // looking down at the limb
 
   const core::Scene mars = scene("mars");

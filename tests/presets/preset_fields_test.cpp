@@ -57,9 +57,8 @@ constexpr SpecifiedRange kSpecifiedRanges[] = {
     {"/camera/fov_y_deg", 1, 179},
     {"/camera/exposure_ev", -20, 20},
     {"/terrain/seed", 0, 4294967295.0},
-    {"/terrain/extent_km", 0.1, 1000},
+    {"/terrain/feature_km", 0.035, 350},
     {"/terrain/max_height_km", 0, 20},
-    {"/terrain/albedo", 0, 1},
     {"/render/view_samples", 1, 1024},
     {"/render/light_samples", 0, 1024},
 };
@@ -71,7 +70,6 @@ const std::map<std::string, FieldType> kSpecifiedTypes = {
     {"/mie/absorption_per_km", FieldType::kRgb},
     {"/ozone/absorption_per_km", FieldType::kRgb},
     {"/sun/irradiance", FieldType::kRgb},
-    {"/terrain/albedo", FieldType::kRgb},
     {"/camera/position_km", FieldType::kVector3},
     {"/sun/show_disk", FieldType::kBoolean},
     {"/terrain/enabled", FieldType::kBoolean},
@@ -115,7 +113,7 @@ std::string ChannelPointer(const FieldDescriptor& field, int channel) {
 }
 
 TEST(SceneFields, CoverEveryFieldOfTheSceneOnce) {
-  EXPECT_EQ(SceneFields().size(), 33u);  // scene.h: 3 + 2 + 5 + 3 + 5 + 5 + 5 + 5 leaf fields
+  EXPECT_EQ(SceneFields().size(), 32u);  // scene.h: 3 + 2 + 5 + 3 + 5 + 5 + 4 + 5 leaf fields
   std::map<std::string_view, int> seen;
   for (const FieldDescriptor& field : SceneFields()) ++seen[field.pointer];
   for (const auto& [pointer, count] : seen) EXPECT_EQ(count, 1) << pointer;

@@ -467,7 +467,9 @@ TEST_F(GlTest, LutSunDiskAndBlackSky) {
 
 // The terrain through the aerial-perspective volume against the raymarch at high sample counts (the
 // same surface model; the LUT method's sun light comes from the transmittance LUT): small differences
-// over the image. Measured on llvmpipe: median 0.063 %, p95 0.160 %; held at 3x.
+// over the image. Measured on llvmpipe: median 0.069 %, p95 0.75 % (the terrain reaches the horizon, past
+// the 128 km aerial-perspective volume, where the LUT method marches; with the old 40 km tile 0.16 %);
+// held at 3x.
 TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   core::Scene scene;
   scene.sun.show_disk = false;
@@ -489,7 +491,7 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   std::printf("terrain scene, lut vs raymarch: median %.4f%%, p95 %.4f%%\n",
               100.0 * Percentile(differences, 0.5), 100.0 * Percentile(differences, 0.95));
   test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
-                             {6.29e-4, 1.604e-3}, "lut terrain vs raymarch");
+                             {6.94e-4, 7.51e-3}, "lut terrain vs raymarch");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// The terrain pass and the shaded ground: coverage and the untouched sky above, aerial perspective
-// (far hills fade toward the horizon sky), finiteness (also from inside a hill), mesh rebuilds only
-// on change, and the lit planet ground from 10 km and from orbit.
+// The terrain pass and the shaded ground: coverage and the untouched sky above, no cracks and no bare
+// ground from 10 m to orbit, aerial perspective (far hills fade toward the horizon sky), finiteness (also
+// from inside a hill), mesh rebuilds only on change, and the lit planet ground from 10 km and from orbit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,7 +36,7 @@ bool AllFinite(const std::vector<float>& pixels) {
   return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
 }
 
-// The default scene (camera 1.5 km up, terrain of 40 km up to 1.2 km high) without the sun disk.
+// The default scene (camera 1.5 km up, planet-wide terrain up to 1.2 km high) without the sun disk.
 core::Scene DefaultScene() {
   core::Scene scene;
   scene.sun.show_disk = false;
@@ -44,8 +44,8 @@ core::Scene DefaultScene() {
 }
 
 // Every terrain point lies below the camera's height (1.2 km hills, camera at 1.5 km, and the planet
-// curves away), so every pixel looking above the horizontal must be the sky alone, bit for bit; the
-// pixels looking down more than 6 degrees land on the terrain square and must change.
+// curves away), so every pixel looking above the horizontal must be the sky alone, bit for bit; every
+// pixel looking down more than 6 degrees lands on the terrain (which covers the planet).
 TEST_F(GlTest, TerrainCoversThePixelsBelowAndLeavesTheSkyAbove) {
   constexpr int kW = 96;
   constexpr int kH = 54;
@@ -54,6 +54,7 @@ TEST_F(GlTest, TerrainCoversThePixelsBelowAndLeavesTheSkyAbove) {
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   EXPECT_TRUE(renderer.info().terrain);
   const std::vector<float> with_terrain = renderer.ReadLinearRgba();
+  const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
   scene.terrain.enabled = false;
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   EXPECT_FALSE(renderer.info().terrain);
@@ -61,7 +62,7 @@ TEST_F(GlTest, TerrainCoversThePixelsBelowAndLeavesTheSkyAbove) {
   int sky = 0;
   int sky_changed = 0;
   int below = 0;
-  int below_changed = 0;
+  int below_covered = 0;
   for (int j = 0; j < kH; ++j) {
     for (int i = 0; i < kW; ++i) {
       const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
@@ -71,29 +72,101 @@ TEST_F(GlTest, TerrainCoversThePixelsBelowAndLeavesTheSkyAbove) {
         sky_changed += changed ? 1 : 0;
       } else if (direction.y < -0.1) {
         ++below;
-        below_changed += changed ? 1 : 0;
+        below_covered +=
+            std::isfinite(distance[static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i)]) ? 1 : 0;
       }
     }
   }
-  std::printf("sky pixels %d (changed %d), terrain pixels %d (changed %d)\n", sky, sky_changed, below,
-              below_changed);
+  std::printf("sky pixels %d (changed %d), pixels below %d (terrain %d)\n", sky, sky_changed, below,
+              below_covered);
   EXPECT_GT(sky, kW * kH / 4);
   EXPECT_EQ(sky_changed, 0);
   EXPECT_GT(below, kW * 4);
-  EXPECT_EQ(below_changed, below);
+  EXPECT_EQ(below_covered, below);
   EXPECT_TRUE(AllFinite(with_terrain));
+}
+
+// No cracks and no bare ground, from 10 m to orbit, looking at and below the horizon. Per pixel, the CPU
+// casts the pixel's ray at the mesh the renderer drew (core::IntersectTerrainMesh) and at the planet's
+// sphere. A crack is a pixel the CPU's ray hits the mesh but the GPU left uncovered, away from the mesh's
+// silhouette (all 8 neighbours hit on the CPU too); bare ground is a pixel whose ray reaches the sphere
+// but shows no terrain (the old tile's straight edge was such pixels, and the terrain covers the planet
+// now). Both must be none; the GPU and the CPU may disagree only on silhouette pixels.
+TEST_F(GlTest, TerrainHasNoCracksAndNoBareGroundFromTheGroundToOrbit) {
+  constexpr int kW = 64;
+  constexpr int kH = 36;
+  struct View {
+    double altitude_km, pitch_deg;
+  };
+  for (const View view : {View{0.01, -2.0}, View{2.0, -8.0}, View{6.0, -20.0}, View{30.0, -20.0},
+                          View{30.0, -60.0}, View{400.0, -18.0}}) {
+    core::Scene scene = DefaultScene();
+    scene.terrain.max_height_km = 2.0;
+    scene.camera.position_km = {0.0, view.altitude_km, 0.0};
+    scene.camera.pitch_deg = view.pitch_deg;
+    SkyRenderer renderer;
+    renderer.Render(scene, kW, kH, Projection::kPerspective);
+    const std::vector<float> gpu = renderer.ReadTerrainDistanceKm();
+    const core::TerrainMesh& mesh = renderer.terrain_mesh().mesh();
+    const glm::dvec3 camera = RenderedCameraKm(scene);
+    const double radius = scene.atmosphere.planet.radius_km;
+    std::vector<int> cpu_hit(static_cast<std::size_t>(kW * kH), 0);
+    int sphere = 0;
+    int bare = 0;
+    for (int j = 0; j < kH; ++j) {
+      for (int i = 0; i < kW; ++i) {
+        const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
+        const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
+        cpu_hit[p] = core::IntersectTerrainMesh(mesh, camera, direction).has_value() ? 1 : 0;
+        if (core::DistanceToGround(camera, direction, core::PlanetCenter(radius), radius)) {
+          ++sphere;
+          if (!std::isfinite(gpu[p])) ++bare;
+        }
+      }
+    }
+    int terrain = 0;
+    int cracks = 0;
+    int silhouette_disagreements = 0;
+    for (int j = 0; j < kH; ++j) {
+      for (int i = 0; i < kW; ++i) {
+        const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
+        terrain += cpu_hit[p];
+        if (cpu_hit[p] == (std::isfinite(gpu[p]) ? 1 : 0)) continue;
+        bool interior = cpu_hit[p] == 1;
+        for (int dj = -1; dj <= 1; ++dj) {
+          for (int di = -1; di <= 1; ++di) {
+            const int x = std::clamp(i + di, 0, kW - 1), y = std::clamp(j + dj, 0, kH - 1);
+            interior =
+                interior && cpu_hit[static_cast<std::size_t>(y) * kW + static_cast<std::size_t>(x)] == 1;
+          }
+        }
+        if (interior)
+          ++cracks;
+        else
+          ++silhouette_disagreements;
+      }
+    }
+    std::printf(
+        "%.2f km, pitch %.0f: %d terrain pixels, %d on the sphere; cracks %d, bare ground %d, "
+        "silhouette disagreements %d, %zu triangles\n",
+        view.altitude_km, view.pitch_deg, terrain, sphere, cracks, bare, silhouette_disagreements,
+        renderer.info().terrain_triangles);
+    EXPECT_GT(terrain, kW * kH / 8) << view.altitude_km;
+    EXPECT_EQ(cracks, 0) << view.altitude_km;
+    EXPECT_EQ(bare, 0) << view.altitude_km;
+    EXPECT_LE(silhouette_disagreements, kW / 4) << view.altitude_km;
+  }
 }
 
 double Distance(const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b); }
 
-// Aerial perspective: a wide, low terrain (400 km, 0.3 km high) seen from 1 km. The near terrain at
+// Aerial perspective: a low terrain (0.3 km high) seen from 1 km. The near terrain at
 // the bottom of the image (~3 km away) is much farther in colour from the sky just above the horizon
 // than the far terrain ~150 km away, which the air in front has turned toward the horizon's colour.
 TEST_F(GlTest, FarTerrainFadesTowardTheHorizonSky) {
   constexpr int kW = 64;
   constexpr int kH = 96;
   core::Scene scene = DefaultScene();
-  scene.terrain.extent_km = 400.0;
   scene.terrain.max_height_km = 0.3;
   scene.camera.position_km = {0.0, 1.0, 0.0};
   scene.camera.pitch_deg = -8.0;
@@ -155,8 +228,8 @@ TEST_F(GlTest, TerrainPixelsAreFinite) {
   // A point of the terrain at least 0.5 km high; the camera halfway up inside it.
   glm::dvec3 inside{0.0};
   double best = 0.0;
-  for (double x = -15.0; x <= 15.0; x += 0.5) {
-    for (double z = -15.0; z <= 15.0; z += 0.5) {
+  for (double x = -40.0; x <= 40.0; x += 0.5) {
+    for (double z = -40.0; z <= 40.0; z += 0.5) {
       const double height = core::TerrainHeight(scene.terrain, x, z);
       if (height > best) {
         best = height;
@@ -186,8 +259,9 @@ TEST_F(GlTest, TerrainPixelsAreFinite) {
   }
 }
 
-// The mesh is built once per terrain and planet radius: sun or camera changes reuse it; terrain off
-// and equirect images build nothing. The terrain pass is timed.
+// The level-of-detail mesh is built for a camera, a terrain and a planet radius: a sun change reuses it, a
+// camera change (position or orientation: the nodes are culled to the view) rebuilds it; terrain off and
+// equirect images build nothing. The terrain pass is timed.
 TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   core::Scene scene = DefaultScene();
   SkyRenderer renderer;
@@ -201,18 +275,24 @@ TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_TRUE(renderer.info().terrain);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 1);
-  EXPECT_EQ(renderer.terrain_mesh().index_count(),
-            std::size_t{6} * (TerrainMeshBuffers::kResolution - 1) * (TerrainMeshBuffers::kResolution - 1));
+  EXPECT_GT(renderer.info().terrain_triangles, 0u);
+  EXPECT_EQ(renderer.info().terrain_triangles, renderer.terrain_mesh().mesh().triangle_count());
   scene.sun.elevation_deg = 10.0;
-  scene.camera.yaw_deg = 45.0;
+  scene.camera.exposure_ev = 1.0;
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 1);
-  scene.terrain.seed = 7;
+  scene.camera.yaw_deg = 45.0;
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 2);
-  scene.atmosphere.planet.radius_km = 3390.0;
+  scene.camera.position_km.x += 0.01;
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 3);
+  scene.terrain.seed = 7;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 4);
+  scene.atmosphere.planet.radius_km = 3390.0;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 5);
   renderer.timer().Wait();
   EXPECT_TRUE(renderer.timer().LatestMs("terrain").has_value());
 }
@@ -223,7 +303,7 @@ TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
 TEST_F(GlTest, ReversedZAndLogDepthDrawTheSameTerrain) {
   core::Scene scene = DefaultScene();
   scene.render.method = core::Method::kRaymarch;
-  scene.camera.position_km = {0.0, 0.0, 0.0};  // lifted to 10 m above the terrain there
+  scene.camera.position_km = {0.0, 0.01, 0.0};  // 10 m above the plains at the origin
   scene.camera.pitch_deg = -20.0;
   SkyRenderer reversed;
   reversed.Render(scene, 64, 36, Projection::kPerspective);
@@ -254,17 +334,17 @@ TEST_F(GlTest, ReversedZAndLogDepthDrawTheSameTerrain) {
   EXPECT_EQ(differing, 0);
 }
 
-// The terrain pass draws only the chunks inside the view, and the image is what drawing them all gives:
-// the default view (camera at the square's centre looking 40 degrees off the sun, 60 degree field) draws
-// 28 % of the triangles (measured: 36 608 of 130 050), looking straight up none.
-TEST_F(GlTest, TerrainChunksOutsideTheViewAreNotDrawn) {
+// The terrain's nodes outside the view or below the horizon are left out, and the image is what selecting
+// by distance alone gives: the default view (60 degree field, looking 40 degrees off the sun) draws 15 %
+// of the triangles (measured: 54 272 of 364 032), looking straight up none.
+TEST_F(GlTest, TerrainNodesOutsideTheViewAreNotDrawn) {
   core::Scene scene = DefaultScene();
   SkyRenderer culled;
   culled.Render(scene, 64, 36, Projection::kPerspective);
   SkyRenderer all;
   all.set_overrides({.no_terrain_culling = true});
   all.Render(scene, 64, 36, Projection::kPerspective);
-  const std::size_t total = culled.terrain_mesh().index_count() / 3;
+  const std::size_t total = all.terrain_mesh().mesh().triangle_count();
   std::printf("terrain triangles drawn: %zu of %zu (%.1f %%)\n", culled.info().terrain_triangles, total,
               100.0 * static_cast<double>(culled.info().terrain_triangles) / static_cast<double>(total));
   EXPECT_EQ(all.info().terrain_triangles, total);
@@ -321,11 +401,11 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 // double and adds the surface's shading through the air, with the normal interpolated across the mesh.
 // The distance the terrain pass wrote (depth buffer, log encoded) is compared with the CPU's too, and
 // every probe must agree on whether it sees terrain at all (a silhouette pixel may flip: at most 2).
-// Measured (raymarch 128 x 32 samples, 147 terrain probes): radiance median 0.064 %, p95 0.071 %, max
-// 0.10 %; with the smooth surface's normals instead median 0.43 %, p95 1.5 % — the mesh's facets, not the
-// air. The LUT method (single scattering; the terrain through the aerial-perspective volume, sunlight
-// from the transmittance LUT): median 0.131 %, p95 0.234 %. Distances: median 4e-7, max 1.5e-4
-// relative. Each held at 3x.
+// Measured on the level-of-detail mesh (raymarch 128 x 32 samples, 147 terrain probes): radiance median
+// 0.076 %, p95 0.076 %, max 0.076 %; with the smooth surface's normals instead median 0.076 %, p95 3.8 % —
+// the mesh's facets, not the air. The LUT method (single scattering; the terrain through the
+// aerial-perspective volume, sunlight from the transmittance LUT): median 0.080 %, p95 0.56 %. Distances:
+// median 7.8e-8, max 3.0e-5 relative. Each held at 3x.
 struct TerrainOracleFigures {
   test::MeasuredError radiance;
   double distance_median;
@@ -347,8 +427,7 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
   const std::vector<float> gpu_distance = renderer.ReadTerrainDistanceKm();
   ASSERT_EQ(gpu_distance.size(), static_cast<std::size_t>(kW * kH));
   const core::ReferenceIntegrator reference(scene.atmosphere);
-  const core::TerrainMesh mesh =
-      core::BuildTerrainMesh(scene.terrain, scene.atmosphere.planet.radius_km, core::kTerrainMeshResolution);
+  const core::TerrainMesh& mesh = renderer.terrain_mesh().mesh();
   const glm::dvec3 camera = RenderedCameraKm(scene);
   std::vector<double> errors;
   std::vector<double> smooth_errors;
@@ -359,7 +438,7 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
     for (int i = 1; i < kW; i += 3) {
       const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
       const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
-      const std::optional<double> hit = core::IntersectTerrainMesh(mesh, camera, direction);
+      const std::optional<core::TerrainHit> hit = core::IntersectTerrainMesh(mesh, camera, direction);
       if (hit.has_value() != std::isfinite(gpu_distance[p])) {
         ++disagreements;
         continue;
@@ -368,9 +447,10 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
         ++sky;
         continue;
       }
-      distance_errors.push_back(std::abs(gpu_distance[p] - *hit) / *hit);
-      const glm::dvec3 expected = ExpectedRadiance(reference, scene, direction, *hit, &mesh);
-      const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, *hit);
+      distance_errors.push_back(std::abs(gpu_distance[p] - hit->distance_km) / hit->distance_km);
+      const glm::dvec3 expected =
+          ExpectedRadiance(reference, scene, direction, hit->distance_km, hit->normal);
+      const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, hit->distance_km);
       const glm::dvec3 actual = Pixel(image, kW, i, j);
       errors.push_back(glm::length(actual - expected) / glm::length(expected));
       smooth_errors.push_back(glm::length(actual - smooth) / glm::length(smooth));
@@ -395,11 +475,11 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
 }
 
 TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch, {{6.4e-4, 7.1e-4}, 4.0e-7, 1.47e-4});
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch, {{7.60e-4, 7.63e-4}, 7.8e-8, 3.0e-5});
 }
 
 TEST_F(GlTest, LutTerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{1.31e-3, 2.34e-3}, 4.0e-7, 1.47e-4});
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{7.95e-4, 5.64e-3}, 7.8e-8, 3.0e-5});
 }
 
 }  // namespace

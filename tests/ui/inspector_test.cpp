@@ -45,7 +45,6 @@ TEST(Inspector, CoefficientsAreColourTimesScaleAlbedosPlainColours) {
   EXPECT_TRUE(EditsAsColorScale(Field("/ozone/absorption_per_km")));
   EXPECT_TRUE(EditsAsColorScale(Field("/sun/irradiance")));
   EXPECT_FALSE(EditsAsColorScale(Field("/planet/ground_albedo")));
-  EXPECT_FALSE(EditsAsColorScale(Field("/terrain/albedo")));
 }
 
 TEST(Inspector, DisabledByAnotherField) {
