@@ -1,56 +1,76 @@
-# Image encoders (PNG, HDR, EXR into memory), a library so the tests and later the editor use them.
+# The application in libraries by role, so tests/app covers them and the executable only links them.
+# Dependencies point one way (tests/layering/check_layers.sh checks the includes):
+#   sky::analysis, sky::io          -> core, renderer (and presets' atomic writes, for io)
+#   sky::editor_script, sky::editor -> analysis, io, ui, presets, renderer (the editor: the only GLFW)
+#   sky::cli                        -> editor, analysis, io, presets, renderer (CLI11)
+#   skyeditor                       -> cli
+# app/command.h (exit codes, output streams) is shared by the editor and the commands; it is header-only.
 find_package(tinyexr REQUIRED)
-add_library(sky_image_io image_io.cpp)
-target_include_directories(sky_image_io PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_image_io PRIVATE tinyexr::tinyexr)
 
-# The report's statistics and tables (pure), a library so tests/app can test them.
-add_library(sky_report report.cpp)
-target_include_directories(sky_report PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_report PUBLIC glm::glm)
+# sky::analysis — measuring images and timings: the report's statistics, the error-against-time measurement,
+# GPU frame timing, the stability suite, the render-test image comparison and the CPU plot renderer.
+add_library(sky_analysis
+  analysis/accuracy.cpp
+  analysis/frame_timing.cpp
+  analysis/image_compare.cpp
+  analysis/plot.cpp
+  analysis/report.cpp
+  analysis/stability_suite.cpp
+)
+add_library(sky::analysis ALIAS sky_analysis)
+target_include_directories(sky_analysis PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_analysis PUBLIC sky::renderer glm::glm)
 
-# A CPU plot renderer (RGBA8, no GL) for reports such as error against time.
-add_library(sky_plot plot.cpp)
-target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
+# sky::io — what leaves skyeditor as files: image encoders (PNG, HDR, EXR), rendered-image and cube-map
+# captures, and the exports for engines (cube-map faces, SH irradiance, Unreal Engine's SkyAtmosphere).
+add_library(sky_io
+  io/capture.cpp
+  io/cube_capture.cpp
+  io/cube_map.cpp
+  io/image_io.cpp
+  io/sh_export.cpp
+  io/spherical_harmonics.cpp
+  io/unreal_export.cpp
+)
+add_library(sky::io ALIAS sky_io)
+target_include_directories(sky_io PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_io PUBLIC sky::renderer glm::glm PRIVATE sky::presets tinyexr::tinyexr)
 
-# The editor's script parser and settings store (no window, no GL), a library so tests/app and the
-# fuzz targets reach them.
+# sky::editor_script — the editor's script parser and settings store (no window, no GL), for tests/app and
+# the fuzz targets.
 add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp)
+add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui PRIVATE nlohmann_json::nlohmann_json)
 
-# What pipelines outside the editor use, pure (no GL, no files): the render-test image comparison, cube-map
-# faces, spherical-harmonic irradiance and the Unreal Engine export. A library so tests/app and the golden
-# tests (tests/support) use the same code as the commands.
-add_library(sky_pipeline cube_map.cpp image_compare.cpp spherical_harmonics.cpp unreal_export.cpp)
-target_include_directories(sky_pipeline PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_pipeline PUBLIC sky::core glm::glm)
+# sky::editor — the interactive editor: the GLFW window, the main loop, input, captures and exports.
+add_library(sky_editor editor/editor.cpp editor/pipeline_export.cpp)
+add_library(sky::editor ALIAS sky_editor)
+target_include_directories(sky_editor PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_editor PUBLIC sky::renderer
+                                 PRIVATE sky::editor_script sky::analysis sky::io sky::presets sky::ui glfw)
 
-# skyeditor — the executable: the GLFW editor (no subcommand) and the command-line subcommands.
-add_executable(skyeditor
-  accuracy.cpp
-  bench_command.cpp
-  capture.cpp
-  cli.cpp
-  cube_capture.cpp
-  editor/editor.cpp
-  editor/pipeline_export.cpp
-  export_command.cpp
-  export_sh_command.cpp
-  frame_timing.cpp
-  main.cpp
-  presets_command.cpp
-  render_command.cpp
-  report_command.cpp
-  scene_options.cpp
-  sh_export.cpp
-  stability_suite.cpp
-  test_command.cpp
-  validate_command.cpp
+# sky::cli — the command line: global options, the subcommands (one file each) and their shared scene options.
+add_library(sky_cli
+  cli/bench_command.cpp
+  cli/cli.cpp
+  cli/export_command.cpp
+  cli/export_sh_command.cpp
+  cli/presets_command.cpp
+  cli/render_command.cpp
+  cli/report_command.cpp
+  cli/scene_options.cpp
+  cli/test_command.cpp
+  cli/validate_command.cpp
 )
-target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
-target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky_editor_script sky::presets sky::renderer sky::ui sky_image_io sky_pipeline sky_report sky_plot CLI11::CLI11
-                                        nlohmann_json::nlohmann_json glfw)
+add_library(sky::cli ALIAS sky_cli)
+target_include_directories(sky_cli PUBLIC "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(sky_cli PRIVATE SKY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sky_cli PUBLIC sky::renderer CLI11::CLI11
+                              PRIVATE sky::editor sky::analysis sky::io sky::presets nlohmann_json::nlohmann_json)
+
+# skyeditor — the executable: the editor (no subcommand) or a subcommand, through sky::cli.
+add_executable(skyeditor main.cpp)
+target_link_libraries(skyeditor PRIVATE sky::cli)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -3,7 +3,7 @@
 #include <exception>
 #include <iostream>
 
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
 int main(int argc, char** argv) {
   try {

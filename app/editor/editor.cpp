@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -23,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "app/accuracy.h"
-#include "app/capture.h"
+#include "app/analysis/accuracy.h"
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
-#include "app/image_io.h"
+#include "app/io/capture.h"
+#include "app/io/image_io.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
 #include "presets/file_reader.h"

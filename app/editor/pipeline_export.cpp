@@ -4,9 +4,9 @@
 #include <exception>
 #include <vector>
 
-#include "app/cube_capture.h"
-#include "app/sh_export.h"
-#include "app/unreal_export.h"
+#include "app/io/cube_capture.h"
+#include "app/io/sh_export.h"
+#include "app/io/unreal_export.h"
 #include "presets/atomic_file.h"
 
 namespace sky::app {

@@ -1,5 +1,6 @@
-// The editor's File > Export entries for other pipelines: a cube map (app/cube_capture.h), the SH irradiance
-// (app/sh_export.h) and Unreal's SkyAtmosphere (app/unreal_export.h), the same code as the command line's.
+// The editor's File > Export entries for other pipelines: a cube map (app/io/cube_capture.h), the SH
+// irradiance (app/io/sh_export.h) and Unreal's SkyAtmosphere (app/io/unreal_export.h), the same code as the
+// command line's.
 #pragma once
 
 #include <string>

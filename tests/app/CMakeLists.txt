@@ -9,11 +9,11 @@ sky_add_gtest(app_tests app
   image_io_test.cpp
   spherical_harmonics_test.cpp
   unreal_export_test.cpp
-  ${PROJECT_SOURCE_DIR}/app/sh_export.cpp
   plot_test.cpp
   report_test.cpp
   stb_image_impl.cpp
 )
 find_package(tinyexr REQUIRED)
-target_link_libraries(app_tests PRIVATE sky_editor_script sky_image_io sky_pipeline sky_plot sky_report sky::renderer sky::presets nlohmann_json::nlohmann_json tinyexr::tinyexr)
+target_link_libraries(app_tests PRIVATE sky::analysis sky::io sky::cli sky::editor_script sky::renderer sky::presets
+                                        nlohmann_json::nlohmann_json tinyexr::tinyexr)
 target_compile_definitions(app_tests PRIVATE SKY_PLOT_EXAMPLE_PATH="${CMAKE_CURRENT_BINARY_DIR}/plot_example.png")

@@ -1,6 +1,6 @@
-// Cube-map faces (app/cube_map.h): texel directions follow OpenGL's table, the renderer's perspective
+// Cube-map faces (app/io/cube_map.h): texel directions follow OpenGL's table, the renderer's perspective
 // camera for each face, mirrored, looks exactly along them, and the cross layout's adjacent edges meet.
-#include "app/cube_map.h"
+#include "app/io/cube_map.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// The render-test comparison (app/image_compare.h): each statistic on images built so its value is known,
-// the floor for dark pixels, the 8-bit golden semantics through a floor of 255, and the false-colour diff.
-#include "app/image_compare.h"
+// The render-test comparison (app/analysis/image_compare.h): each statistic on images built so its value is
+// known, the floor for dark pixels, the 8-bit golden semantics through a floor of 255, the false-colour diff.
+#include "app/analysis/image_compare.h"
 
 #include <gtest/gtest.h>
 

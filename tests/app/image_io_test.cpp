@@ -1,6 +1,6 @@
 // The image encoders decode back to what they were given: PNG bytes exactly, EXR floats exactly
 // (channel order R, G, B), HDR within RGBE's 8-bit mantissa; extensions pick the format.
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The plot renderer: axes and tick labels, points drawn where the layout maps them, invalid data
 // skipped, "no data" for empty plots, legend colours; writes plot_example.png for a person to look at.
-#include "app/plot.h"
+#include "app/analysis/plot.h"
 
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 
 #include <gtest/gtest.h>
 

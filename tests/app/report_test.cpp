@@ -1,6 +1,6 @@
 // The report's statistics: relative errors with a floor, non-finite probes, the Pareto front, the
 // cheapest configuration under a budget, and the CSV's header and rows.
-#include "app/report.h"
+#include "app/analysis/report.h"
 
 #include <gtest/gtest.h>
 

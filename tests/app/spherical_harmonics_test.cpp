@@ -1,7 +1,7 @@
-// Order-2 SH (app/spherical_harmonics.h) against analytic projections: a constant sky, clamped-cosine
+// Order-2 SH (app/io/spherical_harmonics.h) against analytic projections: a constant sky, clamped-cosine
 // lobes about several axes (Funk-Hecke: their coefficients are A_l Y_lm(axis)), the basis' orthonormality,
 // and the equirect texel directions against the renderer's own mapping.
-#include "app/spherical_harmonics.h"
+#include "app/io/spherical_harmonics.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/sh_export.h"
+#include "app/io/sh_export.h"
 
 #include "renderer/sky_params.h"
 

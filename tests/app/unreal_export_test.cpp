@@ -1,7 +1,7 @@
-// The Unreal SkyAtmosphere export (app/unreal_export.h): the default Earth gives the component's own
+// The Unreal SkyAtmosphere export (app/io/unreal_export.h): the default Earth gives the component's own
 // defaults, every built-in survives scene -> T3D text -> parse -> atmosphere, the units and colour splits,
 // the warnings for what does not map, and the Python script's property names.
-#include "app/unreal_export.h"
+#include "app/io/unreal_export.h"
 
 #include <gtest/gtest.h>
 

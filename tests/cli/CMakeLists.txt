@@ -258,7 +258,7 @@ endforeach()
 # JUnit XML read back with xmllint), cube maps (files and layout; pixels against the CPU oracle through each
 # texel's direction, so a misplaced or mirrored face fails), and their usage errors.
 set(SKY_PIPELINE_CHECK bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_check.sh" ${SKY_BIN})
-target_link_libraries(linear_image_check PRIVATE sky_pipeline)
+target_link_libraries(linear_image_check PRIVATE sky::io)
 set(sky_pipeline_gl_tests)
 function(sky_pipeline_gl_test name)
   add_test(NAME cli.${name} COMMAND ${ARGN})

@@ -4,7 +4,7 @@
 //     PRESET with the same overrides, at every 6th pixel more than 5 degrees from the sun: each probe's
 //     relative RGB error at most TOLERANCE.
 //   linear_image_check cube IMAGE TOLERANCE PRESET [--set POINTER=VALUE]...
-//     the same for a horizontal-cross cube map (app/cube_map.h: each texel's direction from OpenGL's face
+//     the same for a horizontal-cross cube map (app/io/cube_map.h: each texel's direction from OpenGL's face
 //     table), so a face in the wrong place or orientation fails; the six empty cells must be black.
 //   linear_image_check scaled A B FACTOR
 //     B = FACTOR x A in every channel of every pixel (within 1e-5 relative).
@@ -27,7 +27,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/cube_map.h"
+#include "app/io/cube_map.h"
 #include "presets/builtin_presets.h"
 #include "presets/overrides.h"
 #include "renderer/core/geometry.h"

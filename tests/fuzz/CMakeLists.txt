@@ -3,7 +3,7 @@
 # built in a sub-configuration by a ctest fixture and each run for a bounded time on the seed corpus
 # (label fuzz; Release stage only: the targets carry their own AddressSanitizer and UBSan).
 sky_add_gtest(fuzz_replay_tests presets fuzz_replay_test.cpp)
-target_link_libraries(fuzz_replay_tests PRIVATE sky_editor_script sky::presets)
+target_link_libraries(fuzz_replay_tests PRIVATE sky::editor_script sky::presets)
 target_compile_definitions(fuzz_replay_tests PRIVATE SKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(SKY_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs in ctest -L fuzz")

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/image_compare.h"
+#include "app/analysis/image_compare.h"
 #include "tests/support/golden_image.h"
 
 namespace {
@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
                 reference.width, reference.height);
     return 1;
   }
-  // The golden images' tolerance through the one comparison (app/image_compare.h), 8-bit steps / 255.
+  // The golden images' tolerance through the one comparison (app/analysis/image_compare.h), 8-bit steps /
+  // 255.
   sky::testing::GoldenTolerance golden;
   golden.max_mean_difference = 0.25;
   golden.pixel_threshold = 4;

@@ -1,4 +1,5 @@
-// Golden-image comparison through the render tests' comparison (app/image_compare.h); see golden_image.h. stb's functions are static to this file so the test
+// Golden-image comparison through the render tests' comparison (app/analysis/image_compare.h); see
+// golden_image.h. stb's functions are static to this file so the test
 // binaries can also link the application's own image code.
 #include "tests/support/golden_image.h"
 
@@ -8,7 +9,7 @@
 #include <cstring>
 #include <limits>
 
-#include "app/image_compare.h"
+#include "app/analysis/image_compare.h"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -68,7 +69,7 @@ GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::p
                      golden.string() + " (" + std::to_string(expected.width) + "x" + std::to_string(expected.height) + ")";
     return result;
   }
-  // The statistics are app/image_compare.h's, with a floor of 255: errors are 8-bit steps / 255.
+  // The statistics are app/analysis/image_compare.h's, with a floor of 255: errors are 8-bit steps / 255.
   const std::vector<float> actual = app::ToFloat(image.pixels);
   const std::vector<float> approved = app::ToFloat(expected.pixels);
   const app::CompareTolerance limits = ToCompareTolerance(tolerance);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/image_compare.h"
+#include "app/analysis/image_compare.h"
 
 namespace sky::testing {
 
@@ -34,13 +34,13 @@ struct GoldenResult {
   std::string message;  // what failed, with the figures and the diff image's path
 };
 
-// Compares `image` with the PNG at `golden` through app/image_compare.h (the comparison `skyeditor test`
-// uses), with errors in 8-bit steps (a floor of 255). On failure writes `diff_dir`/NAME.actual.png and
+// Compares `image` with the PNG at `golden` through app/analysis/image_compare.h (the comparison `skyeditor
+// test` uses), with errors in 8-bit steps (a floor of 255). On failure writes `diff_dir`/NAME.actual.png and
 // NAME.diff.png (app::FalseColourDiff: the error on a log scale, failing pixels in magenta).
 GoldenResult CompareWithGolden(const Rgba8Image& image, const std::filesystem::path& golden,
                                const std::filesystem::path& diff_dir, const GoldenTolerance& tolerance = {});
 
-// `tolerance` as app/image_compare.h's limits on errors of steps / 255 (median and p99 unlimited).
+// `tolerance` as app/analysis/image_compare.h's limits on errors of steps / 255 (median and p99 unlimited).
 app::CompareTolerance ToCompareTolerance(const GoldenTolerance& tolerance);
 
 bool WritePng(const std::filesystem::path& path, const Rgba8Image& image);

@@ -1,5 +1,5 @@
 // Cube-map face directions, cameras and the cross layout; see cube_map.h.
-#include "app/cube_map.h"
+#include "app/io/cube_map.h"
 
 #include <glm/geometric.hpp>
 

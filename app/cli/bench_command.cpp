@@ -13,9 +13,9 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/command.h"
-#include "app/frame_timing.h"
-#include "app/scene_options.h"
+#include "app/analysis/frame_timing.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/gl.h"
 #include "renderer/gl/gpu_timer.h"

@@ -1,5 +1,5 @@
 // Shared options and scene loading of the rendering commands; see scene_options.h.
-#include "app/scene_options.h"
+#include "app/cli/scene_options.h"
 
 #include "presets/builtin_presets.h"
 #include "presets/overrides.h"

@@ -1,6 +1,6 @@
 // The plot renderer: axes and layout from the data, then an RGBA8 canvas with coverage-based
 // anti-aliased lines, discs and rectangles; text from stb_easy_font's quads, scaled and rotated.
-#include "app/plot.h"
+#include "app/analysis/plot.h"
 
 #include <algorithm>
 #include <array>

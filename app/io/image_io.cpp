@@ -1,6 +1,6 @@
 // Image encoders: stb_image_write (PNG, HDR) through its write-to-function callbacks, tinyexr
 // (libtinyexr, already compiled: no TINYEXR_IMPLEMENTATION here) to memory.
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,15 +1,15 @@
 // `skyeditor export-sh PRESET`: renders the preset's environment map (equirect, linear radiance, no sun
 // disk) headless and prints its order-2 spherical-harmonic radiance and irradiance
-// (app/spherical_harmonics.h) as JSON, on stdout or atomically into a file.
+// (app/io/spherical_harmonics.h) as JSON, on stdout or atomically into a file.
 #include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/command.h"
-#include "app/scene_options.h"
-#include "app/sh_export.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "app/io/sh_export.h"
 #include "presets/atomic_file.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_renderer.h"

@@ -1,5 +1,5 @@
-// Error statistics, Pareto front and tables of the report (app/report.h).
-#include "app/report.h"
+// Error statistics, Pareto front and tables of the report (app/analysis/report.h).
+#include "app/analysis/report.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The export-sh document: a preset's environment map rendered without the sun disk, projected onto order-2
 // SH and written as JSON; see sh_export.h.
-#include "app/sh_export.h"
+#include "app/io/sh_export.h"
 
 #include <algorithm>
 #include <cstdio>

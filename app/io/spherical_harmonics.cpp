@@ -1,5 +1,5 @@
 // Order-2 real spherical harmonics; see spherical_harmonics.h.
-#include "app/spherical_harmonics.h"
+#include "app/io/spherical_harmonics.h"
 
 #include <cmath>
 

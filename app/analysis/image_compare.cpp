@@ -1,5 +1,5 @@
 // Image comparison statistics and the false-colour diff; see image_compare.h.
-#include "app/image_compare.h"
+#include "app/analysis/image_compare.h"
 
 #include <algorithm>
 #include <cmath>

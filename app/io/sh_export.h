@@ -1,10 +1,10 @@
 // The environment's spherical-harmonic irradiance as `skyeditor export-sh` and the editor's export write it:
-// render the equirect map (linear, no sun disk), project it (app/spherical_harmonics.h), format the JSON.
+// render the equirect map (linear, no sun disk), project it (app/io/spherical_harmonics.h), format the JSON.
 #pragma once
 
 #include <string>
 
-#include "app/spherical_harmonics.h"
+#include "app/io/spherical_harmonics.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {

@@ -11,12 +11,12 @@
 #include <thread>
 #include <vector>
 
-#include "app/accuracy.h"
-#include "app/command.h"
-#include "app/image_io.h"
-#include "app/report.h"
-#include "app/scene_options.h"
-#include "app/stability_suite.h"
+#include "app/analysis/accuracy.h"
+#include "app/analysis/report.h"
+#include "app/analysis/stability_suite.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "app/io/image_io.h"
 #include "presets/atomic_file.h"
 #include "renderer/sky_renderer.h"
 
@@ -136,7 +136,8 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
      << "- Reference: the deterministic single-scattering integrator plus the renderer's ground and terrain "
         "model; the relative error's denominator is at least 1e-6 x |irradiance|\n"
      << "- Status: ok (RMSE within the usual 5 %), limitation (above it, within a documented limitation's bound, "
-        "docs/limitations.md), failed (above both, or a non-finite pixel); bounds in app/stability_suite.cpp\n\n"
+        "docs/limitations.md), failed (above both, or a non-finite pixel); bounds in "
+        "app/analysis/stability_suite.cpp\n\n"
      << "| case | configuration | frame ms | non-finite pixels | RMSE | p95 | max | usual bound | status |\n"
      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n"
      << table.str() << "\n## Cases\n\n";

@@ -1,5 +1,5 @@
-// The sliced error-against-time measurement (app/accuracy.h).
-#include "app/accuracy.h"
+// The sliced error-against-time measurement (app/analysis/accuracy.h).
+#include "app/analysis/accuracy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/frame_timing.h"
-#include "app/plot.h"
+#include "app/analysis/frame_timing.h"
+#include "app/analysis/plot.h"
 #include "renderer/core/geometry.h"
 #include "renderer/core/path_tracer.h"
 #include "renderer/core/reference_integrator.h"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/command.h"
+#include "app/cli/commands.h"
 #include "presets/builtin_presets.h"
 
 namespace sky::app {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {

@@ -1,5 +1,5 @@
-// Render to an image file (app/capture.h).
-#include "app/capture.h"
+// Render to an image file (app/io/capture.h).
+#include "app/io/capture.h"
 
 #include <exception>
 #include <optional>

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/command.h"
+#include "app/cli/commands.h"
 #include "renderer/core/scene.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_params.h"
@@ -23,7 +23,7 @@ struct SceneOptions {
 };
 
 // Adds --width, --height, --projection and the repeatable --set to `command`; `with_cube` also accepts
-// --projection cube (six perspective faces, app/cube_capture.h).
+// --projection cube (six perspective faces, app/io/cube_capture.h).
 void AddSceneOptions(CLI::App* command, SceneOptions* options, bool with_cube = false);
 render::Projection ProjectionOf(const SceneOptions& options);
 // Checks --width x --height against the image limits (renderer/image_limits.h) before any GL work;

@@ -1,12 +1,12 @@
 // Cube-map rendering into files; see cube_capture.h.
-#include "app/cube_capture.h"
+#include "app/io/cube_capture.h"
 
 #include <array>
 #include <exception>
 #include <filesystem>
 #include <optional>
 
-#include "app/cube_map.h"
+#include "app/io/cube_map.h"
 #include "presets/atomic_file.h"
 
 namespace sky::app {

@@ -1,11 +1,11 @@
-// Frame timing with GL_TIMESTAMP brackets (app/frame_timing.h).
-#include "app/frame_timing.h"
+// Frame timing with GL_TIMESTAMP brackets (app/analysis/frame_timing.h).
+#include "app/analysis/frame_timing.h"
 
 #include <chrono>
 #include <cstdint>
 #include <vector>
 
-#include "app/report.h"
+#include "app/analysis/report.h"
 #include "renderer/gl/gl.h"
 #include "renderer/gl/query.h"
 

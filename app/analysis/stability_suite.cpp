@@ -1,6 +1,6 @@
-// The stability suite (app/stability_suite.h). Every scene starts from the defaults with the terrain
+// The stability suite (app/analysis/stability_suite.h). Every scene starts from the defaults with the terrain
 // off (except where the case needs it) and the sun disk off (the reference leaves it out).
-#include "app/stability_suite.h"
+#include "app/analysis/stability_suite.h"
 
 #include <cmath>
 #include <string>

@@ -1,6 +1,6 @@
 // `skyeditor test PRESET... --baseline DIR`: renders each preset headless and compares its linear radiance
-// with the approved image DIR/NAME.exr (app/image_compare.h), or with --update approves the new renders;
-// per-preset tolerances from DIR/NAME.tolerance.json; JUnit XML for CI; diff images beside a failure.
+// with the approved image DIR/NAME.exr (app/analysis/image_compare.h), or with --update approves the new
+// renders; per-preset tolerances from DIR/NAME.tolerance.json; JUnit XML for CI; diff images beside failures.
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/command.h"
-#include "app/image_compare.h"
-#include "app/image_io.h"
-#include "app/scene_options.h"
+#include "app/analysis/image_compare.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "app/io/image_io.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
 #include "renderer/gl/headless_context.h"

@@ -9,7 +9,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "app/report.h"
+#include "app/analysis/report.h"
 #include "renderer/core/scene.h"
 #include "renderer/core/terrain.h"
 #include "renderer/sky_renderer.h"

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "app/command.h"
+#include "app/cli/commands.h"
 #include "presets/builtin_presets.h"
 
 namespace sky::app {

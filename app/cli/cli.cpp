@@ -1,11 +1,11 @@
 // Root of the command line: global options, the list of subcommands, CLI11 errors -> exit codes.
-#include "app/cli.h"
+#include "app/cli/cli.h"
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "app/command.h"
+#include "app/cli/commands.h"
 #include "app/editor/editor.h"
 #include "renderer/image_limits.h"
 

@@ -1,4 +1,4 @@
-// Rendering a scene's cube map (app/cube_map.h: OpenGL's face order and orientation) into image files:
+// Rendering a scene's cube map (app/io/cube_map.h: OpenGL's face order and orientation) into image files:
 // one horizontal cross or six face files, PNG from the display image, HDR/EXR from linear radiance,
 // each written atomically. Shared by `skyeditor render --projection cube` and the editor's export.
 #pragma once
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/image_io.h"
+#include "app/io/image_io.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {

@@ -1,6 +1,6 @@
 // `skyeditor render PRESET -o OUT`: renders a preset headless (EGL, no X) with the sky renderer and
 // writes a PNG (display image) or HDR/EXR (linear radiance), atomically, so no partial file is left;
-// --projection cube writes six faces (app/cube_capture.h).
+// --projection cube writes six faces (app/io/cube_capture.h).
 #include <iomanip>
 #include <memory>
 #include <optional>
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "app/capture.h"
-#include "app/cube_capture.h"
-#include "app/command.h"
-#include "app/image_io.h"
-#include "app/scene_options.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "app/io/capture.h"
+#include "app/io/cube_capture.h"
+#include "app/io/image_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_renderer.h"
 

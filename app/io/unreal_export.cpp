@@ -1,5 +1,5 @@
 // Unreal Engine SkyAtmosphere export and its inverse; see unreal_export.h.
-#include "app/unreal_export.h"
+#include "app/io/unreal_export.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The error-against-time report (`skyeditor report`): per-configuration error statistics against a
 // reference, the Pareto front of time against error, the cheapest configuration under an error budget,
-// and the CSV and Markdown tables. Pure functions; the command (app/report_command.cpp) measures.
+// and the CSV and Markdown tables. Pure functions; the command (app/cli/report_command.cpp) measures.
 #pragma once
 
 #include <cstddef>

@@ -1,13 +1,13 @@
 // `skyeditor export PRESET --format unreal|unreal-python`: the preset's atmosphere as Unreal Engine's
-// SkyAtmosphere component properties (app/unreal_export.h), on stdout or atomically into a file; what does
+// SkyAtmosphere component properties (app/io/unreal_export.h), on stdout or atomically into a file; what does
 // not map is listed as warnings on stderr.
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "app/command.h"
-#include "app/scene_options.h"
-#include "app/unreal_export.h"
+#include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "app/io/unreal_export.h"
 #include "presets/atomic_file.h"
 
 namespace sky::app {
