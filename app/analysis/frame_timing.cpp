@@ -11,14 +11,41 @@
 
 namespace sky::app {
 
+double TimestampSpanMs(std::uint64_t begin_ns, std::uint64_t end_ns) {
+  constexpr double kMsPerNs = 1e-6;
+  return end_ns > begin_ns ? static_cast<double>(end_ns - begin_ns) * kMsPerNs : 0.0;
+}
+
+FrameTimes SummarizeFrames(std::vector<FrameSample> samples) {
+  std::vector<double> frame_ms;
+  std::vector<double> wall_ms;
+  std::map<std::string, std::vector<double>> passes_ms;
+  FrameTimes result;
+  for (FrameSample& sample : samples) {
+    frame_ms.push_back(sample.frame_ms);
+    wall_ms.push_back(sample.wall_ms);
+    if (sample.report) {
+      for (const std::string& pass : sample.report->ran) {
+        if (const auto it = sample.passes_ms.find(pass); it != sample.passes_ms.end()) {
+          passes_ms[pass].push_back(it->second);
+        }
+      }
+      result.reports.push_back(std::move(*sample.report));
+    } else {
+      for (const auto& [pass, ms] : sample.passes_ms) passes_ms[pass].push_back(ms);
+    }
+  }
+  result.frame_ms = Median(frame_ms);
+  result.wall_ms = Median(wall_ms);
+  for (const auto& [pass, values] : passes_ms) result.passes_ms[pass] = Median(values);
+  return result;
+}
+
 FrameTimes RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std::function<void(int)>& draw,
                      const std::function<render::FrameReport()>& report) {
   const gl::Query frame_begin = gl::Query::Create("frame begin", GL_TIMESTAMP);
   const gl::Query frame_end = gl::Query::Create("frame end", GL_TIMESTAMP);
-  std::vector<double> frame_ms;
-  std::vector<double> wall_ms;
-  std::map<std::string, std::vector<double>> passes_ms;
-  std::vector<render::FrameReport> reports;
+  std::vector<FrameSample> samples;
   for (int frame = 0; frame < warmup + frames; ++frame) {
     glFinish();
     const auto wall_begin = std::chrono::steady_clock::now();
@@ -33,23 +60,14 @@ FrameTimes RunFrames(int warmup, int frames, gl::GpuTimer& pass_timer, const std
     const std::uint64_t end_ns = frame_end.Result();
     gl::CheckErrors("frame timing");
     if (frame < warmup) continue;
-    constexpr double kMsPerNs = 1e-6;
-    frame_ms.push_back(end_ns > begin_ns ? static_cast<double>(end_ns - begin_ns) * kMsPerNs : 0.0);
-    wall_ms.push_back(std::chrono::duration<double, std::milli>(wall_end - wall_begin).count());
-    const std::map<std::string, double> latest = pass_timer.LatestMsByPass();
-    if (report) {
-      render::FrameReport frame_report = report();
-      for (const std::string& pass : frame_report.ran) {
-        if (const auto it = latest.find(pass); it != latest.end()) passes_ms[pass].push_back(it->second);
-      }
-      reports.push_back(std::move(frame_report));
-    } else {
-      for (const auto& [pass, ms] : latest) passes_ms[pass].push_back(ms);
-    }
+    FrameSample sample;
+    sample.frame_ms = TimestampSpanMs(begin_ns, end_ns);
+    sample.wall_ms = std::chrono::duration<double, std::milli>(wall_end - wall_begin).count();
+    sample.passes_ms = pass_timer.LatestMsByPass();
+    if (report) sample.report = report();
+    samples.push_back(std::move(sample));
   }
-  FrameTimes result{Median(frame_ms), Median(wall_ms), {}, std::move(reports)};
-  for (const auto& [pass, values] : passes_ms) result.passes_ms[pass] = Median(values);
-  return result;
+  return SummarizeFrames(std::move(samples));
 }
 
 }  // namespace sky::app

@@ -3,8 +3,10 @@
 // per-pass GL_TIME_ELAPSED medians (docs/performance.md says what each is worth on llvmpipe).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,23 @@ struct FrameTimes {
   std::map<std::string, double> passes_ms;
   std::vector<render::FrameReport> reports;
 };
+
+// One timed frame's readings.
+struct FrameSample {
+  double frame_ms = 0.0;                      // GPU time: GL_TIMESTAMP before the frame to after its glFinish
+  double wall_ms = 0.0;                       // the steady clock over the same span
+  std::map<std::string, double> passes_ms;    // the pass timer's latest reading of each pass it knows
+  std::optional<render::FrameReport> report;  // which passes the frame ran, when known
+};
+
+// The GPU time between two GL_TIMESTAMP readings in ms; 0 when the end is not after the begin.
+double TimestampSpanMs(std::uint64_t begin_ns, std::uint64_t end_ns);
+
+// The medians of `samples` (report.h's Median: the mean of the middle two for an even count): frame and wall
+// time over every sample, and each pass's time over the samples that ran it. A sample with a report counts
+// only the passes its report ran (the timer still holds a skipped pass's older reading); one without counts
+// every reading. The reports are kept in order.
+FrameTimes SummarizeFrames(std::vector<FrameSample> samples);
 
 // Runs `draw(frame_index)` warmup + frames times and returns the medians of the timed frames. Each frame:
 // a GL_TIMESTAMP and a flush, the draw, glFinish, a GL_TIMESTAMP. Without the flush llvmpipe stamps the
