@@ -39,6 +39,24 @@ glm::dvec3 SunDirection(const core::Scene& scene) {
 
 }  // namespace
 
+std::vector<ProbePixel> ProbePixels(const core::Scene& scene, int width, int height) {
+  const glm::dvec3 sun = SunDirection(scene);
+  // Outside the disk too, when it is wider than the exclusion.
+  const double exclusion =
+      std::max(kSunExclusionDeg, scene.sun.show_disk ? scene.sun.angular_radius_deg + 1.0 : 0.0);
+  std::vector<ProbePixel> probes;
+  for (int row = 0; row < kProbeRows; ++row) {
+    for (int column = 0; column < kProbeColumns; ++column) {
+      const int i = static_cast<int>((column + 0.5) * width / kProbeColumns);
+      const int j = static_cast<int>((row + 0.5) * height / kProbeRows);
+      const glm::dvec3 direction = render::PerspectiveDirection(scene.camera, i, j, width, height);
+      if (core::Degrees(std::acos(std::clamp(glm::dot(direction, sun), -1.0, 1.0))) < exclusion) continue;
+      probes.push_back({i, j, direction});
+    }
+  }
+  return probes;
+}
+
 std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_samples,
                                                  const std::vector<int>& light_samples) {
   std::vector<AccuracyConfiguration> configurations;
@@ -107,28 +125,20 @@ bool AccuracyMeasurement::Step(render::SkyRenderer& renderer) {
 
 // The probes and their terrain distances, from a render (the terrain does not depend on the method).
 void AccuracyMeasurement::MakeProbes(render::SkyRenderer& renderer) {
-  const glm::dvec3 sun = SunDirection(scene_);
   core::Scene geometry = scene_;
   geometry.render.method = core::Method::kRaymarch;
   geometry.render.view_samples = 1;
   geometry.render.light_samples = 0;
   renderer.Render(geometry, options_.width, options_.height, render::Projection::kPerspective);
   const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
-  for (int row = 0; row < kProbeRows; ++row) {
-    for (int column = 0; column < kProbeColumns; ++column) {
-      const int i = static_cast<int>((column + 0.5) * options_.width / kProbeColumns);
-      const int j = static_cast<int>((row + 0.5) * options_.height / kProbeRows);
-      const glm::dvec3 direction = render::PerspectiveDirection(scene_.camera, i, j, options_.width, options_.height);
-      // Outside the disk too, when it is wider than the exclusion.
-      const double exclusion = std::max(kSunExclusionDeg, scene_.sun.show_disk ? scene_.sun.angular_radius_deg + 1.0 : 0.0);
-      if (core::Degrees(std::acos(std::clamp(glm::dot(direction, sun), -1.0, 1.0))) < exclusion) continue;
-      const float d =
-          distance[static_cast<std::size_t>(j) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(i)];
-      // The path tracer knows the planet's sphere but not the terrain: with multiple scattering the
-      // terrain's pixels are left out.
-      if (options_.multiple_scattering && std::isfinite(d)) continue;
-      probes_.push_back({i, j, direction, std::isfinite(d) ? std::optional<double>(d) : std::nullopt});
-    }
+  for (const ProbePixel& pixel : ProbePixels(scene_, options_.width, options_.height)) {
+    const float d = distance[static_cast<std::size_t>(pixel.j) * static_cast<std::size_t>(options_.width) +
+                             static_cast<std::size_t>(pixel.i)];
+    // The path tracer knows the planet's sphere but not the terrain: with multiple scattering the
+    // terrain's pixels are left out.
+    if (options_.multiple_scattering && std::isfinite(d)) continue;
+    probes_.push_back(
+        {pixel.i, pixel.j, pixel.direction, std::isfinite(d) ? std::optional<double>(d) : std::nullopt});
   }
   if (scene_.terrain.enabled && !options_.multiple_scattering) {
     mesh_ = core::BuildTerrainMesh(scene_.terrain, scene_.atmosphere.planet.radius_km, core::kTerrainMeshResolution);

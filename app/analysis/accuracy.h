@@ -26,6 +26,18 @@ inline constexpr double kSunExclusionDeg = 5.0;
 // reference (night, vacuum) compares absolute differences against this.
 inline constexpr double kRadianceFloor = 1e-6;
 
+// A probe's pixel (column i, row j from the top) and the view direction through its centre.
+struct ProbePixel {
+  int i;
+  int j;
+  glm::dvec3 direction;
+};
+// The probe grid of `scene`'s perspective camera at width x height: column k at (k + 0.5) W / kProbeColumns,
+// row l at (l + 0.5) H / kProbeRows, minus the pixels within kSunExclusionDeg of the sun (or within the
+// disk's angular radius plus 1 degree, when the disk is shown and that is wider). Row by row, from the top
+// left.
+std::vector<ProbePixel> ProbePixels(const core::Scene& scene, int width, int height);
+
 struct AccuracyConfiguration {
   std::string method;  // "raymarch", "lut"
   int view_samples;

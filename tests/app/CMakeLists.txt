@@ -4,6 +4,7 @@
 # to look at), io (the image encoders, decoded back; cube-map faces, spherical harmonics, the Unreal export),
 # cli (the scene options and preset loading of the rendering commands) and the editor's script and settings.
 sky_add_gtest(app_tests app
+  accuracy_test.cpp
   config_store_test.cpp
   cube_map_test.cpp
   editor_script_test.cpp
