@@ -13,7 +13,9 @@ sky_add_gtest(app_tests app
   image_io_test.cpp
   plot_test.cpp
   report_test.cpp
+  scene_options_test.cpp
   spherical_harmonics_test.cpp
+  stability_suite_test.cpp
   stb_image_impl.cpp
   unreal_export_test.cpp
 )
