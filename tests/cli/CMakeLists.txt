@@ -321,3 +321,23 @@ sky_cli_test(export_unreal_unwritable 1 "/nonexistent-skyeditor-dir/sky\\.t3d: .
 sky_cli_test(export_bad_preset 1 "broken\\.json: error: /mie/g" -- ${SKY_BIN} export ${SKY_CLI_DATA}/broken.json --format unreal)
 sky_cli_test(export_needs_format 2 "--format.*required" -- ${SKY_BIN} export builtin:earth-clear)
 sky_cli_test(export_unknown_format 2 "--format" -- ${SKY_BIN} export builtin:earth-clear --format unity)
+
+# Exit codes of every command (docs/cli.md: 0 ok, 1 failure, 2 bad command line) where the cases above
+# leave one out: --help of each command; presets' usage errors; the GL commands without an OpenGL context
+# (each says so and exits 1, before writing anything). No ';' in the bash -c lines: CMake would split there.
+foreach(command report export-sh export)
+  sky_cli_test(${command}_help 0 "^Usage: skyeditor ${command}" -- ${SKY_BIN} ${command} --help)
+endforeach()
+sky_cli_test(presets_unknown_option 2 "--frobnicate" -- ${SKY_BIN} presets --frobnicate)
+sky_cli_test(presets_extra_argument 2 "extra" -- ${SKY_BIN} presets extra)
+sky_cli_test(bench_without_context 1 "^skyeditor bench: no OpenGL context"
+  -- env ${SKY_NO_EGL} ${SKY_BIN} bench builtin:earth-clear --width 8 --height 4 --frames 1)
+sky_cli_test(test_without_context 1 "^skyeditor test: no OpenGL context" "!passed"
+  -- env ${SKY_NO_EGL} ${SKY_BIN} test builtin:earth-clear --baseline /nonexistent-skyeditor-dir)
+sky_cli_test(export_sh_without_context 1 "^skyeditor export-sh: no OpenGL context" "!skyeditor-sh-irradiance"
+  -- env ${SKY_NO_EGL} ${SKY_BIN} export-sh builtin:earth-clear --map-width 16)
+sky_cli_test(report_without_context 1 "^skyeditor report: no OpenGL context"
+  -- bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && code=0 && env ${SKY_NO_EGL} \"$0\" report builtin:earth-clear --no-lut --view-samples 4 --light-samples 0 --width 16 --height 16 -o $d/r || code=$? && [ ! -e $d/r/report.csv ] && exit $code" ${SKY_BIN})
+set_tests_properties(cli.bench_without_context cli.test_without_context cli.export_sh_without_context
+                     cli.report_without_context PROPERTIES LABELS "cli;gl"
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
