@@ -341,3 +341,12 @@ sky_cli_test(report_without_context 1 "^skyeditor report: no OpenGL context"
 set_tests_properties(cli.bench_without_context cli.test_without_context cli.export_sh_without_context
                      cli.report_without_context PROPERTIES LABELS "cli;gl"
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+
+# docs/cli.md has a section and an example for every subcommand --help lists (tests/cli/docs_check.sh); the
+# check fails when one example is missing.
+add_test(NAME cli.docs_cover_every_command
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh" ${SKY_BIN} "${PROJECT_SOURCE_DIR}/docs/cli.md")
+add_test(NAME cli.docs_check_detects_a_missing_example
+         COMMAND bash "${SKY_EXPECT}" 1 "^FAIL: no example of skyeditor export-sh$" "!FAIL: no section"
+                 -- bash "${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh" ${SKY_BIN} "${PROJECT_SOURCE_DIR}/docs/cli.md" export-sh)
+set_tests_properties(cli.docs_cover_every_command cli.docs_check_detects_a_missing_example PROPERTIES LABELS cli)
