@@ -7,8 +7,7 @@
 # app/command.h (exit codes, output streams) is shared by the editor and the commands; it is header-only.
 find_package(tinyexr REQUIRED)
 
-# sky::analysis — measuring images and timings: the report's statistics, the error-against-time measurement,
-# GPU frame timing, the stability suite, the render-test image comparison and the CPU plot renderer.
+# sky::analysis — measuring: report statistics, error vs time, frame timing, stability suite, image diff, plot
 add_library(sky_analysis
   analysis/accuracy.cpp
   analysis/frame_timing.cpp
@@ -21,8 +20,7 @@ add_library(sky::analysis ALIAS sky_analysis)
 target_include_directories(sky_analysis PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_analysis PUBLIC sky::renderer glm::glm)
 
-# sky::io — what leaves skyeditor as files: image encoders (PNG, HDR, EXR), rendered-image and cube-map
-# captures, and the exports for engines (cube-map faces, SH irradiance, Unreal Engine's SkyAtmosphere).
+# sky::io — what leaves as files: image encoders, render and cube-map captures, SH and Unreal Engine exports.
 add_library(sky_io
   io/capture.cpp
   io/cube_capture.cpp
@@ -36,8 +34,7 @@ add_library(sky::io ALIAS sky_io)
 target_include_directories(sky_io PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_io PUBLIC sky::renderer glm::glm PRIVATE sky::presets tinyexr::tinyexr)
 
-# sky::editor_script — the editor's script parser and settings store (no window, no GL), for tests/app and
-# the fuzz targets.
+# sky::editor_script — the editor's script parser and settings store, without a window (tests, fuzz targets).
 add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp)
 add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
@@ -50,7 +47,7 @@ target_include_directories(sky_editor PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor PUBLIC sky::renderer
                                  PRIVATE sky::editor_script sky::analysis sky::io sky::presets sky::ui glfw)
 
-# sky::cli — the command line: global options, the subcommands (one file each) and their shared scene options.
+# sky::cli — the command line: global options, the subcommands (one file each), their shared scene options.
 add_library(sky_cli
   cli/bench_command.cpp
   cli/cli.cpp
@@ -67,7 +64,8 @@ add_library(sky::cli ALIAS sky_cli)
 target_include_directories(sky_cli PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(sky_cli PRIVATE SKY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sky_cli PUBLIC sky::renderer CLI11::CLI11
-                              PRIVATE sky::editor sky::analysis sky::io sky::presets nlohmann_json::nlohmann_json)
+                              PRIVATE sky::editor sky::analysis sky::io sky::presets
+                                      nlohmann_json::nlohmann_json)
 
 # skyeditor — the executable: the editor (no subcommand) or a subcommand, through sky::cli.
 add_executable(skyeditor main.cpp)
