@@ -107,7 +107,7 @@ TerrainSample SampleTerrain(const Terrain& terrain, double x_km, double z_km, do
   double sum_dz = 0.0;
   double norm = 0.0;
   for (int octave = 0; octave < kOctaves; ++octave) {
-    const double weight = cell_km > 0.0 ? Smoothstep(2.0, 4.0, 1.0 / (frequency * cell_km)) : 1.0;
+    const double weight = cell_km > 0.0 ? Smoothstep(1.0, 2.0, 1.0 / (frequency * cell_km)) : 1.0;
     if (weight > 0.0) {
       const NoiseValue n = GradientNoise(x_km * frequency, z_km * frequency, terrain.seed + 977u * octave);
       sum += weight * amplitude * n.value;
@@ -170,7 +170,7 @@ glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double
 }
 
 TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, double x0_km, double z0_km,
-                             double side_km, int resolution) {
+                             double side_km, int resolution, bool normals) {
   TerrainMesh mesh;
   const int n = std::max(resolution, 2);
   const double step = side_km / (n - 1);
@@ -181,7 +181,8 @@ TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, do
       const double x = x0_km - 0.5 * side_km + step * i;
       const double z = z0_km - 0.5 * side_km + step * j;
       mesh.positions.push_back(TerrainPoint(terrain, planet_radius_km, x, z));
-      mesh.normals.push_back(TerrainNormal(terrain, planet_radius_km, x, z));
+      mesh.normals.push_back(normals ? TerrainNormal(terrain, planet_radius_km, x, z)
+                                     : SurfaceDirection(planet_radius_km, x, z));
     }
   }
   constexpr int kGroupCells = 16;

@@ -38,8 +38,9 @@ struct TerrainSample {
 // ramp is 0 below -0.1, the line beyond +0.1 and the parabola joining them (C1): where the noise is
 // negative (about half of the planet) the terrain is the planet's ground itself, hills rise from there.
 // `cell_km` band-limits it for a grid of that cell size: octave o (wavelength feature / 2^o) is weighted by
-// smoothstep(2, 4, wavelength / cell), so a coarse grid never samples detail it cannot hold, and with every
-// octave gone the terrain is the bare sphere. cell 0: all detail.
+// smoothstep(1, 2, wavelength / cell), so a grid keeps what its samples can hold (two per wavelength) and
+// drops what they would alias; with every octave gone (cell >= feature) the terrain is the bare sphere.
+// cell 0: all detail.
 TerrainSample SampleTerrain(const Terrain& terrain, double x_km, double z_km, double cell_km = 0.0);
 double TerrainHeight(const Terrain& terrain, double x_km, double z_km);  // all detail
 
@@ -67,9 +68,10 @@ struct TerrainMesh {
 
 // A (resolution x resolution) vertex grid over the square of side `side_km` centred on terrain coordinates
 // (x0, z0), with all the terrain's detail (cell 0), in groups of 16 x 16 cells. The reference grids of the
-// level-of-detail tests. resolution >= 2.
+// level-of-detail tests. resolution >= 2. Without `normals`, every normal is the sphere's (cheaper, for tests
+// that need only where the surface is).
 TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, double x0_km, double z0_km,
-                             double side_km, int resolution);
+                             double side_km, int resolution, bool normals = true);
 
 // Where a ray meets a mesh: the distance and the normal the rasterizer interpolates there (the barycentric
 // blend of the hit triangle's vertex normals, normalised).

@@ -52,12 +52,30 @@ bool OutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dv
 }  // namespace
 
 double TerrainFinestCellKm(const Terrain& terrain) {
-  return std::max(terrain.feature_km / 256.0, terrain.max_height_km / 24.0);
+  return std::max(terrain.feature_km / 256.0, terrain.max_height_km / 48.0);
 }
 
 double TerrainLod::range_km(int level) const {
-  if (level >= top_level_) return std::numeric_limits<double>::infinity();
-  return kTerrainLodRange * kTerrainNodeCells * finest_cell_km_ * std::exp2(level);
+  if (level >= top_level_ || level < 0) return std::numeric_limits<double>::infinity();
+  return ranges_[static_cast<std::size_t>(level)];
+}
+
+void TerrainLod::ComputeRanges() {
+  // kTerrainLodRange node sides, and far enough beyond the finer level's range that a coarser node's
+  // vertices on a seam with the finer level are not morphing yet: a seam point lies within range(l-1) plus
+  // the diagonal of a level l-1 node's box (its side twice horizontally, the hills and the sphere's drop
+  // across it vertically, with a 20 % margin for boxes tilted around the planet), and the morph of level l
+  // starts at kTerrainMorphStart x range(l).
+  ranges_.assign(static_cast<std::size_t>(top_level_) + 1, std::numeric_limits<double>::infinity());
+  double previous_reach = 0.0;
+  for (int level = 0; level < top_level_; ++level) {
+    const double side = kTerrainNodeCells * finest_cell_km_ * std::exp2(level);
+    const double height = terrain_.max_height_km + side * side / (4.0 * radius_km_);
+    const double diagonal = 1.2 * std::sqrt(2.0 * side * side + height * height);
+    const double range = std::max(kTerrainLodRange * side, previous_reach / kTerrainMorphStart);
+    ranges_[static_cast<std::size_t>(level)] = range;
+    previous_reach = range + diagonal;
+  }
 }
 
 double TerrainLod::Coordinate(std::int64_t finest_index) const {
@@ -245,6 +263,7 @@ const TerrainMesh& TerrainLod::Build(const Terrain& terrain, double planet_radiu
            top_level_ < 26) {
       ++top_level_;
     }
+    ComputeRanges();
     configured_ = true;
   }
   ++build_;

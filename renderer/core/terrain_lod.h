@@ -32,14 +32,15 @@ struct TerrainView {
 
 // Each node is a grid of 16 x 16 cells; level l's nodes have side 16 L0 2^l (L0 the finest cell).
 inline constexpr int kTerrainNodeCells = 16;
-// A node of level l is drawn where its box comes within kTerrainLodRange node sides of the camera, and its
-// vertices morph into level l + 1's grid over the last (1 - kTerrainMorphStart) of that range.
+// A node of level l is drawn where its box comes within kTerrainLodRange node sides of the camera (more at
+// the finest levels of tall terrain, where the seams need it: TerrainLod::range_km), and its vertices
+// morph into level l + 1's grid over the last (1 - kTerrainMorphStart) of that range.
 inline constexpr double kTerrainLodRange = 4.0;
 inline constexpr double kTerrainMorphStart = 0.8;
 
-// The finest cell (km): 1/256 of the feature size (8 cells per wavelength of the finest octave), and no
-// less than 1/24 of the highest hill, so that a node's box stays within the range margin the morph needs
-// (docs/conventions.md).
+// The finest cell (km): 1/256 of the feature size (8 cells per wavelength of the finest octave: near hills'
+// silhouettes within 0.7 pixel of the full-detail surface at 1280 x 720), and no less than 1/48 of the
+// highest hill (which would otherwise stretch the finest levels' ranges).
 double TerrainFinestCellKm(const Terrain& terrain);
 
 // A drawn piece of the quadtree: a node and which of its quadrants (bit 0: low x low z, 1: high x low z,
@@ -83,11 +84,13 @@ class TerrainLod {
   const Node& GetNode(int level, std::int64_t i, std::int64_t j);
   void Append(int level, std::int64_t i, std::int64_t j, unsigned quadrants, const TerrainView& view);
   double Coordinate(std::int64_t finest_index) const;
+  void ComputeRanges();
 
   Terrain terrain_;
   double radius_km_ = 0.0;
   double finest_cell_km_ = 0.0;
   int top_level_ = 0;
+  std::vector<double> ranges_;  // per level below the top
   bool configured_ = false;
   std::unordered_map<std::uint64_t, Node> cache_;
   std::uint64_t build_ = 0;

@@ -180,7 +180,7 @@ TEST(TerrainLod, PiecesTileThePlanetOnce) {
   EXPECT_EQ(tested, 4000);
 }
 
-// The finest level is under a camera near the ground, none of it under one in orbit; the mesh stays
+// The finest level is in use for a camera near the ground, none of it for one in orbit; the mesh stays
 // bounded at every altitude.
 TEST(TerrainLod, DetailFollowsTheCamerasDistance) {
   const Terrain terrain;
@@ -195,17 +195,19 @@ TEST(TerrainLod, DetailFollowsTheCamerasDistance) {
       if (below.x >= p.x0 && below.x < p.x0 + p.side && below.y >= p.z0 && below.y < p.z0 + p.side)
         level_below = p.level;
     }
-    std::printf("camera %.2f km up: level below %d, coarsest %d of %d, %zu triangles\n", camera.position.y,
-                level_below, coarsest, lod.top_level(), lod.mesh().triangle_count());
+    std::printf("camera %.2f km up: level below %d, coarsest %d of %d, %zu triangles\n",
+                glm::length(camera.position - PlanetCenter(kEarthKm)) - kEarthKm, level_below, coarsest,
+                lod.top_level(), lod.mesh().triangle_count());
     EXPECT_LT(lod.mesh().triangle_count(), 150000u);
     EXPECT_GT(lod.mesh().triangle_count(), 0u);
-    if (camera.position.y < 3.0 && camera.pitch < 0.0) {
-      EXPECT_EQ(level_below, 0);  // (looking down: the ground below is in view)
+    int finest = 99;
+    for (const Piece& p : Pieces(lod)) finest = std::min(finest, p.level);
+    const double altitude = glm::length(camera.position - PlanetCenter(kEarthKm)) - kEarthKm;
+    if (altitude < 3.0) {
+      EXPECT_EQ(finest, 0);
     }
-    if (camera.position.y > 300.0) {
+    if (altitude > 300.0) {
       // The nearest ground is 400 km away: no level in use ends before it.
-      int finest = 99;
-      for (const Piece& p : Pieces(lod)) finest = std::min(finest, p.level);
       EXPECT_GT(lod.range_km(finest), 400.0 - terrain.max_height_km);
     }
   }

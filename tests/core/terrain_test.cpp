@@ -111,17 +111,17 @@ TEST(Terrain, DerivativesMatchFiniteDifferences) {
   EXPECT_GT(hills, 200);
 }
 
-// A grid keeps the octaves whose wavelength spans 4 of its cells or more and none under 2: a cell of
-// 1/128 of the feature keeps them all (the finest wavelength is 1/32), one of half the feature keeps
-// none, and the terrain is the bare sphere there; in between, detail is lost, not added.
+// A grid keeps the octaves whose wavelength spans 2 of its cells or more and none under 1: a cell of
+// 1/64 of the feature keeps them all (the finest wavelength is 1/32), one of the feature's size keeps none,
+// and the terrain is the bare sphere there; in between, detail is lost, not added.
 TEST(Terrain, BandLimitKeepsWhatAGridCanHold) {
   const Terrain t;
   double lost = 0.0;
   for (double x = -30; x <= 30; x += 0.37) {
     for (const double z : {-11.0, 2.5, 19.0}) {
-      EXPECT_EQ(SampleTerrain(t, x, z, t.feature_km / 128.0).height_km, TerrainHeight(t, x, z));
-      EXPECT_EQ(SampleTerrain(t, x, z, t.feature_km / 2.0).height_km, 0.0);
-      lost += std::abs(SampleTerrain(t, x, z, t.feature_km / 16.0).height_km - TerrainHeight(t, x, z));
+      EXPECT_EQ(SampleTerrain(t, x, z, t.feature_km / 64.0).height_km, TerrainHeight(t, x, z));
+      EXPECT_EQ(SampleTerrain(t, x, z, t.feature_km).height_km, 0.0);
+      lost += std::abs(SampleTerrain(t, x, z, t.feature_km / 8.0).height_km - TerrainHeight(t, x, z));
     }
   }
   EXPECT_GT(lost, 0.0);

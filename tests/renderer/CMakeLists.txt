@@ -19,3 +19,8 @@ gtest_discover_tests(sky_renderer_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS g
 # Again with Mesa capped at GL 3.3 (prefix gl33.), the version the renderer targets.
 gtest_discover_tests(sky_renderer_tests TEST_PREFIX gl33. EXTRA_ARGS --emulate-gl33 DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS gl SKIP_RETURN_CODE 77)
+
+# The terrain's level-of-detail silhouettes against a fine reference grid: CPU only (label core), once.
+add_executable(terrain_silhouette_tests terrain_silhouette_test.cpp)
+target_link_libraries(terrain_silhouette_tests PRIVATE sky::renderer sky::presets GTest::gtest GTest::gtest_main)
+gtest_discover_tests(terrain_silhouette_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
