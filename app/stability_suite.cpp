@@ -50,9 +50,21 @@ std::vector<StabilityCase> StabilitySuite() {
     core::Scene s = Base();
     s.atmosphere.mie.scattering_per_km = core::Rgb(1.0);  // ~220 km of horizontal path: optical depth > 200
     s.camera.pitch_deg = 0.0;
-    // 32 view samples under-resolve the first kilometres where the light comes from: RMSE 15 %; 128
-    // samples reach 1 % (docs/limitations.md).
-    suite.push_back(Case("dense-haze", "Mie scattering 1/km: optical depth above 100 along horizontal rays", s, 0.3));
+    // Was RMSE 15 % at 32 x 8 (a documented limitation up to 30 %) while the samples were spaced by distance
+    // and each step's density was its midpoint's; since they are placed by optical depth (issue 15): 0.21 %.
+    suite.push_back(
+        Case("dense-haze", "Mie scattering 1/km: optical depth above 100 along horizontal rays", s));
+  }
+  {
+    // Ground fog (issue 15): a Mie layer of 0.2 km scale height, 1/km at the ground (vertical optical depth
+    // 0.2, horizontal above 10), under Earth's Rayleigh air, the camera 20 m up in it, the sun at 20 degrees.
+    core::Scene s = Base();
+    s.atmosphere.mie.scattering_per_km = core::Rgb(1.0);
+    s.atmosphere.mie.scale_height_km = 0.2;
+    s.camera.position_km = {0.0, 0.02, 0.0};
+    s.sun.elevation_deg = 20.0;
+    suite.push_back(
+        Case("fog-layer", "A 0.2 km Mie fog layer of 1/km, camera 20 m up in it, sun at 20 degrees", s));
   }
   {
     core::Scene s = Base();

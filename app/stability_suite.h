@@ -23,10 +23,10 @@ struct StabilityCase {
 // any non-finite pixel).
 std::string StabilityStatus(const StabilityCase& stability_case, double rmse, int non_finite);
 
-// The suite (issue 6): a 0.001 km scale height, optical depth above 100 along the view (dense haze),
-// g = 0.999 toward and away from the sun, the sun at 0, -6 and -18 degrees, a camera on the ground,
-// inside the terrain, at the top of the atmosphere and far in space, a ray grazing the planet, a 1 km
-// and a 1e6 km planet, vacuum, a very bright sun at -10 EV and a dim one at +10 EV.
+// The suite (issue 6): a 0.001 km scale height, optical depth above 100 along the view (dense haze), a
+// ground fog layer (issue 15), g = 0.999 toward and away from the sun, the sun at 0, -6 and -18 degrees, a
+// camera on the ground, inside the terrain, at the top of the atmosphere and far in space, a ray grazing the
+// planet, a 1 km and a 1e6 km planet, vacuum, a very bright sun at -10 EV and a dim one at +10 EV.
 std::vector<StabilityCase> StabilitySuite();
 
 }  // namespace sky::app

@@ -73,6 +73,75 @@ vec3 Extinction(vec3 densities) {
          ozone_absorption.rgb * densities.z;
 }
 
+// 1 - exp(-x) for x >= 0 without cancellation: -expm1(-x), which GLSL lacks. Below 0.1 a Horner series
+// (its first omitted term, x^6 / 720, is below 2e-9 relative there); above it 1 - exp(-x) loses at most
+// 6e-8 / 0.095, about 6e-7 relative. Bounded for any x: 1 at x = inf, 0 at x = 0, never NaN for x >= 0.
+float OneMinusExp(float x) {
+  if (x < 0.1) return x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0)))));
+  return 1.0 - exp(-x);
+}
+
+vec3 OneMinusExp(vec3 x) { return vec3(OneMinusExp(x.r), OneMinusExp(x.g), OneMinusExp(x.b)); }
+
+// (1 - exp(-x)) / x for x >= 0, 1 at x = 0 and 0 at x = inf (no 0 / 0).
+float OneMinusExpOverX(float x) {
+  if (x < 0.1) return 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0))));
+  return (1.0 - exp(-x)) / x;
+}
+
+// The mean of exp(-h / H) over a step whose altitude runs from ha through hm (its middle) to hb.
+// With u in [-1, 1] along the step, h(u) = hm + (dh / 2) u + kappa u^2 (a ray's altitude is convex:
+// kappa = (ha + hb) / 2 - hm >= 0): for kappa = 0 the mean is exactly exp(-(hm - dh / 2) / H) (1 - e^-x) / x
+// with x = dh / H; to first order in kappa the curvature lowers it by the factor exp(-m2 kappa / H), m2 =
+// 1 + 2 / a^2 - 2 coth(a) / a (a = x / 2) the second moment of u under the linear profile, which goes
+// from 1/3 (a flat step: Simpson's weight) to 1 (a steep one: the chord through the ends). Measured on
+// grazing Earth paths (H = 8 km) against a fine quadrature: within 0.3 % for steps of up to 2.5 e-folds
+// and 0.2 scale heights of curvature, where the midpoint rule is 14 % off and the chord 14 % off.
+// The exponent's base is kept >= 0 (never overflows) and (1 - e^-x) / x is never 0 / 0: a density that
+// underflows stays 0, never NaN.
+float MeanExponential(float ha, float hm, float hb, float scale_height) {
+  float inv_h = 1.0 / max(scale_height, 1e-30);
+  float dh = abs(hb - ha);
+  float kappa = max(0.5 * (ha + hb) - hm, 0.0);
+  float x = dh * inv_h;
+  float a = 0.5 * x;
+  // One exp for e^-x, shared by (1 - e^-x) / x and coth(a) = (1 + e^-x) / (1 - e^-x); series where they
+  // cancel (below 0.1 and 0.5).
+  float e = exp(-x);
+  float ratio =
+      x < 0.1 ? 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0)))) : (1.0 - e) / x;
+  float m2 = a < 0.5 ? 1.0 / 3.0 + a * a * (2.0 / 45.0 - a * a * (4.0 / 945.0))
+                     : 1.0 + 2.0 * ((1.0 - e) - a * (1.0 + e)) / (a * a * (1.0 - e));
+  float low = max(hm - 0.5 * dh + m2 * kappa, 0.0);
+  return exp(-low * inv_h) * ratio;
+}
+
+// Mean relative densities (Rayleigh, Mie, ozone) over a step with altitudes ha, hm and hb at its start,
+// middle and end (clamped to [0, atmosphere height]): the exponentials by MeanExponential, exact for a
+// straight climb of any steepness; the ozone tent by Simpson's rule (exact unless a corner of the tent
+// lies inside the step).
+vec3 MeanDensities(float ha, float hm, float hb) {
+  float top = planet.y;
+  ha = clamp(ha, 0.0, top);
+  hm = clamp(hm, 0.0, top);
+  hb = clamp(hb, 0.0, top);
+  float rayleigh = MeanExponential(ha, hm, hb, rayleigh_scattering.w);
+#ifdef NO_MIE
+  float mie = 0.0;
+#else
+  float mie = MeanExponential(ha, hm, hb, mie_scattering.w);
+#endif
+#ifdef NO_OZONE
+  float ozone = 0.0;
+#else
+  float width = max(planet.z, 1e-30);
+  float peak = ozone_absorption.w;
+  float ozone = (max(0.0, 1.0 - abs(ha - peak) / width) + 4.0 * max(0.0, 1.0 - abs(hm - peak) / width) +
+                 max(0.0, 1.0 - abs(hb - peak) / width)) / 6.0;
+#endif
+  return vec3(rayleigh, mie, ozone);
+}
+
 // Phase functions (1/sr) of cos_theta between the view direction and the direction to the sun
 // (references.md): Rayleigh 3/(16 pi) (1 + c^2); Cornette–Shanks and Henyey–Greenstein.
 float RayleighPhase(float c) { return 3.0 / (16.0 * kPi) * (1.0 + c * c); }
@@ -95,6 +164,44 @@ vec3 TransmittanceToTopLut(float h, float mu);
 vec3 MultipleScatteringLut(float h, float mu_s);
 #endif
 
+// Optical depth (per channel) from a point at altitude h and radius r, b = dot(point - centre, direction),
+// along the ray to length_km (the top of the atmosphere), in m steps. The ray is split at its perigee
+// (t = -b, where it stops descending), so the altitude is monotone on each piece and the steps' mean
+// densities (MeanDensities, from the altitudes at a step's ends and middle) hold; each piece gets half the
+// steps (all of them when it is the only one), with boundaries dense near its lowest point, L (k / n)^2,
+// where the air is densest.
+vec3 LightOpticalDepth(float h, float r, float b, float length_km, int m) {
+  float perigee = clamp(-b, 0.0, length_km);
+  int descending = perigee > 0.0 && m > 1 ? m / 2 : 0;
+  vec3 depth = vec3(0.0);
+  // The descending piece [0, perigee], dense at its end.
+  float previous = 0.0;
+  float h_previous = h;
+  for (int i = 1; i <= descending; ++i) {
+    float v = float(descending - i) / float(descending);
+    float next = perigee * (1.0 - v * v);
+    float h_next = AltitudeAlong(h, r, b, next);
+    float h_mid = AltitudeAlong(h, r, b, 0.5 * (previous + next));
+    depth += Extinction(MeanDensities(h_previous, h_mid, h_next)) * (next - previous);
+    previous = next;
+    h_previous = h_next;
+  }
+  // The rising piece [start, length_km], dense at its start.
+  float start = previous;
+  float rising = length_km - start;
+  int n = m - descending;
+  for (int i = 1; i <= n; ++i) {
+    float v = float(i) / float(n);
+    float next = start + rising * v * v;
+    float h_next = AltitudeAlong(h, r, b, next);
+    float h_mid = AltitudeAlong(h, r, b, 0.5 * (previous + next));
+    depth += Extinction(MeanDensities(h_previous, h_mid, h_next)) * (next - previous);
+    previous = next;
+    h_previous = h_next;
+  }
+  return depth;
+}
+
 // Transmittance from a point at altitude h and radius r toward the sun, b = dot(point - centre, sun);
 // 0 in the planet's shadow.
 vec3 SunTransmittance(float h, float r, float b) {
@@ -108,18 +215,7 @@ vec3 SunTransmittance(float h, float r, float b) {
   float top_t0;
   float top_t1;
   SolveSphere(b, (h - planet.y) * (r + planet.x + planet.y), top_t0, top_t1);
-  // Segment boundaries L (k / M)^2: the densest air is at the start, by the sample point.
-  float length_km = max(top_t1, 0.0);
-  float m = float(samples.y);
-  float previous = 0.0;
-  vec3 depth = vec3(0.0);
-  for (int i = 0; i < samples.y; ++i) {
-    float v = float(i + 1) / m;
-    float next = length_km * v * v;
-    depth += Extinction(Densities(AltitudeAlong(h, r, b, 0.5 * (previous + next)))) * (next - previous);
-    previous = next;
-  }
-  return exp(-depth);
+  return exp(-LightOpticalDepth(h, r, b, max(top_t1, 0.0), samples.y));
 #else
   // LIGHT_MARCH off (light_samples = 0): the sun path is treated as unattenuated. A cheap
   // approximation that is wrong at sunset; only the planet's shadow is kept.
@@ -128,13 +224,12 @@ vec3 SunTransmittance(float h, float r, float b) {
 }
 
 // (1 - exp(-sigma dt)) / sigma: the analytic integral of a segment with constant extinction
-// (Hillaire 2015, "Physically based and unified volumetric rendering"), bounded for any optical
-// depth; a series where sigma dt is small, since 1 - exp(-x) cancels in float there.
+// (Hillaire 2015, "Physically based and unified volumetric rendering"), as dt (1 - e^-x) / x with x =
+// sigma dt (OneMinusExpOverX): no cancellation for a tiny x, 1 / sigma without overflow for x in the
+// thousands, dt at zero density (no 0 / 0).
 vec3 SegmentIntegral(vec3 sigma, float dt) {
-  vec3 x = sigma * dt;
-  vec3 series = dt * (1.0 - x * (0.5 - x / 6.0));
-  vec3 exact = (1.0 - exp(-x)) / max(sigma, vec3(1e-30));
-  return mix(exact, series, lessThan(x, vec3(1e-2)));
+  vec3 x = max(sigma * dt, vec3(0.0));
+  return dt * vec3(OneMinusExpOverX(x.r), OneMinusExpOverX(x.g), OneMinusExpOverX(x.b));
 }
 
 // The top (km) of the scattering layer: kScatteringLayerScaleHeights scale heights of the thickest
@@ -164,6 +259,42 @@ vec3 OpticalDepthAlong(float h0, float r0, float b, float t0, float t1) {
     depth += Extinction(Densities(max(AltitudeAlong(h0, r0, b, t), 0.0))) * dt;
   }
   return depth;
+}
+
+// The view march's sample placement (MarchView): cells of the first optical-depth estimate, and the
+// share of the segments placed by that estimate's transmittance drop (the rest by distance).
+const int kEstimateCells = 8;
+const float kOpticalDepthShare = 0.5;
+
+// A break point that is not on the ray (km).
+const float kNoBreak = 3.0e38;
+
+// The interval [t0, t1] (km) of a ray from radius r0 (altitude h0, b = dot(o, d), b_sun = dot(o, s),
+// d_dot_s = dot(d, s), o the camera minus the planet's centre) inside the planet's shadow: the cylinder of
+// the ground's radius behind the planet along the sun direction s. |o_perp + t d_perp|^2 = R^2 with
+// x_perp = x - (x.s) s: a t^2 + 2 b' t + c = 0, a = 1 - d_dot_s^2, b' = b - b_sun d_dot_s, and c =
+// |o|^2 - b_sun^2 - R^2 = h0 (r0 + R) - b_sun^2, which keeps float from cancelling r0^2 - R^2. False when
+// the ray misses the shadow.
+bool ShadowInterval(float b, float b_sun, float d_dot_s, float h0, float r0, out float t0, out float t1) {
+  t0 = 0.0;
+  t1 = 0.0;
+  float a = max(1.0 - d_dot_s * d_dot_s, 0.0);
+  if (a < 1e-8) return false;
+  float b_perp = b - b_sun * d_dot_s;
+  float c = h0 * (r0 + planet.x) - b_sun * b_sun;
+  float disc = b_perp * b_perp - a * c;
+  if (disc <= 0.0) return false;
+  float q = -b_perp - (b_perp >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+  float root0 = q / a;
+  float root1 = q != 0.0 ? c / q : root0;
+  t0 = min(root0, root1);
+  t1 = max(root0, root1);
+  // Only the part behind the planet, dot(p, s) = b_sun + t d_dot_s < 0, is in shadow (inside the cylinder
+  // on the sun's side the air is lit; between the two the ray passes through the planet).
+  if (d_dot_s < 0.0) t0 = max(t0, -b_sun / d_dot_s);
+  if (d_dot_s > 0.0) t1 = min(t1, -b_sun / d_dot_s);
+  if (d_dot_s == 0.0 && b_sun >= 0.0) return false;
+  return t1 > t0;
 }
 
 // What the view march returns: in-scattered radiance per unit of sun irradiance, the transmittance
@@ -241,20 +372,126 @@ ViewMarch MarchView(vec3 d, float t_limit) {
       quadratic = march_begin <= 0.0;
     }
     if (march_end > march_begin) {
+      // Break points inside the march: the perigee (the altitude stops falling, so each step's altitude
+      // is monotone) and where the ray enters or leaves the planet's shadow (ShadowInterval), sorted.
       float length_km = march_end - march_begin;
-      float n = float(samples.x);
-      float previous = 0.0;
-      for (int i = 0; i < samples.x; ++i) {
-        float u = float(i + 1) / n;
-        float next = length_km * (quadratic ? u * u : u);
+      float shadow_t0;
+      float shadow_t1;
+      bool shadowed = ShadowInterval(b, b_sun0, d_dot_s, h0, r0, shadow_t0, shadow_t1);
+      float breaks[3] = float[3](-b, shadowed ? shadow_t0 : -1.0, shadowed ? shadow_t1 : -1.0);
+      for (int k = 0; k < 3; ++k) {
+        if (!(breaks[k] > march_begin && breaks[k] < march_end)) breaks[k] = kNoBreak;
+      }
+      for (int k = 0; k < 2; ++k) {
+        for (int m = 0; m < 2 - k; ++m) {
+          float low = min(breaks[m], breaks[m + 1]);
+          breaks[m + 1] = max(breaks[m], breaks[m + 1]);
+          breaks[m] = low;
+        }
+      }
+      int break_count = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (breaks[k] < kNoBreak && break_count < samples.x - 1) ++break_count;
+      }
+      // A cheap first estimate of the optical depth along [march_begin, march_end]: kEstimateCells cells
+      // (quadratic from a camera inside, uniform from space) with the break points as extra nodes, each
+      // cell's extinction from MeanDensities at its ends and middle, one number per node (the largest
+      // channel). Only sunlit cells add to the transmittance drop below (none is lit: distance only).
+      float node_t[kEstimateCells + 4];
+      float node_w[kEstimateCells + 4];
+      int break_node[4];
+      node_t[0] = march_begin;
+      node_w[0] = 0.0;  // the lit transmittance drop so far, then the warp
+      int nodes = 1;
+      int next_break = 0;
+      float tau = 0.0;
+      float h_previous = max(AltitudeAlong(h0, r0, b, march_begin), 0.0);
+      for (int j = 1; j <= kEstimateCells; ++j) {
+        float u = float(j) / float(kEstimateCells);
+        float t_grid = j == kEstimateCells ? march_end : march_begin + length_km * (quadratic ? u * u : u);
+        for (int k = 0; k < 4; ++k) {
+          bool at_break = next_break < break_count && breaks[next_break] < t_grid;
+          if (!at_break && k > 0) break;
+          float t_node = at_break ? breaks[next_break] : t_grid;
+          if (at_break) break_node[next_break++] = nodes;
+          float t_mid = 0.5 * (t_node + node_t[nodes - 1]);
+          float h_node = max(AltitudeAlong(h0, r0, b, t_node), 0.0);
+          float h_mid = max(AltitudeAlong(h0, r0, b, t_mid), 0.0);
+          vec3 sigma_cell = Extinction(MeanDensities(h_previous, h_mid, h_node));
+          float sigma_least = min(min(sigma_cell.r, sigma_cell.g), sigma_cell.b);
+          float tau_next = tau + sigma_least * (t_node - node_t[nodes - 1]);
+          bool lit = !(shadowed && t_mid > shadow_t0 && t_mid < shadow_t1);
+          // e^-tau - e^-tau_next without cancellation: e^-tau (1 - e^-(tau_next - tau)).
+          node_w[nodes] = node_w[nodes - 1] + (lit ? exp(-tau) * OneMinusExp(tau_next - tau) : 0.0);
+          node_t[nodes] = t_node;
+          tau = tau_next;
+          h_previous = h_node;
+          ++nodes;
+          if (!at_break) break;
+        }
+      }
+      // The warp W(t) in [0, 1] whose equal steps are the segments: (1 - kOpticalDepthShare) of the
+      // distance warp (sqrt((t - t0) / L) from inside, (t - t0) / L from space, as before this placement)
+      // plus kOpticalDepthShare of the estimate's sunlit transmittance drop, the integral of e^-tau dtau
+      // over the lit cells, normalized: on an optically thin ray, the optical depth's share. W is linear
+      // in t within a cell.
+      float drop_total = node_w[nodes - 1];
+      for (int j = 0; j < nodes; ++j) {
+        float x = clamp((node_t[j] - march_begin) / length_km, 0.0, 1.0);
+        float distance_warp = quadratic ? sqrt(x) : x;
+        float drop = drop_total > 1e-30 ? node_w[j] / drop_total : distance_warp;
+        node_w[j] = mix(distance_warp, drop, kOpticalDepthShare);
+      }
+      node_w[nodes - 1] = 1.0;
+      break_node[break_count] = nodes - 1;
+      // The count per piece between break points: piece k ends at segment round(N W(break k)), at least
+      // one segment per piece; the segments of a piece are equal steps of W.
+      int piece = 0;
+      int piece_first = 0;  // segments before this piece
+      int first_rounded = int(floor(float(samples.x) * node_w[break_node[0]] + 0.5));
+      int piece_last = break_count > 0 ? clamp(first_rounded, 1, samples.x - break_count) : samples.x;
+      float piece_w0 = 0.0;
+      int cell = 0;
+      float previous = march_begin;
+      h_previous = max(AltitudeAlong(h0, r0, b, march_begin), 0.0);
+      for (int i = 1; i <= samples.x; ++i) {
+        if (i > piece_last) {
+          piece_w0 = node_w[break_node[piece]];
+          piece_first = piece_last;
+          ++piece;
+          int rounded = int(floor(float(samples.x) * node_w[break_node[piece]] + 0.5));
+          int latest = samples.x - break_count + piece;  // leaves one segment for each piece after this one
+          piece_last = piece < break_count ? clamp(rounded, piece_first + 1, latest) : samples.x;
+        }
+        float next;
+        if (i == piece_last) {
+          next = node_t[break_node[piece]];
+        } else {
+          float piece_w1 = node_w[break_node[piece]];
+          float target = mix(piece_w0, piece_w1, float(i - piece_first) / float(piece_last - piece_first));
+          while (cell < nodes - 2 && node_w[cell + 1] < target) ++cell;
+          float span = node_w[cell + 1] - node_w[cell];
+          float f = span > 0.0 ? clamp((target - node_w[cell]) / span, 0.0, 1.0) : 0.0;
+          next = mix(node_t[cell], node_t[cell + 1], f);
+        }
+        next = max(next, previous);
         float dt = next - previous;
-        float t = march_begin + 0.5 * (previous + next);
-        previous = next;
+        float h_next = max(AltitudeAlong(h0, r0, b, next), 0.0);
+        float t = 0.5 * (previous + next);
         float w = t * (t + 2.0 * b);
         float r = sqrt(max(r0 * r0 + w, 0.0));
         float h = max(h0 + w / max(r + r0, 1e-30), 0.0);
+        // The step's attenuation from its mean densities (MeanDensities), so a thick step through a
+        // changing density keeps its optical depth; its source (density x sun) at its midpoint, where
+        // the density and the sun's transmittance pair up. (With one constituent rho_mean (1 - e^-tau) /
+        // sigma_mean would be exact if the sun's transmittance were constant over the step; it is not at
+        // sunset and twilight, where rho x T_sun varies less than rho: measured worse there,
+        // docs/conventions.md.)
+        vec3 mean_densities = MeanDensities(h_previous, h, h_next);
+        vec3 sigma = Extinction(mean_densities);
         vec3 densities = Densities(h);
-        vec3 sigma = Extinction(densities);
+        previous = next;
+        h_previous = h_next;
         float b_sun = b_sun0 + t * d_dot_s;
         vec3 sun = SunTransmittance(h, max(r, ground_radius), b_sun);
         vec3 source = (rayleigh * densities.x + mie * densities.y) * sun;

@@ -1,5 +1,5 @@
 // Transmittance LUT pass: per texel (h, mu) of Bruneton's parameterization (lut_common.glsl), the
-// transmittance along the ray to the top of the atmosphere, exp(-optical depth), by the midpoint rule.
+// transmittance along the ray to the top of the atmosphere, exp(-optical depth), summed over segments.
 out vec4 frag_color;
 
 // Midpoint segments per piece of the ray: one piece from the lowest point upward, and for a ray that
@@ -8,17 +8,22 @@ out vec4 frag_color;
 const int kStepsPerPiece = 64;
 
 // Optical depth over [a, b] km along the ray (altitude h, radius r, b_ray = r mu), segment boundaries
-// dense near a (dense_at_a) or near b.
+// dense near a (dense_at_a) or near b; each segment's extinction from its mean densities
+// (MeanDensities, atmosphere_common.glsl: exponential across the step), so a segment across a thin,
+// dense layer keeps its optical depth. The altitude is monotone on each piece (split at the perigee).
 vec3 PieceDepth(float h, float r, float b_ray, float a, float b, bool dense_at_a) {
   vec3 depth = vec3(0.0);
   float length_km = b - a;
   float previous = dense_at_a ? a : b;
+  float h_previous = max(AltitudeAlong(h, r, b_ray, previous), 0.0);
   for (int i = 0; i < kStepsPerPiece; ++i) {
     float v = float(i + 1) / float(kStepsPerPiece);
     float next = dense_at_a ? a + length_km * v * v : b - length_km * v * v;
-    float mid = 0.5 * (previous + next);
-    depth += Extinction(Densities(AltitudeAlong(h, r, b_ray, mid))) * abs(next - previous);
+    float h_next = max(AltitudeAlong(h, r, b_ray, next), 0.0);
+    float h_mid = max(AltitudeAlong(h, r, b_ray, 0.5 * (previous + next)), 0.0);
+    depth += Extinction(MeanDensities(h_previous, h_mid, h_next)) * abs(next - previous);
     previous = next;
+    h_previous = h_next;
   }
   return depth;
 }

@@ -92,12 +92,13 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LutReferenceTest, ::testing::ValuesIn(test::Ref
 
 // Civil twilight (sun 6 degrees below the horizon): the sun's light reaches only air above the shadow, along
 // rays that graze the planet, where the transmittance LUT's values change fastest. Same tolerances.
-// Measured on llvmpipe: median 0.093 %, p95 1.33 % (the raymarch: 0.052 %, 0.149 %; the LUT method's
-// direct march 0.069 %, 0.151 %): the sky-view LUT's longitude steps (1.9 degrees opposite the sun)
-// blur the edge of the planet's shadow, where a few anti-solar probes 8 degrees up see 1e-6..1e-9 of
-// the day sky's radiance (errors of 1-3 %, and 44 % and 258 % on the two darkest). Deeper the
-// errors of both grow with the dark (sun at -10 degrees, 35 probes: lut 0.88 % / 9.8 %, raymarch
-// 0.30 % / 10.5 %), which this test leaves out. Held at 3x the measured figures.
+// Measured on llvmpipe: median 0.072 %, p95 1.31 % (before the view samples were placed by optical depth,
+// issue 15: 0.093 %, 1.33 %; the raymarch then 0.052 %, 0.149 %, the LUT method's direct march 0.069 %,
+// 0.151 %): the sky-view LUT's longitude steps (1.9 degrees opposite the sun) blur the edge of the planet's
+// shadow, where a few anti-solar probes 8 degrees up see 1e-6..1e-9 of the day sky's radiance (errors of
+// 1-3 %, and 44 % and 258 % on the two darkest). Deeper the errors of both grow with the dark (sun at -10
+// degrees, 35 probes: lut 0.88 % / 9.8 %, raymarch 0.30 % / 10.5 %), which this test leaves out. Held at 3x
+// the measured figures.
 TEST_F(GlTest, LutTwilightMatchesCpuReference) {
   core::Scene scene = LutSingleScattering(SkyOnly());
   scene.sun.elevation_deg = -6.0;
@@ -105,18 +106,19 @@ TEST_F(GlTest, LutTwilightMatchesCpuReference) {
   std::printf("lut, sun at -6 degrees: %d probes, median %.5f%%, p95 %.5f%%\n", stats.probes,
               100.0 * stats.median, 100.0 * stats.p95);
   EXPECT_GT(stats.probes, 20);
-  test::ExpectWithinMeasured(stats, {0.927e-3, 1.330e-2}, "lut twilight");
+  test::ExpectWithinMeasured(stats, {0.718e-3, 1.309e-2}, "lut twilight");
 }
 
 // The error against the reference falls as render.view_samples (the sky-view LUT's march) grows
 // (earth-sunset, single scattering); the 95th percentile, since the median is already at the LUTs'
 // floor with 8 samples (no light march to converge). Measured on llvmpipe, median (p95): 8 samples
-// 0.102 % (2.47 %), 32 (the default) 0.099 % (0.154 %), 128 0.045 % (0.105 %); each held at 3x.
+// 0.075 % (1.81 %), 32 (the default) 0.037 % (0.095 %), 128 0.027 % (0.075 %); each held at 3x (before the
+// samples were placed by optical depth, issue 15: 0.102 % (2.47 %), 0.099 % (0.154 %), 0.045 % (0.105 %)).
 TEST_F(GlTest, LutErrorFallsWithViewSamples) {
   core::Scene scene = LutSingleScattering(test::Builtin("earth-sunset"));
   std::vector<double> p95s;
   const std::pair<int, test::MeasuredError> steps[] = {
-      {8, {1.024e-3, 2.470e-2}}, {32, {0.990e-3, 1.541e-3}}, {128, {0.451e-3, 1.047e-3}}};
+      {8, {0.751e-3, 1.806e-2}}, {32, {0.366e-3, 0.950e-3}}, {128, {0.273e-3, 0.751e-3}}};
   for (const auto& [view_samples, measured] : steps) {
     scene.render.view_samples = view_samples;
     const ErrorStats stats = CompareWithReference(scene);
@@ -186,7 +188,7 @@ TEST_F(GlTest, LutPerspectiveMatchesCpuReference) {
   }
   std::printf("lut perspective: %zu probes, median %.5f%%, p95 %.5f%%\n", errors.size(),
               100.0 * Percentile(errors, 0.5), 100.0 * Percentile(errors, 0.95));
-  test::ExpectWithinMeasured({Percentile(errors, 0.5), Percentile(errors, 0.95), 0}, {3.49e-4, 9.29e-4},
+  test::ExpectWithinMeasured({Percentile(errors, 0.5), Percentile(errors, 0.95), 0}, {3.10e-4, 9.20e-4},
                              "lut perspective");
 }
 
@@ -210,7 +212,7 @@ TEST_F(GlTest, LutSkyViewSwitchIsSeamless) {
               scene.camera.position_km.y, 100.0 * Percentile(differences, 0.5),
               100.0 * Percentile(differences, 0.95));
   test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
-                             {4.63e-4, 2.703e-3}, "sky-view switch");
+                             {3.06e-4, 2.702e-3}, "sky-view switch");
   // Just above the switch the sky-view LUT is not built.
   scene.camera.position_km.y = kSkyViewMaxAltitudeFraction * top + 0.01;
   renderer.Render(scene, kWidth, kHeight, Projection::kEquirect);
@@ -489,7 +491,7 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   std::printf("terrain scene, lut vs raymarch: median %.4f%%, p95 %.4f%%\n",
               100.0 * Percentile(differences, 0.5), 100.0 * Percentile(differences, 0.95));
   test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
-                             {6.29e-4, 1.604e-3}, "lut terrain vs raymarch");
+                             {7.80e-4, 2.070e-3}, "lut terrain vs raymarch");
 }
 
 }  // namespace

@@ -85,37 +85,38 @@ void ExpectWithinMeasured(const ErrorStats& stats, const MeasuredError& measured
 }
 
 std::vector<NamedScene> ReferenceCases() {
-  // Measured figures (median, p95 as fractions): raymarch 256 x 64, then lut (single scattering).
+  // Measured figures (median, p95 as fractions): raymarch 256 x 64, then lut (single scattering), since the
+  // view samples are placed by optical depth with mean densities per step (issue 15).
   std::vector<NamedScene> cases;
   const auto add = [&](const std::string& name, const core::Scene& scene, MeasuredError raymarch,
                        MeasuredError lut) {
     cases.push_back({name, scene, raymarch, lut});
   };
-  add("earth-clear", Builtin("earth-clear"), {1.00e-4, 1.74e-4}, {2.19e-4, 7.53e-4});
-  add("earth-sunset", Builtin("earth-sunset"), {2.17e-4, 2.46e-4}, {4.60e-4, 1.046e-3});
-  add("earth-hazy", Builtin("earth-hazy"), {2.96e-4, 1.107e-3}, {1.541e-3, 1.744e-3});
-  add("mars", Builtin("mars"), {2.27e-4, 3.08e-4}, {3.11e-4, 1.685e-3});
+  add("earth-clear", Builtin("earth-clear"), {0.54e-5, 2.19e-5}, {1.302e-4, 6.669e-4});
+  add("earth-sunset", Builtin("earth-sunset"), {2.70e-5, 1.297e-4}, {3.293e-4, 8.146e-4});
+  add("earth-hazy", Builtin("earth-hazy"), {1.43e-5, 4.98e-5}, {1.714e-4, 1.0943e-3});
+  add("mars", Builtin("mars"), {0.06e-5, 1.70e-5}, {1.099e-4, 1.5662e-3});
   core::Scene sun_1 = SkyOnly();
   sun_1.sun.elevation_deg = 1.0;
-  add("sun_at_1deg", sun_1, {1.93e-4, 7.43e-4}, {8.66e-4, 1.156e-3});
+  add("sun_at_1deg", sun_1, {2.53e-5, 1.048e-4}, {3.947e-4, 9.532e-4});
   core::Scene sun_minus_2 = SkyOnly();
   sun_minus_2.sun.elevation_deg = -2.0;
-  add("sun_at_minus_2deg", sun_minus_2, {2.21e-4, 5.60e-4}, {7.29e-4, 1.159e-3});
+  add("sun_at_minus_2deg", sun_minus_2, {4.94e-5, 5.39e-5}, {6.198e-4, 1.5695e-3});
   core::Scene at_80km = SkyOnly();
   at_80km.camera.position_km = {0.0, 80.0, 0.0};
-  add("camera_at_80km", at_80km, {0.5e-5, 2.10e-4}, {0.5e-5, 2.17e-4});
+  add("camera_at_80km", at_80km, {0.49e-5, 2.13e-5}, {0.49e-5, 2.00e-5});
   core::Scene at_1000km = SkyOnly();
   at_1000km.camera.position_km = {0.0, 1000.0, 0.0};
-  add("camera_at_1000km", at_1000km, {1.69e-4, 1.91e-4}, {1.76e-4, 2.11e-4});
+  add("camera_at_1000km", at_1000km, {0.77e-5, 2.01e-5}, {0.64e-5, 2.05e-5});
   core::Scene mie_only = SkyOnly();
   mie_only.atmosphere.rayleigh.scattering_per_km = core::Rgb(0.0);
   mie_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  add("mie_only", mie_only, {0.35e-4, 0.69e-4}, {1.18e-4, 2.671e-3});
+  add("mie_only", mie_only, {0.02e-5, 5.55e-5}, {0.367e-4, 2.6843e-3});
   core::Scene rayleigh_only = SkyOnly();
   rayleigh_only.atmosphere.mie.scattering_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
   rayleigh_only.atmosphere.ozone.absorption_per_km = core::Rgb(0.0);
-  add("rayleigh_only", rayleigh_only, {0.96e-4, 1.38e-4}, {1.30e-4, 7.50e-4});
+  add("rayleigh_only", rayleigh_only, {0.03e-5, 2.92e-5}, {1.245e-4, 6.600e-4});
   return cases;
 }
 

@@ -41,8 +41,9 @@ class ReferenceTest : public GlTest, public ::testing::WithParamInterface<NamedS
 // Each case is held at 3x its measured error (test::Bound; the figures are in ReferenceCases,
 // tests/renderer/reference_support.cpp). What the GPU cannot match is the 1e-8 quadrature of the
 // reference: it computes in float32 (altitudes ~1e-4 km, sums of 256 segments) with a finite number of
-// segments (256 along the view, 64 toward the sun) sampled at their midpoints; that floor is 0.0005 %
-// to 0.03 % median here, so a 0.5 % change in any scattering term stands out.
+// segments (256 along the view, 64 toward the sun) with their mean densities and midpoint sources; that
+// floor is 0.00002 % to 0.005 % median here (0.0005 % to 0.03 % before the samples were placed by optical
+// depth, issue 15), so a 0.5 % change in any scattering term stands out.
 TEST_P(ReferenceTest, MatchesCpuReference) {
   const ErrorStats stats = CompareWithReference(HighSamples(GetParam().scene));
   std::printf("%s: %d probes, median %.5f%%, p95 %.5f%%\n", GetParam().name.c_str(), stats.probes,
@@ -55,10 +56,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(test::Refere
                          [](const auto& info) { return test::TestName(info.param.name); });
 
 // Error against the reference falls as the sample counts grow (earth-sunset: the light march
-// matters at a low sun), and each count stays near its measured error (median, p95): (8, 2) 31.8 %,
-// 47.4 %; (32, 8), the defaults, 1.60 %, 2.82 %; (128, 32) 0.095 %, 0.228 %. Held at 3x (the coarse
-// counts, whose error is the scheme's and not the float's, at 1.25x: a 0.5 % change of a term moves
-// them by about that much of their own size).
+// matters at a low sun), and each count stays near its measured error (median, p95): (8, 2) 4.59 %,
+// 17.6 %; (32, 8), the defaults, 0.0091 %, 0.126 %; (128, 32) 0.0092 %, 0.0375 %. Since the samples are
+// placed by optical depth (issue 15; before: 31.8 % / 1.60 % / 0.095 % median) the median reaches the
+// float32 floor at the defaults, so the 95th percentile is what falls with the counts. The coarse counts,
+// whose error is the scheme's and not the float's, are held at 1.25x of their figures both ways (a 0.5 %
+// change of a term moves them by about that much of their own size); the others at 3x (test::Bound).
 TEST_F(GlTest, ErrorFallsWithSamples) {
   core::Scene scene = Builtin("earth-sunset");
   scene.render.method = core::Method::kRaymarch;
@@ -66,25 +69,30 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
   struct Step {
     int view, light;
     test::MeasuredError measured;
-    double factor;
+    bool coarse;
   };
-  const Step steps[] = {{8, 2, {0.3183, 0.4741}, 1.25},
-                        {32, 8, {1.604e-2, 2.821e-2}, 1.25},
-                        {128, 32, {0.952e-3, 2.279e-3}, 3.0}};
-  std::vector<double> medians;
+  const Step steps[] = {{8, 2, {4.591e-2, 0.1760}, true},
+                        {32, 8, {0.91e-4, 1.258e-3}, false},
+                        {128, 32, {0.92e-4, 0.375e-3}, false}};
+  std::vector<double> p95s;
   for (const Step& step : steps) {
     scene.render.view_samples = step.view;
     scene.render.light_samples = step.light;
     const ErrorStats stats = CompareWithReference(scene);
     std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", step.view, step.light, 100.0 * stats.median,
                 100.0 * stats.p95);
-    medians.push_back(stats.median);
-    EXPECT_LE(stats.median, step.factor * step.measured.median) << step.view << " x " << step.light;
-    EXPECT_LE(stats.p95, step.factor * step.measured.p95) << step.view << " x " << step.light;
-    EXPECT_GE(stats.median, step.measured.median / step.factor) << step.view << " x " << step.light;
+    p95s.push_back(stats.p95);
+    if (step.coarse) {
+      EXPECT_LE(stats.median, 1.25 * step.measured.median) << step.view << " x " << step.light;
+      EXPECT_LE(stats.p95, 1.25 * step.measured.p95) << step.view << " x " << step.light;
+      EXPECT_GE(stats.median, step.measured.median / 1.25) << step.view << " x " << step.light;
+    } else {
+      test::ExpectWithinMeasured(stats, step.measured,
+                                 std::to_string(step.view) + " x " + std::to_string(step.light));
+    }
   }
-  EXPECT_GT(medians[0], medians[1]);
-  EXPECT_GT(medians[1], medians[2]);
+  EXPECT_GT(p95s[0], p95s[1]);
+  EXPECT_GT(p95s[1], p95s[2]);
 }
 
 class StiffTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
