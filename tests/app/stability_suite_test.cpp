@@ -69,8 +69,8 @@ TEST(StabilityStatus, ANonFinitePixelOrErrorFailsWhateverTheError) {
 
 TEST(StabilitySuite, NamedCasesWithMeaningfulBounds) {
   const std::vector<StabilityCase> suite = StabilitySuite();
-  // docs/cli.md lists 17 cases: two g = 0.999 views, three suns, two suns of extreme brightness, ...
-  EXPECT_EQ(suite.size(), 17u);
+  // docs/cli.md lists 18 cases: two g = 0.999 views, three suns, two suns of extreme brightness, a fog layer, ...
+  EXPECT_EQ(suite.size(), 18u);
   EXPECT_EQ(SuiteByName().size(), suite.size());
   for (const StabilityCase& stability_case : suite) {
     EXPECT_FALSE(stability_case.description.empty()) << stability_case.name;
@@ -92,7 +92,7 @@ TEST(StabilitySuite, EachSceneIsTheExtremeItNames) {
   for (const char* name : {"scale-height-1m", "dense-haze", "g-0.999-toward-sun", "g-0.999-away",
                            "sun-horizon", "sun-6deg", "sun-18deg", "camera-on-ground",
                            "camera-inside-terrain", "camera-top-of-atmosphere", "camera-far-in-space",
-                           "grazing-ray", "planet-1km", "planet-1e6km", "vacuum", "bright-sun", "dim-sun"}) {
+                           "grazing-ray", "planet-1km", "planet-1e6km", "vacuum", "bright-sun", "dim-sun", "fog-layer"}) {
     ASSERT_EQ(cases.count(name), 1u) << name;
   }
   const core::Atmosphere& thin = cases["scale-height-1m"].scene.atmosphere;

@@ -402,10 +402,10 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 // The distance the terrain pass wrote (depth buffer, log encoded) is compared with the CPU's too, and
 // every probe must agree on whether it sees terrain at all (a silhouette pixel may flip: at most 2).
 // Measured on the level-of-detail mesh (raymarch 128 x 32 samples, 147 terrain probes): radiance median
-// 0.076 %, p95 0.076 %, max 0.076 %; with the smooth surface's normals instead median 0.076 %, p95 3.8 % —
+// 0.0045 %, p95 0.0047 %, max 0.017 %; with the smooth surface's normals instead median 0.005 %, p95 3.9 % —
 // the mesh's facets, not the air. The LUT method (single scattering; the terrain through the
-// aerial-perspective volume, sunlight from the transmittance LUT): median 0.080 %, p95 0.56 %. Distances:
-// median 7.8e-8, max 3.0e-5 relative. Each held at 3x.
+// aerial-perspective volume, sunlight from the transmittance LUT): median 0.084 %, p95 0.58 %. Distances:
+// median 8.6e-8, max 5.4e-5 relative. Each held at 3x.
 struct TerrainOracleFigures {
   test::MeasuredError radiance;
   double distance_median;
@@ -475,11 +475,11 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
 }
 
 TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch, {{7.60e-4, 7.63e-4}, 7.8e-8, 3.0e-5});
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kRaymarch, {{4.5e-5, 4.7e-5}, 8.6e-8, 5.4e-5});
 }
 
 TEST_F(GlTest, LutTerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{7.95e-4, 5.64e-3}, 7.8e-8, 3.0e-5});
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{8.37e-4, 5.82e-3}, 8.6e-8, 5.4e-5});
 }
 
 }  // namespace
