@@ -13,11 +13,16 @@ target_link_libraries(sky_report PUBLIC glm::glm)
 add_library(sky_plot plot.cpp)
 target_include_directories(sky_plot PUBLIC "${PROJECT_SOURCE_DIR}")
 
+# Sequences: sweeps of one field and their frame names (pure), a library so tests/app test them.
+add_library(sky_sweep sweep.cpp)
+target_include_directories(sky_sweep PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_sweep PUBLIC sky::presets)
+
 # The editor's script parser and settings store (no window, no GL), a library so tests/app and the
 # fuzz targets reach them.
 add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui sky_sweep PRIVATE nlohmann_json::nlohmann_json)
 
 # What pipelines outside the editor use, pure (no GL, no files): the render-test image comparison, cube-map
 # faces, spherical-harmonic irradiance and the Unreal Engine export. A library so tests/app and the golden
@@ -45,12 +50,14 @@ add_executable(skyeditor
   scene_options.cpp
   sh_export.cpp
   stability_suite.cpp
+  sweep_command.cpp
+  sweep_render.cpp
   test_command.cpp
   validate_command.cpp
 )
 target_include_directories(skyeditor PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(skyeditor PRIVATE SKY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(skyeditor PRIVATE sky_editor_script sky::presets sky::renderer sky::ui sky_image_io sky_pipeline sky_report sky_plot CLI11::CLI11
+target_link_libraries(skyeditor PRIVATE sky_editor_script sky_sweep sky::presets sky::renderer sky::ui sky_image_io sky_pipeline sky_report sky_plot CLI11::CLI11
                                         nlohmann_json::nlohmann_json glfw)
 # run.sh runs build/skyeditor: keep the binary at the top of the build tree.
 set_target_properties(skyeditor PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "app/capture.h"
-#include "app/cube_capture.h"
 #include "app/command.h"
+#include "app/cube_capture.h"
 #include "app/image_io.h"
 #include "app/scene_options.h"
+#include "app/sweep_command.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/sky_renderer.h"
 
@@ -23,6 +24,7 @@ struct RenderOptions : SceneOptions {
   std::string preset;
   std::string output;
   std::string cube_layout = "cross";
+  std::string sweep;  // --sweep POINTER=FROM:TO:COUNT: a sequence (app/sweep_command.h)
   bool height_given = false;
 };
 
@@ -40,6 +42,8 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     return kExitFailure;
   };
 
+  if (!options.sweep.empty())
+    return RunSweepRender(options.preset, options, options.sweep, options.output, context);
   if (!CheckSceneSize("render", options, context)) return kExitUsage;
   const std::optional<ImageFormat> format = ImageFormatFromPath(options.output);
   if (!format) return fail(options.output + ": unknown image extension (use .png, .hdr or .exr)");
@@ -146,6 +150,12 @@ Command RegisterRenderCommand(CLI::App& root) {
                    "OUT_py, OUT_ny, OUT_pz, OUT_nz)")
       ->check(CLI::IsMember({"cross", "faces"}))
       ->capture_default_str();
+  command
+      ->add_option(
+          "--sweep", options->sweep,
+          "Render a sequence: COUNT evenly spaced values of a numeric field (or /sun/time_of_day_h), "
+          "ends included, one image each; OUT needs one printf-style index, e.g. 'frames/sky_%04d.png'")
+      ->type_name("POINTER=FROM:TO:COUNT");
   command->footer(
       "Terrain is drawn in perspective images only. Exit codes: 0 written, 1 the render or the "
       "write failed (nothing is written), 2 bad command line.");

@@ -13,6 +13,7 @@
 #include "presets/file_reader.h"
 #include "presets/json_reader.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/core/sun_arc.h"
 
 namespace sky::presets {
 using core::FieldDescriptor;
@@ -87,6 +88,14 @@ class DocumentReader {
         Unknown(PointerOf("", key));
         top_unknown[key] = value;
       }
+    }
+    // Presets written before the time-of-day arc was saved state neither of its fields: the arc is
+    // turned through their sun (morning side), so the time of day starts where the sun is
+    // (renderer/core/sun_arc.h; docs/presets.md). A file that states either keeps what it states.
+    const auto sun = doc.find("sun");
+    if (sun == doc.end() || !sun->is_object() ||
+        (!sun->contains("north_azimuth_deg") && !sun->contains("noon_elevation_deg"))) {
+      core::FitArcToSun(preset.scene.sun, /*afternoon=*/false);
     }
     // In the order ToJson writes them (sections first), so that a saved preset reads back equal.
     Json unknown = Json::object();

@@ -8,7 +8,7 @@ add_library(sky_ui
   field_edit.cpp
   frame_pacing.cpp
   inspector.cpp
-  sun_arc.cpp
+  sequence_panel.cpp
 )
 add_library(sky::ui ALIAS sky_ui)
 target_include_directories(sky_ui PUBLIC "${PROJECT_SOURCE_DIR}")

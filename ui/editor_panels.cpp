@@ -90,6 +90,7 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) intents.push_back({IntentType::kSaveAs, {}});
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) intents.push_back({IntentType::kScreenshot, {}});
+    if (state.show_sequence) ImGui::MenuItem("Render sequence...", nullptr, state.show_sequence);
     if (ImGui::BeginMenu("Export")) {
       const auto entry = [&](const char* label, FileDialogMode mode) {
         if (ImGui::MenuItem(label)) {

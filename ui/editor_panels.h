@@ -46,6 +46,7 @@ struct MenuState {
   bool* show_overlay = nullptr;
   bool* show_inspector = nullptr;
   bool* show_accuracy = nullptr;
+  bool* show_sequence = nullptr;  // File > Render sequence
   float* render_scale = nullptr;  // the viewport's resolution factor while interacting
 };
 

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string_view>
 
+#include "renderer/core/sun_arc.h"
 #include "ui/coefficient_color.h"
 #include "ui/field_edit.h"
-#include "ui/sun_arc.h"
 
 namespace sky::ui {
 namespace {
@@ -278,26 +278,33 @@ std::string ClockText(double hours) {
 }
 
 void TimeOfDay(core::Scene& scene, InspectorState& state, InspectorResult& result) {
-  double hours = TimeOfDayFromSun(scene.sun.elevation_deg, scene.sun.azimuth_deg, state.noon_elevation_deg);
+  double hours = core::TimeOfDay(scene.sun);
   const double min_hours = 0.0;
   const double max_hours = 24.0;
   const std::string text = ClockText(hours);
   if (ImGui::SliderScalar("time of day", ImGuiDataType_Double, &hours, &min_hours, &max_hours, text.c_str(),
                           ImGuiSliderFlags_NoInput)) {
-    const SunAngles sun = SunFromTimeOfDay(hours, state.noon_elevation_deg);
-    scene.sun.elevation_deg = sun.elevation_deg;
-    scene.sun.azimuth_deg = sun.azimuth_deg;
+    core::SetTimeOfDay(scene.sun, hours);
     result.changed = true;
-    result.merge_key = "/sun/time_of_day";
+    result.merge_key = std::string(kTimeOfDayMergeKey);
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) result.edit_finished = true;
   if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("Sweeps the sun along a daily arc: sunrise 6:00 east, noon south, sunset 18:00 west");
+    ImGui::SetTooltip(
+        "Moves the sun along its daily arc: sunrise 6:00 at north + 90 deg, noon at north + 180 deg at the\n"
+        "noon elevation, sunset 18:00. Moving the sun by hand turns the arc through it (north moves).");
   }
-  const double min_noon = 1.0;
-  const double max_noon = 90.0;
-  ImGui::SliderScalar("noon elevation", ImGuiDataType_Double, &state.noon_elevation_deg, &min_noon, &max_noon,
-                      "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::SmallButton(state.playing ? "Pause" : "Play")) state.playing = !state.playing;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Play the time of day at the speed beside (one undo step per run)");
+  ImGui::SameLine();
+  const double min_speed = kMinHoursPerSecond;
+  const double max_speed = kMaxHoursPerSecond;
+  ImGui::SetNextItemWidth(
+      std::max(60.0f, ImGui::CalcItemWidth() - ImGui::GetItemRectSize().x - ImGui::GetStyle().ItemSpacing.x));
+  ImGui::SliderScalar("speed", ImGuiDataType_Double, &state.hours_per_second, &min_speed, &max_speed,
+                      "%.3g h/s", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hours of the day per second of playing");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "renderer/core/scene.h"
@@ -12,8 +13,15 @@
 
 namespace sky::ui {
 
+// The merge key of time-of-day edits (the slider and playing): consecutive ones are one undo step.
+inline constexpr std::string_view kTimeOfDayMergeKey = "/sun/time_of_day";
+// The range of the time-of-day playing speed, in hours of the day per second.
+inline constexpr double kMinHoursPerSecond = 0.01;
+inline constexpr double kMaxHoursPerSecond = 24.0;
+
 struct InspectorState {
-  double noon_elevation_deg = 60.0;  // the time-of-day arc's highest elevation
+  bool playing = false;              // the time of day plays (the app advances it each frame)
+  double hours_per_second = 1.0;     // its speed, in [kMinHoursPerSecond, kMaxHoursPerSecond]
   bool expand_all = false;           // open every section this frame ("Expand all", and tests)
 };
 

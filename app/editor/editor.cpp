@@ -29,12 +29,14 @@
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
 #include "app/image_io.h"
+#include "app/sweep_render.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
 #include "presets/file_reader.h"
 #include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/core/sun_arc.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/query.h"
 #include "renderer/gl/readback.h"
@@ -47,6 +49,7 @@
 #include "ui/editor_panels.h"
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
+#include "ui/sequence_panel.h"
 
 namespace sky::app {
 namespace {
@@ -146,8 +149,16 @@ class Editor final : public EditorActions {
   std::string MeasureAccuracy() override;
   bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
   std::string ApplyCheapest(double budget) override;
+  std::string SetTimeOfDay(double hours) override;
+  void PlayTimeOfDay(double hours_per_second) override;
+  void PauseTimeOfDay() override;
+  std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
+                             int height) override;
+  bool RenderingSequence() const override { return sequence_ != nullptr; }
 
  private:
+  void PlayFrame();
+  void SequenceFrame();
   void Start();
   void Shutdown();
   void SaveLayout();  // ImGui's window layout to imgui.ini in the settings folder
@@ -199,6 +210,8 @@ class Editor final : public EditorActions {
   bool looking_ = false;
   bool dragging_sun_ = false;
   bool flying_ = false;
+  bool was_playing_ = false;
+  double frame_dt_s_ = 0.0;  // the last frame's duration (at most 0.1 s): flying and playing
 
   std::optional<core::Scene> rendered_scene_;
   int rendered_width_ = 0;
@@ -224,6 +237,12 @@ class Editor final : public EditorActions {
   ui::AccuracyView accuracy_view_;
   ui::AccuracyPanelState accuracy_state_;
   bool show_accuracy_ = false;
+
+  // File > Render sequence: the sweep in progress (one frame per editor frame) and its window.
+  std::unique_ptr<SweepRender> sequence_;
+  ui::SequencePanelState sequence_state_;
+  ui::SequenceView sequence_view_;
+  bool show_sequence_ = false;
 
   std::string window_shot_;        // the next frame, UI included, goes to this PNG
   std::string window_shot_error_;  // why the last one failed, until a script reports it
@@ -331,7 +350,92 @@ std::string Editor::DefaultSaveDirectory() const {
   return std::filesystem::current_path(error).string();
 }
 
-void Editor::Commit(const core::Scene& scene, const std::string& merge_key) { document_.Edit(scene, merge_key); }
+// Every edit keeps the sun on its time-of-day arc (renderer/core/sun_arc.h): a moved sun turns the
+// arc, a changed arc moves the sun to the same time on it.
+void Editor::Commit(const core::Scene& scene, const std::string& merge_key) {
+  core::Scene kept = scene;
+  core::KeepSunOnArc(document_.scene().sun, kept.sun);
+  document_.Edit(kept, merge_key);
+}
+
+std::string Editor::SetTimeOfDay(double hours) {
+  if (!(hours >= 0.0 && hours <= 24.0)) return "time of day: expected hours in [0, 24]";
+  core::Scene scene = document_.scene();
+  core::SetTimeOfDay(scene.sun, hours);
+  Commit(scene, {});
+  return {};
+}
+
+void Editor::PlayTimeOfDay(double hours_per_second) {
+  inspector_state_.hours_per_second =
+      std::clamp(hours_per_second, ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond);
+  inspector_state_.playing = true;
+}
+
+void Editor::PauseTimeOfDay() {
+  inspector_state_.playing = false;
+  document_.EndEdit();
+}
+
+std::string Editor::RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+                                   int height) {
+  const auto fail = [this](const std::string& message) {
+    Status("sequence not started: " + message, true);
+    return message;
+  };
+  const SweepParse sweep = ParseSweep(sweep_text);
+  if (!sweep.sweep) return fail(sweep.error);
+  if (std::string error = CheckFramePattern(pattern); !error.empty()) return fail(error);
+  if (!ImageFormatFromPath(pattern))
+    return fail("\"" + pattern + "\": unknown image extension (use .png, .hdr or .exr)");
+  if (std::string error = render::CheckRenderSize(width, height); !error.empty()) return fail(error);
+  presets::Preset preset = CurrentPreset();
+  sequence_ = std::make_unique<SweepRender>(preset, *sweep.sweep, pattern, width, height,
+                                            render::Projection::kPerspective);
+  sequence_view_ = {true, 0, sequence_->count(), {}};
+  Status("rendering a sequence: " + std::to_string(sequence_->count()) + " frames " + pattern);
+  return {};
+}
+
+// One frame of the sequence in progress per editor frame, on the capture renderer (its LUTs carry
+// over from frame to frame).
+void Editor::SequenceFrame() {
+  if (!sequence_) return;
+  SweepFrame frame;
+  try {
+    frame = sequence_->Step(CaptureRenderer());
+  } catch (const std::exception& error) {
+    frame.error = error.what();
+  }
+  sequence_view_.done = sequence_->done();
+  sequence_view_.last = sequence_->Progress(frame);
+  if (!frame.error.empty()) {
+    Status("sequence stopped: " + sequence_view_.last, true);
+    sequence_.reset();
+    sequence_view_.running = false;
+  } else if (sequence_->Done()) {
+    Status("sequence: " + std::to_string(sequence_->count()) + " frames, last " + frame.path);
+    sequence_.reset();
+    sequence_view_.running = false;
+  } else {
+    Status(sequence_view_.last);
+  }
+}
+
+// Playing the time of day: the sun advances by the frame's time at the inspector's speed; one run
+// of playing is one undo step.
+void Editor::PlayFrame() {
+  if (!inspector_state_.playing) {
+    if (was_playing_) document_.EndEdit();
+    was_playing_ = false;
+    return;
+  }
+  was_playing_ = true;
+  core::Scene scene = document_.scene();
+  core::SetTimeOfDay(scene.sun, core::AdvanceTimeOfDay(core::TimeOfDay(scene.sun), frame_dt_s_,
+                                                       inspector_state_.hours_per_second));
+  Commit(scene, std::string(ui::kTimeOfDayMergeKey));
+}
 
 std::string Editor::Open(const std::string& preset) {
   const presets::LoadResult loaded = presets::LoadPreset(preset);
@@ -606,6 +710,7 @@ void Editor::HandleViewportInput() {
   // At most 0.1 s: the first frame after a wait for input does not fly the time it waited.
   const double dt = std::min(std::chrono::duration<double>(now - last_frame_).count(), 0.1);
   last_frame_ = now;
+  frame_dt_s_ = dt;
 
   // Mouse: right-drag looks, Ctrl + left-drag moves the sun, the wheel scales the flying speed.
   const bool mouse_free = !io.WantCaptureMouse;
@@ -819,10 +924,12 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
 void Editor::Frame() {
   // An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
   const bool interactive = options_.frames == 0 && !script_;
-  const bool held = ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_;
-  const double wait_s = ui::WaitTimeoutS({.busy = !interactive || !idle_ || held || accuracy_ || settle_frames_ > 0,
-                                          .full_size_pending = pacing_.full_size_pending(),
-                                          .seconds_until_full = pacing_.SecondsUntilFull(Now())});
+  const bool held =
+      ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_ || inspector_state_.playing;
+  const double wait_s = ui::WaitTimeoutS(
+      {.busy = !interactive || !idle_ || held || accuracy_ || sequence_ || settle_frames_ > 0,
+       .full_size_pending = pacing_.full_size_pending(),
+       .seconds_until_full = pacing_.SecondsUntilFull(Now())});
   if (wait_s > 0.0) {
     glfwWaitEventsTimeout(wait_s);
     settle_frames_ = 2;
@@ -849,6 +956,7 @@ void Editor::Frame() {
 
   HandleShortcuts();
   HandleViewportInput();
+  PlayFrame();
 
   std::vector<ui::Intent> intents;
   ui::MenuState menu;
@@ -861,6 +969,7 @@ void Editor::Frame() {
   menu.show_inspector = &show_inspector_;
   menu.render_scale = &render_scale_;
   menu.show_accuracy = &show_accuracy_;
+  menu.show_sequence = &show_sequence_;
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
 
@@ -896,6 +1005,24 @@ void Editor::Frame() {
         Status("accuracy measurement cancelled");
       }
       if (action.type == ui::AccuracyActionType::kApply) ApplyCheapest(accuracy_state_.budget_percent / 100.0);
+    }
+    ImGui::End();
+  }
+
+  SequenceFrame();
+  if (show_sequence_) {
+    ImGui::SetNextWindowSize(ImVec2(460.0f, 300.0f), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Render sequence", &show_sequence_)) {
+      const ui::SequenceAction action = ui::DrawSequencePanel(sequence_state_, sequence_view_);
+      if (action == ui::SequenceAction::kRender) {
+        RenderSequence(ui::SweepText(sequence_state_), sequence_state_.pattern, sequence_state_.width,
+                       sequence_state_.height);
+      }
+      if (action == ui::SequenceAction::kCancel && sequence_) {
+        Status("sequence cancelled after " + std::to_string(sequence_->done()) + " frames");
+        sequence_.reset();
+        sequence_view_.running = false;
+      }
     }
     ImGui::End();
   }
@@ -1013,7 +1140,7 @@ int Editor::Run() {
       exit_code_ = kExitFailure;
       break;
     }
-    if (script_ && pending_frames_ == 0 && !accuracy_) {
+    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

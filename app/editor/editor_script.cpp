@@ -7,16 +7,30 @@
 #include <optional>
 #include <sstream>
 
+#include "app/sweep.h"
 #include "presets/file_reader.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/core/sun_arc.h"
 #include "renderer/image_limits.h"
+#include "ui/inspector.h"
 
 namespace sky::app {
 namespace {
 
 // How a command's arguments are checked, beyond their number.
-enum class Form { kAny, kBoolean, kFrames, kPercent, kExport, kPipelineExport };
+enum class Form {
+  kAny,
+  kBoolean,
+  kFrames,
+  kPercent,
+  kExport,
+  kPipelineExport,
+  kHours,
+  kSpeed,
+  kSequence,
+  kNear
+};
 
 struct CommandSpec {
   std::size_t min_arguments;
@@ -45,6 +59,12 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"export", {3, 3, Form::kExport}},
       {"expect-fail", {1, 64, Form::kAny}},
       {"export-pipeline", {2, 3, Form::kPipelineExport}},
+      {"time-of-day", {1, 1, Form::kHours}},
+      {"expect-time-of-day", {1, 1, Form::kHours}},
+      {"play", {1, 1, Form::kSpeed}},
+      {"pause", {0, 0, Form::kAny}},
+      {"render-sequence", {4, 4, Form::kSequence}},
+      {"expect-near", {3, 3, Form::kNear}},
   };
   return commands;
 }
@@ -66,6 +86,17 @@ std::optional<double> Percent(std::string_view text) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value <= 0.0 ||
       value > 100.0) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// A finite decimal number in [min, max].
+std::optional<double> NumberInRange(std::string_view text, double min, double max) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) ||
+      value < min || value > max) {
     return std::nullopt;
   }
   return value;
@@ -114,6 +145,31 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
       for (const std::size_t i : {std::size_t{2}, std::size_t{3}}) {
         if (!DecimalInRange(w[i], 1, render::kMaxImageDimension)) {
           return command + ": the " + (i == 2 ? "width" : "height") + " must be a whole number from 1 to " +
+                 std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[i]);
+        }
+      }
+      return {};
+    case Form::kHours:
+      if (!NumberInRange(w[1], 0.0, 24.0))
+        return command + ": expected hours from 0 to 24, got " + Quoted(w[1]);
+      return {};
+    case Form::kSpeed:
+      if (!NumberInRange(w[1], ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond)) {
+        return command + ": expected a speed from " + core::FormatNumber(ui::kMinHoursPerSecond) + " to " +
+               core::FormatNumber(ui::kMaxHoursPerSecond) + " hours per second, got " + Quoted(w[1]);
+      }
+      return {};
+    case Form::kNear:  // expect-near POINTER VALUE TOLERANCE
+      if (!NumberInRange(w[2], -1e300, 1e300)) return command + ": expected a number, got " + Quoted(w[2]);
+      if (!NumberInRange(w[3], 0.0, 1e300))
+        return command + ": expected a tolerance >= 0, got " + Quoted(w[3]);
+      return {};
+    case Form::kSequence:  // render-sequence POINTER=FROM:TO:COUNT PATTERN WIDTH HEIGHT
+      if (const SweepParse sweep = ParseSweep(w[1]); !sweep.sweep) return command + ": " + sweep.error;
+      if (std::string error = CheckFramePattern(w[2]); !error.empty()) return command + ": " + error;
+      for (const std::size_t i : {std::size_t{3}, std::size_t{4}}) {
+        if (!DecimalInRange(w[i], 1, render::kMaxImageDimension)) {
+          return command + ": the " + (i == 3 ? "width" : "height") + " must be a whole number from 1 to " +
                  std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[i]);
         }
       }
@@ -276,6 +332,39 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
   }
   if (command == "export-pipeline") {  // export-pipeline cube|sh|unreal PATH [FACE_SIZE], checked above
     return editor.ExportPipeline(w[1], w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
+  }
+  if (command == "expect-near") {
+    const core::FieldDescriptor* field = core::FindField(w[1]);
+    if (field == nullptr || field->type != core::FieldType::kNumber) return w[1] + ": no such number field";
+    core::Scene scene = editor.document().scene();
+    const double actual = *field->number(scene);
+    if (!(std::abs(actual - *NumberInRange(w[2], -1e300, 1e300)) <= *NumberInRange(w[3], 0.0, 1e300))) {
+      return "expected " + w[1] + " = " + w[2] + " +- " + w[3] + ", got " + core::FormatNumber(actual);
+    }
+    return {};
+  }
+  if (command == "time-of-day") return editor.SetTimeOfDay(*NumberInRange(w[1], 0.0, 24.0));
+  if (command == "expect-time-of-day") {  // within half a minute
+    const double expected = *NumberInRange(w[1], 0.0, 24.0);
+    const double actual = core::TimeOfDay(editor.document().scene().sun);
+    const double difference = std::abs(std::remainder(actual - expected, 24.0));
+    if (difference > 0.5 / 60.0) {
+      return "expected time of day " + w[1] + " h, got " +
+             core::FormatNumber(std::round(actual * 1e4) / 1e4) + " h";
+    }
+    return {};
+  }
+  if (command == "render-sequence") {
+    return editor.RenderSequence(w[1], w[2], *DecimalInRange(w[3], 1, render::kMaxImageDimension),
+                                 *DecimalInRange(w[4], 1, render::kMaxImageDimension));
+  }
+  if (command == "play") {
+    editor.PlayTimeOfDay(*NumberInRange(w[1], ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond));
+    return {};
+  }
+  if (command == "pause") {
+    editor.PauseTimeOfDay();
+    return {};
   }
   if (command == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged
     const std::string before = DocumentJson(editor.document());

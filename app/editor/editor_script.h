@@ -41,6 +41,16 @@ class EditorActions {
   virtual std::string MeasureAccuracy() = 0;
   virtual bool MeasuringAccuracy() const = 0;
   virtual std::string ApplyCheapest(double budget) = 0;
+  // Time of day (renderer/core/sun_arc.h): the inspector's slider, Play (at hours of the day per
+  // second) and Pause.
+  virtual std::string SetTimeOfDay(double hours) = 0;
+  virtual void PlayTimeOfDay(double hours_per_second) = 0;
+  virtual void PauseTimeOfDay() = 0;
+  // File > Render sequence (app/sweep_render.h): `sweep` as `render --sweep` takes it, frames named by
+  // `pattern`, one frame per editor frame; the script waits until it is done. Returns a validation error.
+  virtual std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
+                                     int height) = 0;
+  virtual bool RenderingSequence() const = 0;
 };
 
 class EditorScript {

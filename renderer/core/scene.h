@@ -50,6 +50,10 @@ struct Sun {
   Rgb irradiance{1.0, 1.0, 1.0};  // spectral irradiance at the top of the atmosphere, per channel
   double angular_radius_deg = 0.2678;
   bool show_disk = true;
+  // The time-of-day arc (renderer/core/sun_arc.h); the renderer does not read them. By default north
+  // is at azimuth 180 and the noon sun at 30 deg: the default sun (30 deg, azimuth 0) is at 12:00.
+  double noon_elevation_deg = 30.0;
+  double north_azimuth_deg = 180.0;
   bool operator==(const Sun&) const = default;
 };
 

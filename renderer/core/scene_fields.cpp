@@ -136,6 +136,12 @@ constexpr std::array kFields{
     Number("/sun/angular_radius_deg", "deg", 0, 20, "Angular radius of the sun disk",
            [](Scene& s) { return &s.sun.angular_radius_deg; }),
     Boolean("/sun/show_disk", "Draw the sun disk", [](Scene& s) { return &s.sun.show_disk; }),
+    Number("/sun/noon_elevation_deg", "deg", 1, 90,
+           "Time of day: the sun's elevation at 12:00 (its daily arc's highest point; not rendered)",
+           [](Scene& s) { return &s.sun.noon_elevation_deg; }),
+    Number("/sun/north_azimuth_deg", "deg", -360, 360,
+           "Time of day: the azimuth of north (sunrise at north + 90, noon at north + 180; not rendered)",
+           [](Scene& s) { return &s.sun.north_azimuth_deg; }),
     // camera
     Vector(FieldType::kVector3, "/camera/position_km", "km", -1e7, 1e7,
            "Camera position relative to the sea-level origin on top of the planet (y up)",

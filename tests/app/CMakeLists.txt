@@ -12,8 +12,9 @@ sky_add_gtest(app_tests app
   ${PROJECT_SOURCE_DIR}/app/sh_export.cpp
   plot_test.cpp
   report_test.cpp
+  sweep_test.cpp
   stb_image_impl.cpp
 )
 find_package(tinyexr REQUIRED)
-target_link_libraries(app_tests PRIVATE sky_editor_script sky_image_io sky_pipeline sky_plot sky_report sky::renderer sky::presets nlohmann_json::nlohmann_json tinyexr::tinyexr)
+target_link_libraries(app_tests PRIVATE sky_editor_script sky_sweep sky_image_io sky_pipeline sky_plot sky_report sky::renderer sky::presets nlohmann_json::nlohmann_json tinyexr::tinyexr)
 target_compile_definitions(app_tests PRIVATE SKY_PLOT_EXAMPLE_PATH="${CMAKE_CURRENT_BINARY_DIR}/plot_example.png")

@@ -126,12 +126,27 @@ class FakeEditor : public EditorActions {
     pipeline_size = size;
     return {};
   }
+  std::string SetTimeOfDay(double hours) override {
+    time_of_day = hours;
+    return {};
+  }
+  void PlayTimeOfDay(double hours_per_second) override { speed = hours_per_second; }
+  void PauseTimeOfDay() override { speed = 0.0; }
+  std::string RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+                             int height) override {
+    sweep = sweep_text + " " + pattern + " " + std::to_string(width) + "x" + std::to_string(height);
+    return {};
+  }
+  bool RenderingSequence() const override { return false; }
 
   int frames = 0;
   int pipeline_size = 0;
   int exported_width = 0;
   int exported_height = 0;
   double budget_ = 0.0;
+  double time_of_day = -1.0;
+  double speed = 0.0;
+  std::string sweep;
 
  private:
   ui::Document document_;
@@ -157,6 +172,53 @@ TEST(EditorScript, RunsCheckedCommandsAndTurnsExceptionsIntoFailures) {
   EXPECT_EQ(script->Where(), "s.txt:5");
   EXPECT_EQ(script->Step(editor), "s.txt:6: failed: boom");
   EXPECT_TRUE(script->Done());
+}
+
+TEST(CheckScriptCommand, TimeOfDayArgumentsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand(Words("time-of-day 25")),
+            "time-of-day: expected hours from 0 to 24, got \"25\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-time-of-day noon")),
+            "expect-time-of-day: expected hours from 0 to 24, got \"noon\"");
+  EXPECT_EQ(CheckScriptCommand(Words("play 0")),
+            "play: expected a speed from 0.01 to 24 hours per second, got \"0\"");
+  EXPECT_NE(CheckScriptCommand(Words("pause now")).find("wrong number of arguments"), std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("time-of-day 17.5")), "");
+}
+
+TEST(EditorScript, TimeOfDayCommandsReachTheEditor) {
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt", "time-of-day 17.5\nplay 2\npause\nexpect-time-of-day 12\n", &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.time_of_day, 17.5);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.speed, 2.0);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.speed, 0.0);
+  EXPECT_EQ(script->Step(editor), "");  // the default scene's sun is at noon on its arc
+}
+
+TEST(CheckScriptCommand, RenderSequenceArgumentsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/gg=0:1:2 f_%d.png 64 32"))
+                .find("render-sequence: /mie/gg:"),
+            0u);
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:0 f_%d.png 64 32")),
+            "render-sequence: /mie/g: COUNT must be a whole number from 1 to 100000, got \"0\"");
+  EXPECT_NE(
+      CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:3 f.png 64 32")).find("exactly one frame index"),
+      std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:3 f_%d.png 64 0")),
+            "render-sequence: the height must be a whole number from 1 to 16384, got \"0\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail render-sequence /mie/g=0:0.5:3 f_%d.png 64 32")), "");
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt", "render-sequence /sun/time_of_day_h=6:18:13 out/f_%03d.png 64 32\n", &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.sweep, "/sun/time_of_day_h=6:18:13 out/f_%03d.png 64x32");
 }
 
 class ScratchFolder {

@@ -229,6 +229,34 @@ foreach(test IN LISTS sky_cli_tests)
 endforeach()
 
 
+# render --sweep (tests/cli/sweep_check.sh): frames, progress, LUT reuse, and the usage errors (exit 2,
+# naming the bad part, before any GL work or file).
+foreach(case sun atmosphere time_of_day)
+  add_test(NAME cli.render_sweep_${case} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sweep_check.sh" ${SKY_BIN} ${case})
+  set_tests_properties(cli.render_sweep_${case} PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
+endforeach()
+sky_cli_test(render_sweep_help 0 "--sweep POINTER=FROM:TO:COUNT" -- ${SKY_BIN} render --help)
+sky_cli_test(render_sweep_unknown_pointer 2 "^skyeditor render: --sweep: /mie/gg: is not a numeric preset field"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /mie/gg=0:1:3 -o "f_%d.png")
+sky_cli_test(render_sweep_not_a_number 2 "--sweep: /render/method: is not a number"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /render/method=0:1:3 -o "f_%d.png")
+sky_cli_test(render_sweep_out_of_range 2 "--sweep: /mie/g: TO 2 is outside the field's range \\[-0\\.999, 0\\.999\\]"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /mie/g=0:2:3 -o "f_%d.png")
+sky_cli_test(render_sweep_bad_count 2 "--sweep: /sun/elevation_deg: COUNT must be a whole number from 1 to 100000, got \"2.5\""
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2.5 -o "f_%d.png")
+sky_cli_test(render_sweep_missing_parts 2 "--sweep: \"/sun/elevation_deg=0:10\": expected FROM:TO:COUNT"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10 -o "f_%d.png")
+sky_cli_test(render_sweep_needs_index 2 "--sweep: -o \"f.png\": a sequence needs exactly one frame index"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2 -o f.png)
+sky_cli_test(render_sweep_bad_index 2 "--sweep: -o \"f_%s.png\": the frame index must be %d, %Nd or %0Nd"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2 -o "f_%s.png")
+sky_cli_test(render_sweep_two_indices 2 "found 2"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2 -o "f_%d_%d.png")
+sky_cli_test(render_sweep_bad_extension 2 "--sweep: -o \"f_%d.gif\": unknown image extension"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2 -o "f_%d.gif")
+sky_cli_test(render_sweep_no_cube 2 "--sweep: a sequence is perspective or equirect frames, not --projection cube"
+  -- ${SKY_BIN} render builtin:earth-clear --sweep /sun/elevation_deg=0:10:2 -o "f_%d.png" --projection cube)
+
 # --- Hostile input (tests/cli/hostile_check.sh): deep --set values, huge numbers, non-decimal integers,
 # image-size limits, non-regular files for every reader, script arguments outer and inside expect-fail,
 # NUL and UTF-16 text, a read-only -o target. Each case asserts the exit code and the message.

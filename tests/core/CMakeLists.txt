@@ -6,5 +6,6 @@ sky_add_gtest(core_tests core
   extreme_test.cpp
   terrain_test.cpp
   path_tracer_test.cpp
+  sun_arc_test.cpp
 )
 target_link_libraries(core_tests PRIVATE sky::core Boost::headers)

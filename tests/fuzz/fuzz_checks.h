@@ -104,6 +104,20 @@ class NullEditor : public app::EditorActions {
     if (size < 1 || size > 16384) problem = "export-pipeline size out of range";
     return {};
   }
+  std::string SetTimeOfDay(double hours) override {
+    if (!(hours >= 0.0 && hours <= 24.0)) problem = "time-of-day hours out of range";
+    return {};
+  }
+  void PlayTimeOfDay(double hours_per_second) override {
+    if (!(hours_per_second >= 0.01 && hours_per_second <= 24.0)) problem = "play speed out of range";
+  }
+  void PauseTimeOfDay() override {}
+  std::string RenderSequence(const std::string&, const std::string&, int width, int height) override {
+    if (width < 1 || width > 16384 || height < 1 || height > 16384)
+      problem = "render-sequence size out of range";
+    return {};
+  }
+  bool RenderingSequence() const override { return false; }
   std::string problem;
 
  private:

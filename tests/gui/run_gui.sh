@@ -2,6 +2,7 @@
 # Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
 #   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
 # Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt),
+# time_of_day (the time-of-day slider, play and arc, File > Render sequence: tests/gui/time_of_day_session.txt),
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
 # What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
@@ -44,6 +45,20 @@ case $case in
     [ -s session.json ] || fail "no saved preset"
     grep -q '"g": 0.7' session.json || fail "the saved preset does not hold the edit"
     ls skyeditor-*.png >/dev/null 2>&1 && fail "a named screenshot was written without F12"
+    ;;
+  time_of_day)
+    cp "$data/time_of_day_session.txt" .
+    "${xvfb[@]}" "$skyeditor" --size 320x180 --script time_of_day_session.txt || fail "editor exit code $?"
+    grep -q '"noon_elevation_deg": 60' tod.json || fail "the saved preset does not hold the noon elevation"
+    grep -q '"north_azimuth_deg": 106.008' tod.json || fail "the saved preset does not hold north"
+    for i in 00 01 02; do "$png_check" "frames/tod_$i.png" 64 36 || fail "frame $i"; done
+    [ ! -e frames/tod_03.png ] || fail "more frames than the count"
+    ls frames/*.gif >/dev/null 2>&1 && fail "a refused sequence wrote a frame"
+    cmp -s frames/tod_00.png frames/tod_02.png && fail "the frames of a time sweep are all the same"
+    # The editor's frames are the command line's, byte for byte.
+    "$skyeditor" render tod.json --sweep /sun/time_of_day_h=16:18:3 -o 'cli/tod_%02d.png' --width 64 --height 36 \
+      >/dev/null || fail "render --sweep"
+    for i in 00 01 02; do cmp -s "frames/tod_$i.png" "cli/tod_$i.png" || fail "frame $i differs from render --sweep"; done
     ;;
   pipeline)
     cp "$data/pipeline_session.txt" .

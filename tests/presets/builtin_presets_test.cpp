@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
+#include "renderer/core/sun_arc.h"
 #include "tests/presets/test_support.h"
 
 namespace sky::presets {
@@ -79,6 +81,23 @@ TEST(BuiltinPresets, EarthClearIsTheSceneDefaults) {
   const LoadResult loaded = LoadBuiltinPreset(kDefaultBuiltinPreset);
   ASSERT_TRUE(loaded.Ok()) << Dump(loaded.diagnostics);
   EXPECT_EQ(loaded.preset->scene, core::Scene{});
+}
+
+// The time of day agrees with every built-in: each sun lies on its arc, so the slider starts where
+// the sun is and a nudge moves it a quarter degree a minute (not 0 -> 131 deg as before issue 13).
+TEST(BuiltinPresets, EachSunLiesOnItsTimeOfDayArc) {
+  for (const BuiltinPresetInfo& info : ListBuiltinPresets()) {
+    const LoadResult loaded = LoadBuiltinPreset(info.name);
+    ASSERT_TRUE(loaded.Ok()) << info.name;
+    core::Sun sun = loaded.preset->scene.sun;
+    EXPECT_TRUE(core::OnArc(sun)) << info.name << " at " << core::TimeOfDay(sun) << " h";
+    const double azimuth = sun.azimuth_deg;
+    core::SetTimeOfDay(sun, core::TimeOfDay(sun) + 1.0 / 60.0);
+    EXPECT_NEAR(std::remainder(sun.azimuth_deg - azimuth, 360.0), 0.25, 1e-6) << info.name;
+  }
+  const LoadResult sunset = LoadBuiltinPreset("earth-sunset");
+  ASSERT_TRUE(sunset.Ok());
+  EXPECT_GT(core::TimeOfDay(sunset.preset->scene.sun), 17.0);  // an evening, stated in the file
 }
 
 TEST(BuiltinPresets, EachDiffersFromTheDefaultsWhereItsNameSays) {

@@ -175,8 +175,8 @@ TEST(ParsePreset, APresetWhoseSavedFormBreaksALimitIsRefusedAtLoad) {
   EXPECT_FALSE(many.Ok());
   EXPECT_NE(ErrorsOf(many).find("an object may have at most 256 keys once saved"), std::string::npos)
       << ErrorsOf(many);
-  // 250 unknown keys and the 6 fields of sun: 256, saved and reloaded fine.
-  ExpectSavesAndReloads(PresetText("\"sun\": {" + UnknownMembers(250, "1") + "}"));
+  // 248 unknown keys and the 8 fields of sun: 256, saved and reloaded fine.
+  ExpectSavesAndReloads(PresetText("\"sun\": {" + UnknownMembers(248, "1") + "}"));
 
   // A file just under the size limit whose saved form (every field written) is over it.
   std::string big = PresetText("\"description\": \"\"");

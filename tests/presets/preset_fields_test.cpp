@@ -51,6 +51,8 @@ constexpr SpecifiedRange kSpecifiedRanges[] = {
     {"/sun/azimuth_deg", -360, 360},
     {"/sun/irradiance", 0, 1e5},
     {"/sun/angular_radius_deg", 0, 20},
+    {"/sun/noon_elevation_deg", 1, 90},  // the time-of-day arc (issue 13)
+    {"/sun/north_azimuth_deg", -360, 360},
     {"/camera/position_km", -1e7, 1e7},
     {"/camera/yaw_deg", -360, 360},
     {"/camera/pitch_deg", -90, 90},
@@ -115,7 +117,7 @@ std::string ChannelPointer(const FieldDescriptor& field, int channel) {
 }
 
 TEST(SceneFields, CoverEveryFieldOfTheSceneOnce) {
-  EXPECT_EQ(SceneFields().size(), 33u);  // scene.h: 3 + 2 + 5 + 3 + 5 + 5 + 5 + 5 leaf fields
+  EXPECT_EQ(SceneFields().size(), 35u);  // scene.h: 3 + 2 + 5 + 3 + 7 + 5 + 5 + 5 leaf fields
   std::map<std::string_view, int> seen;
   for (const FieldDescriptor& field : SceneFields()) ++seen[field.pointer];
   for (const auto& [pointer, count] : seen) EXPECT_EQ(count, 1) << pointer;

@@ -2,6 +2,8 @@
 // every problem reported, parse positions, and the written layout.
 #include "presets/preset.h"
 
+#include "renderer/core/sun_arc.h"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -29,9 +31,37 @@ TEST(ParsePreset, MinimalSunsetTakesDefaultsForEverythingElse) {
   EXPECT_TRUE(result.diagnostics.empty()) << Dump(result.diagnostics);
   core::Scene expected;
   expected.sun.elevation_deg = 3.0;
+  // Without /sun/north_azimuth_deg the time-of-day arc is turned through the sun (a morning sun).
+  expected.sun.north_azimuth_deg = result.preset->scene.sun.north_azimuth_deg;
   EXPECT_EQ(result.preset->scene, expected);
+  EXPECT_TRUE(core::OnArc(result.preset->scene.sun));
+  EXPECT_LT(core::TimeOfDay(result.preset->scene.sun), 12.0);
   EXPECT_EQ(result.preset->name, "Untitled");
   EXPECT_EQ(result.preset->unknown_json, "");
+}
+
+// Files from before the time of day was saved: its arc passes through their sun, so the slider
+// starts where the sun is (it read 08:21 for a sun at azimuth 0 and swung it to 131 deg); a file that
+// states either field of the arc keeps what it states, sun on the arc or not.
+TEST(ParsePreset, OlderFilesGetATimeOfDayArcThroughTheirSun) {
+  for (const char* sun :
+       {R"("elevation_deg": 30, "azimuth_deg": 0)", R"("elevation_deg": 12, "azimuth_deg": 0)",
+        R"("elevation_deg": 25, "azimuth_deg": 30)", R"("elevation_deg": 75, "azimuth_deg": -40)",
+        R"("elevation_deg": -4, "azimuth_deg": 200)"}) {
+    const LoadResult result = ParsePreset(PresetText(std::string(R"("sun": {)") + sun + "}"));
+    ASSERT_TRUE(result.Ok()) << Dump(result.diagnostics);
+    EXPECT_TRUE(core::OnArc(result.preset->scene.sun)) << sun;
+  }
+  const LoadResult stated =
+      ParsePreset(PresetText(R"("sun": {"elevation_deg": 10, "azimuth_deg": 0, "north_azimuth_deg": 0})"));
+  ASSERT_TRUE(stated.Ok());
+  EXPECT_EQ(stated.preset->scene.sun.north_azimuth_deg, 0.0);
+  EXPECT_FALSE(core::OnArc(stated.preset->scene.sun));
+  const LoadResult noon =
+      ParsePreset(PresetText(R"("sun": {"elevation_deg": 50, "noon_elevation_deg": 20})"));
+  ASSERT_TRUE(noon.Ok());
+  EXPECT_EQ(noon.preset->scene.sun.noon_elevation_deg, 20.0);
+  EXPECT_EQ(noon.preset->scene.sun.north_azimuth_deg, core::Sun{}.north_azimuth_deg);
 }
 
 TEST(ParsePreset, EmptyPresetIsTheDefaultScene) {

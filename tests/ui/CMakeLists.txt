@@ -6,7 +6,6 @@ sky_add_gtest(ui_tests ui
   field_edit_test.cpp
   frame_pacing_test.cpp
   inspector_test.cpp
-  sun_arc_test.cpp
   undo_stack_test.cpp
 )
 target_link_libraries(ui_tests PRIVATE sky::ui sky::presets)
