@@ -6,6 +6,7 @@ add_library(sky_ui
   document.cpp
   editor_panels.cpp
   field_edit.cpp
+  file_names.cpp
   frame_pacing.cpp
   inspector.cpp
   sequence_panel.cpp

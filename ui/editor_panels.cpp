@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <string_view>
 
+#include "ui/file_names.h"
+
 namespace sky::ui {
 namespace {
 
@@ -24,6 +26,7 @@ bool Shown(FileDialogMode mode, const DirectoryEntry& entry) {
   if (mode == FileDialogMode::kExportEnvironment) return ext == ".hdr" || ext == ".exr";
   if (mode == FileDialogMode::kExportCubeMap) return ext == ".hdr" || ext == ".exr" || ext == ".png";
   if (mode == FileDialogMode::kExportUnreal) return ext == ".t3d" || ext == ".txt" || ext == ".py";
+  if (mode == FileDialogMode::kOpen) return IsPresetFileName(entry.name);  // not screenshot sidecars
   return ext == ".json";
 }
 
@@ -93,10 +96,9 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     if (state.show_sequence) ImGui::MenuItem("Render sequence...", nullptr, state.show_sequence);
     if (ImGui::BeginMenu("Export")) {
       const auto entry = [&](const char* label, FileDialogMode mode) {
-        if (ImGui::MenuItem(label)) {
-          dialog.mode = mode;
-          dialog.needs_listing = true;
-        }
+        // The folder and a name from the preset's, as Save As (it opened on an empty path before).
+        if (ImGui::MenuItem(label))
+          dialog.Open(mode, state.directory, SuggestedPath(mode, state.directory, state.name));
       };
       entry("Environment map (equirect)...", FileDialogMode::kExportEnvironment);
       entry("Cube map...", FileDialogMode::kExportCubeMap);
@@ -125,6 +127,10 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
         ImGui::SetTooltip("Viewport resolution while the scene changes; a still scene is redrawn at full size");
       }
     }
+    ImGui::EndMenu();
+  }
+  if (state.show_help && ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Controls and shortcuts", nullptr, state.show_help);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -215,6 +221,80 @@ std::vector<Intent> DrawFileDialog(FileDialogState& dialog) {
   }
   ImGui::EndPopup();
   return intents;
+}
+
+std::vector<Intent> DrawOverwriteDialog(const std::string& path) {
+  std::vector<Intent> intents;
+  constexpr const char* kId = "Replace the file?###overwrite";
+  if (!path.empty() && !ImGui::IsPopupOpen(kId)) ImGui::OpenPopup(kId);
+  if (!ImGui::BeginPopupModal(kId, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return intents;
+  ImGui::Text("%s already exists.", path.c_str());
+  ImGui::TextUnformatted("Replace it with this preset?");
+  if (ImGui::Button("Replace")) intents.push_back({IntentType::kOverwriteReplace, path});
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    intents.push_back({IntentType::kOverwriteCancel, path});
+  }
+  if (!intents.empty() || path.empty()) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+  return intents;
+}
+
+std::span<const ControlHelp> ViewportControls() {
+  static const ControlHelp kControls[] = {
+      {"Right-drag", "Look around"},
+      {"W / S, A / D, E / Q", "Fly forward / back, left / right, up / down"},
+      {"Scroll wheel", "Flying speed x1.25 per notch"},
+      {"Ctrl + left-drag", "Put the sun where the pointer is (the time-of-day arc turns with it)"},
+      {"Home", "Back to the preset's camera"},
+      {"F12", "Screenshot (PNG and its preset, .shot.json)"},
+      {"F1 / Tab", "Overlay / inspector on and off"},
+      {"Ctrl+N, Ctrl+O", "New, Open"},
+      {"Ctrl+S, Ctrl+Shift+S", "Save, Save As"},
+      {"Ctrl+Z, Ctrl+Shift+Z / Ctrl+Y", "Undo, Redo"},
+      {"Ctrl+Q", "Quit"},
+      {"R beside a control", "Back to the value the preset was opened with; right-click it for the default"},
+      {"Ctrl+click a slider", "Type a value"},
+  };
+  return kControls;
+}
+
+void DrawHelpWindow(bool* open) {
+  if (!*open) return;
+  ImGui::SetNextWindowSize(ImVec2(560.0f, 380.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Controls and shortcuts", open)) {
+    if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      for (const ControlHelp& control : ViewportControls()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(control.input);
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%s", control.effect);
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TextDisabled("Keys act on the viewport only while no text field has the keyboard.");
+  }
+  ImGui::End();
+}
+
+bool DrawFirstStartHint() {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x * 0.5f,
+                                 viewport->WorkPos.y + viewport->WorkSize.y - 48.0f),
+                          ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoMove;
+  bool dismissed = false;
+  if (ImGui::Begin("first start hint", nullptr, flags)) {
+    ImGui::TextUnformatted("Right-drag to look, W A S D E Q to fly, Ctrl + drag to move the sun.");
+    ImGui::TextUnformatted("Help > Controls and shortcuts lists them all.");
+    dismissed = ImGui::Button("Got it");
+  }
+  ImGui::End();
+  return dismissed;
 }
 
 std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_name) {

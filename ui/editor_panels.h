@@ -3,6 +3,7 @@
 // dialog, the overlay and the status line. They draw and return intents; the app carries them out.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,11 @@ enum class IntentType {
   kExportUnreal,       // path
   kResetCamera,
   kQuit,
-  kUnsavedSave,     // the unsaved-changes dialog's answers
+  kUnsavedSave,  // the unsaved-changes dialog's answers
   kUnsavedDiscard,
   kUnsavedCancel,
+  kOverwriteReplace,  // the Save As target exists: the question's answers (path: the target)
+  kOverwriteCancel,
 };
 
 struct Intent {
@@ -47,6 +50,9 @@ struct MenuState {
   bool* show_inspector = nullptr;
   bool* show_accuracy = nullptr;
   bool* show_sequence = nullptr;  // File > Render sequence
+  bool* show_help = nullptr;      // Help > Controls and shortcuts
+  std::string directory;          // where the file dialogs start (the preset's folder)
+  std::string name;               // the preset's name, for suggested file names (ui/file_names.h)
   float* render_scale = nullptr;  // the viewport's resolution factor while interacting
 };
 
@@ -79,6 +85,20 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
 // The modal file dialog when open: a path field (typed paths work), the directory's entries (folders
 // first; .json or image files for the mode), Up, and OK / Cancel.
 std::vector<Intent> DrawFileDialog(FileDialogState& dialog);
+
+// The modal "PATH already exists. Replace it?" while `path` is not empty: Replace or Cancel.
+std::vector<Intent> DrawOverwriteDialog(const std::string& path);
+
+// One row of Help > Controls and shortcuts (and docs/editor.md's viewport table).
+struct ControlHelp {
+  const char* input;
+  const char* effect;
+};
+std::span<const ControlHelp> ViewportControls();
+// The Help window while `*open`; its close box clears it.
+void DrawHelpWindow(bool* open);
+// The hint at the bottom of the viewport on the first start; true when "Got it" was pressed.
+bool DrawFirstStartHint();
 
 // The modal "unsaved changes" question while `open`: Save, Discard, Cancel.
 std::vector<Intent> DrawUnsavedDialog(bool open, const std::string& document_name);

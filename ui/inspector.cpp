@@ -2,6 +2,7 @@
 #include "ui/inspector.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <array>
@@ -48,8 +49,9 @@ bool IsZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0
 
 class FieldEditor {
  public:
-  FieldEditor(core::Scene& scene, const core::Scene& defaults, InspectorResult& result)
-      : scene_(scene), defaults_(defaults), result_(result) {}
+  FieldEditor(core::Scene& scene, const core::Scene& opened, const core::Scene& defaults,
+              InspectorResult& result)
+      : scene_(scene), opened_(opened), defaults_(defaults), result_(result) {}
 
   void Draw(const FieldDescriptor& field) {
     ImGui::PushID(field.pointer.data(), field.pointer.data() + field.pointer.size());
@@ -92,11 +94,21 @@ class FieldEditor {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("R")) {
-      ResetToDefault(field);
+      ResetField(field, scene_, opened_);
       finished = true;
     }
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip("Reset to the default: %s", core::FormatValue(field, defaults_).c_str());
+      ImGui::SetTooltip("Back to the value it was opened with: %s\nRight-click: the default, %s",
+                        core::FormatValue(field, opened_).c_str(),
+                        core::FormatValue(field, defaults_).c_str());
+    }
+    if (ImGui::BeginPopupContextItem("reset")) {
+      const std::string label = "Reset to the default (" + core::FormatValue(field, defaults_) + ")";
+      if (ImGui::MenuItem(label.c_str())) {
+        ResetField(field, scene_, defaults_);
+        finished = true;
+      }
+      ImGui::EndPopup();
     }
     if (scene_ != before) {
       result_.changed = true;
@@ -137,7 +149,10 @@ class FieldEditor {
     const std::int64_t min = static_cast<std::int64_t>(field.min);
     const std::int64_t max = static_cast<std::int64_t>(field.max);
     if (max - min <= 4096) {
-      ImGui::SliderScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value, &min, &max, "%lld");
+      // Sample counts (1 or 0 to 1024) are logarithmic: 8, 16 and 32 get as much room as 256 to 1024.
+      const bool wide = max >= 100 * std::max<std::int64_t>(min, 1);
+      ImGui::SliderScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value, &min, &max, "%lld",
+                          wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
     } else {
       ImGui::InputScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value);
     }
@@ -244,27 +259,8 @@ class FieldEditor {
     return finished;
   }
 
-  void ResetToDefault(const FieldDescriptor& field) {
-    core::Scene defaults = defaults_;
-    switch (field.type) {
-      case FieldType::kNumber:
-        *field.number(scene_) = *field.number(defaults);
-        break;
-      case FieldType::kInteger:
-      case FieldType::kEnum:
-        field.set_integer(scene_, field.get_integer(defaults));
-        break;
-      case FieldType::kBoolean:
-        *field.boolean(scene_) = *field.boolean(defaults);
-        break;
-      case FieldType::kRgb:
-      case FieldType::kVector3:
-        *field.vector(scene_) = *field.vector(defaults);
-        break;
-    }
-  }
-
   core::Scene& scene_;
+  const core::Scene& opened_;
   const core::Scene& defaults_;
   InspectorResult& result_;
 };
@@ -341,6 +337,10 @@ std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scen
   if (field.Section() == "terrain" && pointer != "/terrain/enabled" && !scene.terrain.enabled) {
     return "the terrain is off";
   }
+  if (pointer == "/render/light_samples" && scene.render.method == core::Method::kLut) {
+    return "the LUT method reads the sun's transmittance from its LUT (method raymarch marches toward the "
+           "sun)";
+  }
   if (pointer == "/render/multiple_scattering" && scene.render.method == core::Method::kRaymarch) {
     return "the raymarch computes single scattering only (method lut adds multiple scattering)";
   }
@@ -349,9 +349,45 @@ std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scen
 
 bool EditsAsColorScale(const FieldDescriptor& field) { return field.type == FieldType::kRgb && field.max > 1.0; }
 
-InspectorResult DrawInspector(core::Scene& scene, const core::Scene& defaults, InspectorState& state) {
+void ResetField(const FieldDescriptor& field, core::Scene& scene, const core::Scene& source) {
+  core::Scene copy = source;  // the accessors hand out pointers into a mutable scene
+  switch (field.type) {
+    case FieldType::kNumber:
+      *field.number(scene) = *field.number(copy);
+      break;
+    case FieldType::kInteger:
+    case FieldType::kEnum:
+      field.set_integer(scene, field.get_integer(copy));
+      break;
+    case FieldType::kBoolean:
+      *field.boolean(scene) = *field.boolean(copy);
+      break;
+    case FieldType::kRgb:
+    case FieldType::kVector3:
+      *field.vector(scene) = *field.vector(copy);
+      break;
+  }
+}
+
+PresetTextEdit DrawPresetText(const std::string& name, const std::string& description) {
+  PresetTextEdit edit;
+  edit.name = name;
+  edit.description = description;
+  edit.name_changed = ImGui::InputText("name", &edit.name);
+  edit.finished |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("/name: shown in the title and preset lists; Save As suggests a file name from it");
+  edit.description_changed = ImGui::InputTextMultiline("description", &edit.description,
+                                                       ImVec2(0.0f, ImGui::GetTextLineHeight() * 3.5f));
+  edit.finished |= ImGui::IsItemDeactivatedAfterEdit();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("/description: one line, shown in preset lists");
+  return edit;
+}
+
+InspectorResult DrawInspector(core::Scene& scene, const core::Scene& opened, const core::Scene& defaults,
+                              InspectorState& state) {
   InspectorResult result;
-  FieldEditor editor(scene, defaults, result);
+  FieldEditor editor(scene, opened, defaults, result);
   if (ImGui::SmallButton("Expand all")) state.expand_all = true;
   ImGui::SameLine();
   const bool collapse_all = ImGui::SmallButton("Collapse all");

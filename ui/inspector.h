@@ -33,8 +33,23 @@ struct InspectorResult {
   bool reset_camera = false;          // "Preset camera" was pressed: the app restores the opened camera
 };
 
-// Draws the inspector into the current ImGui window. `defaults` gives each field's reset value.
-InspectorResult DrawInspector(core::Scene& scene, const core::Scene& defaults, InspectorState& state);
+// Draws the inspector into the current ImGui window. A field's R goes back to its value in `opened`
+// (the document as it was opened); R's right-click menu to its value in `defaults`.
+InspectorResult DrawInspector(core::Scene& scene, const core::Scene& opened, const core::Scene& defaults,
+                              InspectorState& state);
+
+// Sets `field` of `scene` to its value in `source` (the inspector's R, the script's reset).
+void ResetField(const core::FieldDescriptor& field, core::Scene& scene, const core::Scene& source);
+
+// The preset's name and description as text fields at the top of the inspector.
+struct PresetTextEdit {
+  bool name_changed = false;
+  bool description_changed = false;
+  std::string name;
+  std::string description;
+  bool finished = false;  // a field lost focus after an edit: the undo step is complete
+};
+PresetTextEdit DrawPresetText(const std::string& name, const std::string& description);
 
 // "scale height" for "scale_height_km", "scattering" for "scattering_per_km": the key without its unit
 // suffix, underscores as spaces.

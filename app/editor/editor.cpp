@@ -5,9 +5,10 @@
 // GLFW after epoxy, without its own GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -21,6 +22,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/accuracy.h"
@@ -47,6 +49,7 @@
 #include "ui/camera_control.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
+#include "ui/file_names.h"
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
 #include "ui/sequence_panel.h"
@@ -155,6 +158,13 @@ class Editor final : public EditorActions {
   std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
                              int height) override;
   bool RenderingSequence() const override { return sequence_ != nullptr; }
+  std::string SaveAs(const std::string& path) override;
+  std::string AnswerOverwrite(bool replace) override;
+  std::string ResetField(const std::string& pointer, bool to_default) override;
+  std::string OpenDialog(const std::string& kind) override;
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool show) override { show_help_ = show; }
+  bool HintShown() const override { return show_hint_; }
 
  private:
   void PlayFrame();
@@ -193,6 +203,11 @@ class Editor final : public EditorActions {
   ui::Document document_;
   presets::Preset meta_;  // name, description and unknown keys of the open preset; its scene is unused
   core::Camera preset_camera_;
+  core::Scene opened_scene_;    // the document as opened: the inspector's R goes back to it
+  std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
+  bool show_help_ = false;      // Help > Controls and shortcuts
+  bool show_hint_ =
+      false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
   ui::FileDialogState dialog_;
   ui::UnsavedChangesGuard guard_;
@@ -288,6 +303,8 @@ void Editor::Start() {
   if (!ini_path_.empty()) {
     const presets::ReadResult layout = presets::ReadRegularFile(ini_path_, kMaxLayoutBytes, "an ImGui layout file");
     if (layout.Ok()) ImGui::LoadIniSettingsFromMemory(layout.text.data(), layout.text.size());
+    std::error_code error;
+    show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
   ImGui::StyleColorsDark();
@@ -397,6 +414,68 @@ std::string Editor::RenderSequence(const std::string& sweep_text, const std::str
   return {};
 }
 
+// Save As: a file that exists is replaced only after "Replace?" (AnswerOverwrite), the menu's and a
+// script's alike.
+std::string Editor::SaveAs(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error)) {
+    overwrite_path_ = path;
+    Status(path + " exists: replace it?");
+    return {};
+  }
+  if (const std::string failed = Save(path); !failed.empty()) return failed;
+  if (save_then_continue_) {
+    save_then_continue_ = false;
+    RunGuarded(guard_.Discard(), guard_.argument());
+  }
+  return {};
+}
+
+std::string Editor::AnswerOverwrite(bool replace) {
+  if (overwrite_path_.empty()) return "no file is waiting to be replaced";
+  const std::string path = std::exchange(overwrite_path_, std::string());
+  if (!replace) {
+    save_then_continue_ = false;  // an unsaved-changes question asks again
+    Status("not saved: " + path + " kept");
+    return {};
+  }
+  if (const std::string failed = Save(path); !failed.empty()) return failed;
+  if (save_then_continue_) {
+    save_then_continue_ = false;
+    RunGuarded(guard_.Discard(), guard_.argument());
+  }
+  return {};
+}
+
+std::string Editor::ResetField(const std::string& pointer, bool to_default) {
+  const core::FieldDescriptor* field = core::FindField(pointer);
+  if (field == nullptr) return pointer + ": no such preset field";
+  core::Scene scene = document_.scene();
+  ui::ResetField(*field, scene, to_default ? core::Scene{} : opened_scene_);
+  Commit(scene, {});
+  Status(pointer + " = " + core::FormatValue(*field, document_.scene()) +
+         (to_default ? " (the default)" : " (as opened)"));
+  return {};
+}
+
+// The file dialogs start in the preset's folder with a file named after the preset (ui/file_names.h).
+std::string Editor::OpenDialog(const std::string& kind) {
+  const std::map<std::string, ui::FileDialogMode> kinds = {
+      {"open", ui::FileDialogMode::kOpen},
+      {"save-as", ui::FileDialogMode::kSaveAs},
+      {"export-environment", ui::FileDialogMode::kExportEnvironment},
+      {"export-cube", ui::FileDialogMode::kExportCubeMap},
+      {"export-sh", ui::FileDialogMode::kExportSh},
+      {"export-unreal", ui::FileDialogMode::kExportUnreal}};
+  const auto found = kinds.find(kind);
+  if (found == kinds.end()) return "unknown dialog " + kind;
+  const std::string directory = DefaultSaveDirectory();
+  std::string path = ui::SuggestedPath(found->second, directory, document_.name());
+  if (found->second == ui::FileDialogMode::kSaveAs && !document_.path().empty()) path = document_.path();
+  dialog_.Open(found->second, directory, path);
+  return {};
+}
+
 // One frame of the sequence in progress per editor frame, on the capture renderer (its LUTs carry
 // over from frame to frame).
 void Editor::SequenceFrame() {
@@ -454,6 +533,7 @@ std::string Editor::Open(const std::string& preset) {
   meta_ = *loaded.preset;
   document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset, meta_.description);
   preset_camera_ = meta_.scene.camera;
+  opened_scene_ = meta_.scene;
   std::string message = "opened " + preset;
   const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
   if (!warnings.empty()) message += " (warnings: " + warnings + ")";
@@ -468,7 +548,7 @@ std::string Editor::Open(const std::string& preset) {
 std::string Editor::Save(const std::string& path) {
   const std::string target = path.empty() ? document_.path() : path;
   if (target.empty()) {
-    dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+    OpenDialog("save-as");
     return "no file to save to yet";
   }
   const presets::WriteResult written = presets::SavePresetFile(target, CurrentPreset());
@@ -515,6 +595,7 @@ void Editor::New() {
   meta_.name = "Untitled";
   document_.Opened(core::Scene{}, "Untitled", {});
   preset_camera_ = core::Scene{}.camera;
+  opened_scene_ = core::Scene{};
   Status("new preset (the defaults: Earth, clear sky)");
 }
 
@@ -528,7 +609,7 @@ std::string Editor::Screenshot(const std::string& path) {
   if (target.empty()) {
     const std::string stem = DefaultSaveDirectory() + "/skyeditor-" + Timestamp();
     target = stem + ".png";
-    preset_copy = stem + ".json";
+    preset_copy = stem + std::string(ui::kScreenshotSidecarSuffix);  // not offered by Open (ui/file_names.h)
   }
   const std::string error =
       RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kPerspective, target);
@@ -624,14 +705,16 @@ void Editor::HandleOne(const ui::Intent& intent) {
       break;
     case ui::IntentType::kSaveAs:
       if (intent.path.empty()) {
-        const std::string name = document_.path().empty()
-                                     ? DefaultSaveDirectory() + "/untitled.json"
-                                     : document_.path();
-        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
-      } else if (Save(intent.path).empty() && save_then_continue_) {
-        save_then_continue_ = false;
-        RunGuarded(guard_.Discard(), guard_.argument());
+        OpenDialog("save-as");
+      } else {
+        SaveAs(intent.path);
       }
+      break;
+    case ui::IntentType::kOverwriteReplace:
+      AnswerOverwrite(true);
+      break;
+    case ui::IntentType::kOverwriteCancel:
+      AnswerOverwrite(false);
       break;
     case ui::IntentType::kUndo:
       Undo();
@@ -667,7 +750,7 @@ void Editor::HandleOne(const ui::Intent& intent) {
     case ui::IntentType::kUnsavedSave:
       if (document_.path().empty()) {
         save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
-        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+        OpenDialog("save-as");
       } else if (Save({}).empty()) {
         RunGuarded(guard_.Discard(), guard_.argument());
       }
@@ -970,6 +1053,9 @@ void Editor::Frame() {
   menu.render_scale = &render_scale_;
   menu.show_accuracy = &show_accuracy_;
   menu.show_sequence = &show_sequence_;
+  menu.show_help = &show_help_;
+  menu.directory = DefaultSaveDirectory();
+  menu.name = document_.name();
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
 
@@ -977,13 +1063,22 @@ void Editor::Frame() {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->WorkPos);
     ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight));
-    if (ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                               ImGuiWindowFlags_NoCollapse)) {
-      ImGui::TextWrapped("%s", document_.name().c_str());
-      if (!document_.description().empty()) ImGui::TextDisabled("%s", document_.description().c_str());
+    if (ImGui::Begin("Inspector", nullptr,
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
       ImGui::PushItemWidth(-150.0f);
+      // Name and description: validated and undone like a script's `set /name ...` (one step per field).
+      const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
+      if (text.name_changed)
+        Set("/name", nlohmann::json(text.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+            "/name");
+      if (text.description_changed)
+        Set("/description",
+            nlohmann::json(text.description).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+            "/description");
+      if (text.finished) document_.EndEdit();
       core::Scene edited = document_.scene();
-      const ui::InspectorResult result = ui::DrawInspector(edited, core::Scene{}, inspector_state_);
+      const ui::InspectorResult result =
+          ui::DrawInspector(edited, opened_scene_, core::Scene{}, inspector_state_);
       ImGui::PopItemWidth();
       if (result.changed) Commit(edited, result.merge_key);
       if (result.edit_finished) document_.EndEdit();
@@ -1046,6 +1141,10 @@ void Editor::Frame() {
   // The question waits while its Save goes through Save As (the file dialog); Cancel there asks again.
   const bool ask = guard_.Waiting() && dialog_.mode == ui::FileDialogMode::kClosed;
   const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(ask, document_.name());
+  const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
+  intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
+  ui::DrawHelpWindow(&show_help_);
+  if (show_hint_ && (ui::DrawFirstStartHint() || looking_ || flying_ || dragging_sun_)) show_hint_ = false;
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 
   if (!load_errors_.empty()) {

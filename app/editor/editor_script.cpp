@@ -29,7 +29,9 @@ enum class Form {
   kHours,
   kSpeed,
   kSequence,
-  kNear
+  kNear,
+  kOverwrite,
+  kDialog
 };
 
 struct CommandSpec {
@@ -65,6 +67,14 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"pause", {0, 0, Form::kAny}},
       {"render-sequence", {4, 4, Form::kSequence}},
       {"expect-near", {3, 3, Form::kNear}},
+      {"save-as", {1, 1, Form::kAny}},
+      {"answer-overwrite", {1, 1, Form::kOverwrite}},
+      {"reset", {1, 1, Form::kAny}},
+      {"reset-default", {1, 1, Form::kAny}},
+      {"open-dialog", {1, 1, Form::kDialog}},
+      {"expect-dialog-file", {1, 1, Form::kAny}},
+      {"help", {1, 1, Form::kBoolean}},
+      {"expect-hint", {1, 1, Form::kBoolean}},
   };
   return commands;
 }
@@ -159,6 +169,18 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
                core::FormatNumber(ui::kMaxHoursPerSecond) + " hours per second, got " + Quoted(w[1]);
       }
       return {};
+    case Form::kOverwrite:
+      if (w[1] != "replace" && w[1] != "cancel")
+        return command + ": expected replace or cancel, got " + Quoted(w[1]);
+      return {};
+    case Form::kDialog:
+      for (const char* kind :
+           {"open", "save-as", "export-environment", "export-cube", "export-sh", "export-unreal"}) {
+        if (w[1] == kind) return {};
+      }
+      return command +
+             ": expected open, save-as, export-environment, export-cube, export-sh or export-unreal, got " +
+             Quoted(w[1]);
     case Form::kNear:  // expect-near POINTER VALUE TOLERANCE
       if (!NumberInRange(w[2], -1e300, 1e300)) return command + ": expected a number, got " + Quoted(w[2]);
       if (!NumberInRange(w[3], 0.0, 1e300))
@@ -340,6 +362,30 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     const double actual = *field->number(scene);
     if (!(std::abs(actual - *NumberInRange(w[2], -1e300, 1e300)) <= *NumberInRange(w[3], 0.0, 1e300))) {
       return "expected " + w[1] + " = " + w[2] + " +- " + w[3] + ", got " + core::FormatNumber(actual);
+    }
+    return {};
+  }
+  if (command == "save-as") return editor.SaveAs(w[1]);
+  if (command == "answer-overwrite") return editor.AnswerOverwrite(w[1] == "replace");
+  if (command == "reset" || command == "reset-default")
+    return editor.ResetField(w[1], command == "reset-default");
+  if (command == "open-dialog") return editor.OpenDialog(w[1]);
+  if (command == "expect-dialog-file") {  // the open dialog's file name (no folder), and no listing error
+    const ui::FileDialogState& dialog = editor.dialog();
+    if (dialog.mode == ui::FileDialogMode::kClosed) return "no file dialog is open";
+    if (!dialog.listing_error.empty()) return "the dialog shows an error: " + dialog.listing_error;
+    const std::size_t slash = dialog.path.rfind('/');
+    const std::string file = slash == std::string::npos ? dialog.path : dialog.path.substr(slash + 1);
+    if (file != w[1]) return "expected the dialog's file " + Quoted(w[1]) + ", got " + Quoted(file);
+    return {};
+  }
+  if (command == "help") {
+    editor.ShowHelp(w[1] == "true");
+    return {};
+  }
+  if (command == "expect-hint") {
+    if (editor.HintShown() != (w[1] == "true")) {
+      return std::string("expected the first-start hint ") + (w[1] == "true" ? "shown" : "hidden");
     }
     return {};
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ui/document.h"
+#include "ui/editor_panels.h"
 
 namespace sky::app {
 
@@ -51,6 +52,18 @@ class EditorActions {
   virtual std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
                                      int height) = 0;
   virtual bool RenderingSequence() const = 0;
+  // Save As as the dialog's OK does it: an existing file waits for AnswerOverwrite (replace or not).
+  virtual std::string SaveAs(const std::string& path) = 0;
+  virtual std::string AnswerOverwrite(bool replace) = 0;  // an error when nothing waits
+  // The inspector's R (the value as opened) and its "Reset to the default".
+  virtual std::string ResetField(const std::string& pointer, bool to_default) = 0;
+  // Opens a file dialog as the menu does: "open", "save-as", "export-environment", "export-cube",
+  // "export-sh", "export-unreal".
+  virtual std::string OpenDialog(const std::string& kind) = 0;
+  virtual const ui::FileDialogState& dialog() const = 0;
+  // Help > Controls and shortcuts, and the first-start hint.
+  virtual void ShowHelp(bool show) = 0;
+  virtual bool HintShown() const = 0;
 };
 
 class EditorScript {

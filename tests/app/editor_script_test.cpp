@@ -138,6 +138,26 @@ class FakeEditor : public EditorActions {
     return {};
   }
   bool RenderingSequence() const override { return false; }
+  std::string SaveAs(const std::string& path) override {
+    saved_as = path;
+    return {};
+  }
+  std::string AnswerOverwrite(bool replace) override { return replace ? "" : "nothing waits"; }
+  std::string ResetField(const std::string& pointer, bool to_default) override {
+    reset = pointer + (to_default ? " default" : " opened");
+    return {};
+  }
+  std::string OpenDialog(const std::string& kind) override {
+    dialog_.Open(ui::FileDialogMode::kExportEnvironment, "/d", "/d/" + kind + ".exr");
+    return {};
+  }
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool show) override { help = show; }
+  bool HintShown() const override { return true; }
+  std::string saved_as;
+  std::string reset;
+  bool help = false;
+  ui::FileDialogState dialog_;
 
   int frames = 0;
   int pipeline_size = 0;
@@ -219,6 +239,36 @@ TEST(CheckScriptCommand, RenderSequenceArgumentsAreChecked) {
   FakeEditor editor;
   EXPECT_EQ(script->Step(editor), "");
   EXPECT_EQ(editor.sweep, "/sun/time_of_day_h=6:18:13 out/f_%03d.png 64x32");
+}
+
+TEST(EditorScript, PresetManagementCommandsReachTheEditor) {
+  EXPECT_EQ(CheckScriptCommand(Words("answer-overwrite yes")),
+            "answer-overwrite: expected replace or cancel, got \"yes\"");
+  EXPECT_NE(CheckScriptCommand(Words("open-dialog export")).find("expected open, save-as"),
+            std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("help maybe")), "help: expected true or false, got \"maybe\"");
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt",
+                        "save-as a.json\nanswer-overwrite cancel\nreset /mie/g\nreset-default /mie/g\n"
+                        "open-dialog export-sh\nexpect-dialog-file export-sh.exr\nexpect-dialog-file x.exr\n"
+                        "help true\nexpect-hint false\n",
+                        &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.saved_as, "a.json");
+  EXPECT_EQ(script->Step(editor), "s.txt:2: nothing waits");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.reset, "/mie/g opened");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.reset, "/mie/g default");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "s.txt:7: expected the dialog's file \"x.exr\", got \"export-sh.exr\"");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_TRUE(editor.help);
+  EXPECT_EQ(script->Step(editor), "s.txt:9: expected the first-start hint hidden");
 }
 
 class ScratchFolder {

@@ -118,6 +118,18 @@ class NullEditor : public app::EditorActions {
     return {};
   }
   bool RenderingSequence() const override { return false; }
+  std::string SaveAs(const std::string&) override { return {}; }
+  std::string AnswerOverwrite(bool) override { return {}; }
+  std::string ResetField(const std::string&, bool) override { return {}; }
+  std::string OpenDialog(const std::string& kind) override {
+    if (kind != "open" && kind != "save-as" && !kind.starts_with("export-"))
+      problem = "open-dialog kind not checked";
+    return {};
+  }
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool) override {}
+  bool HintShown() const override { return false; }
+  ui::FileDialogState dialog_;
   std::string problem;
 
  private:

@@ -2,6 +2,7 @@
 # Runs one editor test under xvfb-run in a fresh temporary folder (also $XDG_CONFIG_HOME), then its checks:
 #   run_gui.sh SKYEDITOR PNG_CHECK DATA_DIR PRESETS_DIR CASE
 # Cases: screenshot (--frames N --screenshot PATH), session (a scripted session, tests/gui/session.txt),
+# presets (Save As names and the overwrite question, reset, dialogs, help: tests/gui/presets_session.txt),
 # time_of_day (the time-of-day slider, play and arc, File > Render sequence: tests/gui/time_of_day_session.txt),
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
@@ -59,6 +60,16 @@ case $case in
     "$skyeditor" render tod.json --sweep /sun/time_of_day_h=16:18:3 -o 'cli/tod_%02d.png' --width 64 --height 36 \
       >/dev/null || fail "render --sweep"
     for i in 00 01 02; do cmp -s "frames/tod_$i.png" "cli/tod_$i.png" || fail "frame $i differs from render --sweep"; done
+    ;;
+  presets)
+    cp "$data/presets_session.txt" .
+    "${xvfb[@]}" "$skyeditor" --size 640x400 --script presets_session.txt || fail "editor exit code $?"
+    grep -q '"name": "Dawn"' dawn.json || fail "dawn.json does not hold the name"
+    grep -q '"g": 0.7' dawn.json || fail "the replaced dawn.json does not hold the edit"
+    "$png_check" help.png 640 400 || fail "window screenshot"
+    # The hint shows on the first start only (imgui.ini exists now).
+    printf 'expect-hint false\n' >second.txt
+    "${xvfb[@]}" "$skyeditor" --size 320x180 --script second.txt || fail "the hint showed again"
     ;;
   pipeline)
     cp "$data/pipeline_session.txt" .

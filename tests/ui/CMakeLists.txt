@@ -4,6 +4,7 @@ sky_add_gtest(ui_tests ui
   coefficient_color_test.cpp
   document_test.cpp
   field_edit_test.cpp
+  file_names_test.cpp
   frame_pacing_test.cpp
   inspector_test.cpp
   undo_stack_test.cpp

@@ -66,6 +66,37 @@ TEST(Inspector, DisabledByAnotherField) {
   EXPECT_NE(DisabledReason(Field("/ozone/peak_altitude_km"), scene), "");
 }
 
+// The LUT method ignores the light samples (issue 13): greyed out there, live with the raymarch.
+TEST(Inspector, LightSamplesOnlyForTheRaymarch) {
+  core::Scene scene;
+  scene.render.method = core::Method::kLut;
+  EXPECT_NE(DisabledReason(Field("/render/light_samples"), scene).find("LUT"), std::string::npos);
+  EXPECT_EQ(DisabledReason(Field("/render/view_samples"), scene), "");
+  scene.render.method = core::Method::kRaymarch;
+  EXPECT_EQ(DisabledReason(Field("/render/light_samples"), scene), "");
+}
+
+// R goes back to the value the document was opened with; the default is a second, separate source.
+TEST(Inspector, ResetFieldTakesTheValueOfItsSource) {
+  core::Scene opened;
+  opened.atmosphere.mie.g = 0.7;
+  opened.sun.irradiance = core::Rgb(1.0, 0.5, 0.25);
+  opened.render.method = core::Method::kRaymarch;
+  core::Scene edited = opened;
+  edited.atmosphere.mie.g = 0.2;
+  edited.sun.irradiance = core::Rgb(3.0);
+  edited.render.method = core::Method::kLut;
+  edited.camera.fov_y_deg = 20.0;
+  for (const char* pointer : {"/mie/g", "/sun/irradiance", "/render/method"})
+    ResetField(Field(pointer), edited, opened);
+  EXPECT_EQ(edited.atmosphere.mie.g, 0.7);
+  EXPECT_EQ(edited.sun.irradiance, core::Rgb(1.0, 0.5, 0.25));
+  EXPECT_EQ(edited.render.method, core::Method::kRaymarch);
+  EXPECT_EQ(edited.camera.fov_y_deg, 20.0);  // other fields stay
+  ResetField(Field("/mie/g"), edited, core::Scene{});
+  EXPECT_EQ(edited.atmosphere.mie.g, core::Scene{}.atmosphere.mie.g);
+}
+
 class HeadlessImGui : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -85,7 +116,7 @@ class HeadlessImGui : public ::testing::Test {
     ImGui::NewFrame();
     ImGui::SetNextWindowSize(ImVec2(430.0f, 1900.0f));
     ImGui::Begin("Inspector");
-    const InspectorResult result = DrawInspector(scene, core::Scene{}, state);
+    const InspectorResult result = DrawInspector(scene, core::Scene{}, core::Scene{}, state);
     ImGui::End();
     ImGui::Render();
     return result;
