@@ -58,7 +58,9 @@ SequenceAction DrawSequencePanel(SequencePanelState& state, const SequenceView& 
                                       : 0.0f);
   }
   if (!view.last.empty()) ImGui::TextWrapped("%s", view.last.c_str());
-  ImGui::TextDisabled("Only the frames' field changes; LUTs the change does not touch are reused.");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Only the field changes from frame to frame; the LUTs that it does not touch are reused.");
+  ImGui::PopStyleColor();
   return action;
 }
 

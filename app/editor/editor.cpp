@@ -410,6 +410,8 @@ std::string Editor::RenderSequence(const std::string& sweep_text, const std::str
   sequence_ = std::make_unique<SweepRender>(preset, *sweep.sweep, pattern, width, height,
                                             render::Projection::kPerspective);
   sequence_view_ = {true, 0, sequence_->count(), {}};
+  show_sequence_ = true;  // its window shows the progress and Cancel, and what is rendered
+  sequence_state_ = {sweep.sweep->pointer, sweep.sweep->from, sweep.sweep->to, sweep.sweep->count, pattern, width, height};
   Status("rendering a sequence: " + std::to_string(sequence_->count()) + " frames " + pattern);
   return {};
 }

@@ -25,6 +25,8 @@ add_library(sky_fuzz_code STATIC
   ${SKY_ROOT}/presets/preset.cpp
   ${SKY_ROOT}/renderer/core/atmosphere.cpp
   ${SKY_ROOT}/renderer/core/scene_fields.cpp
+  ${SKY_ROOT}/renderer/core/sun_arc.cpp
+  ${SKY_ROOT}/app/sweep.cpp
   ${SKY_ROOT}/ui/document.cpp
   ${SKY_ROOT}/app/editor/editor_script.cpp
 )
