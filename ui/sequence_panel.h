@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "renderer/core/sun_arc.h"
+
 namespace sky::ui {
 
 struct SequencePanelState {
-  std::string pointer = "/sun/time_of_day_h";
+  std::string pointer = std::string(core::kTimeOfDayPointer);
   double from = 5.0;
   double to = 19.0;
   int count = 57;
