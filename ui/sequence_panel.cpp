@@ -59,7 +59,8 @@ SequenceAction DrawSequencePanel(SequencePanelState& state, const SequenceView& 
   }
   if (!view.last.empty()) ImGui::TextWrapped("%s", view.last.c_str());
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("Only the field changes from frame to frame; the LUTs that it does not touch are reused.");
+  ImGui::TextWrapped(
+      "Only the field changes from frame to frame; the LUTs that it does not touch are reused.");
   ImGui::PopStyleColor();
   return action;
 }

@@ -1,6 +1,6 @@
 // The Render sequence window (File > Render sequence): a sweep of one numeric field or the time of
 // day (`skyeditor render --sweep`, docs/cli.md), the frame-name pattern and size, progress and Cancel.
-// It returns what was pressed; the app validates and renders (app/sweep_render.h).
+// It returns what was pressed; the app validates and renders (app/io/sweep_render.h).
 #pragma once
 
 #include <string>

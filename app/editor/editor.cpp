@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -25,13 +26,13 @@
 #include <utility>
 #include <vector>
 
-#include "app/accuracy.h"
-#include "app/capture.h"
+#include "app/analysis/accuracy.h"
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
-#include "app/image_io.h"
-#include "app/sweep_render.h"
+#include "app/io/capture.h"
+#include "app/io/image_io.h"
+#include "app/io/sweep_render.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
 #include "presets/file_reader.h"
@@ -411,7 +412,8 @@ std::string Editor::RenderSequence(const std::string& sweep_text, const std::str
                                             render::Projection::kPerspective);
   sequence_view_ = {true, 0, sequence_->count(), {}};
   show_sequence_ = true;  // its window shows the progress and Cancel, and what is rendered
-  sequence_state_ = {sweep.sweep->pointer, sweep.sweep->from, sweep.sweep->to, sweep.sweep->count, pattern, width, height};
+  sequence_state_ = {
+      sweep.sweep->pointer, sweep.sweep->from, sweep.sweep->to, sweep.sweep->count, pattern, width, height};
   Status("rendering a sequence: " + std::to_string(sequence_->count()) + " frames " + pattern);
   return {};
 }

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "app/sweep.h"
+#include "app/io/sweep.h"
 #include "presets/file_reader.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"

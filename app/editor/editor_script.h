@@ -47,7 +47,7 @@ class EditorActions {
   virtual std::string SetTimeOfDay(double hours) = 0;
   virtual void PlayTimeOfDay(double hours_per_second) = 0;
   virtual void PauseTimeOfDay() = 0;
-  // File > Render sequence (app/sweep_render.h): `sweep` as `render --sweep` takes it, frames named by
+  // File > Render sequence (app/io/sweep_render.h): `sweep` as `render --sweep` takes it, frames named by
   // `pattern`, one frame per editor frame; the script waits until it is done. Returns a validation error.
   virtual std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
                                      int height) = 0;

@@ -8,6 +8,7 @@ add_library(sky_core
   scene_fields.cpp
   sun_arc.cpp
   terrain.cpp
+  terrain_lod.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
-// Sweeps (app/sweep.h): parsing names the bad part, values are evenly spaced with the ends exact, the
+// Sweeps (app/io/sweep.h): parsing names the bad part, values are evenly spaced with the ends exact, the
 // value reaches the scene through the field table, and frame names take exactly one printf index.
-#include "app/sweep.h"
+#include "app/io/sweep.h"
 
 #include <gtest/gtest.h>
 
