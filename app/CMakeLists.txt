@@ -1,6 +1,7 @@
 # The application in libraries by role, so tests/app covers them and the executable only links them.
 # Dependencies point one way (tests/layering/check_layers.sh checks the includes):
-#   sky::analysis, sky::io          -> core, renderer (and presets' atomic writes, for io)
+#   sky::sweep                      -> presets (pure: a sweep's values and frame names)
+#   sky::analysis, sky::io          -> core, renderer (and presets' atomic writes, sweep, for io)
 #   sky::editor_script, sky::editor -> analysis, io, ui, presets, renderer (the editor: the only GLFW)
 #   sky::cli                        -> editor, analysis, io, presets, renderer (CLI11)
 #   skyeditor                       -> cli
@@ -28,17 +29,25 @@ add_library(sky_io
   io/image_io.cpp
   io/sh_export.cpp
   io/spherical_harmonics.cpp
+  io/sweep_render.cpp
   io/unreal_export.cpp
 )
 add_library(sky::io ALIAS sky_io)
 target_include_directories(sky_io PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_io PUBLIC sky::renderer glm::glm PRIVATE sky::presets tinyexr::tinyexr)
+target_link_libraries(sky_io PUBLIC sky::renderer sky::sweep glm::glm PRIVATE sky::presets tinyexr::tinyexr)
+
+# sky::sweep — sequences: a sweep of one preset field and its frame names (pure: no GL, no files), shared by
+# the editor's script checks, the editor and `render --sweep`.
+add_library(sky_sweep io/sweep.cpp)
+add_library(sky::sweep ALIAS sky_sweep)
+target_include_directories(sky_sweep PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(sky_sweep PUBLIC sky::presets)
 
 # sky::editor_script — the editor's script parser and settings store, without a window (tests, fuzz targets).
 add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp)
 add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui sky::sweep PRIVATE nlohmann_json::nlohmann_json)
 
 # sky::editor — the interactive editor: the GLFW window, the main loop, input, captures and exports.
 add_library(sky_editor editor/editor.cpp editor/pipeline_export.cpp)
@@ -57,6 +66,7 @@ add_library(sky_cli
   cli/render_command.cpp
   cli/report_command.cpp
   cli/scene_options.cpp
+  cli/sweep_command.cpp
   cli/test_command.cpp
   cli/validate_command.cpp
 )
@@ -64,7 +74,7 @@ add_library(sky::cli ALIAS sky_cli)
 target_include_directories(sky_cli PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(sky_cli PRIVATE SKY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sky_cli PUBLIC sky::renderer CLI11::CLI11
-                              PRIVATE sky::editor sky::analysis sky::io sky::presets
+                              PRIVATE sky::editor sky::analysis sky::io sky::sweep sky::presets
                                       nlohmann_json::nlohmann_json)
 
 # skyeditor — the executable: the editor (no subcommand) or a subcommand, through sky::cli.

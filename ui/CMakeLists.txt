@@ -6,9 +6,10 @@ add_library(sky_ui
   document.cpp
   editor_panels.cpp
   field_edit.cpp
+  file_names.cpp
   frame_pacing.cpp
   inspector.cpp
-  sun_arc.cpp
+  sequence_panel.cpp
 )
 add_library(sky::ui ALIAS sky_ui)
 target_include_directories(sky_ui PUBLIC "${PROJECT_SOURCE_DIR}")

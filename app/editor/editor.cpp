@@ -5,9 +5,10 @@
 // GLFW after epoxy, without its own GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/analysis/accuracy.h"
@@ -30,12 +32,14 @@
 #include "app/editor/pipeline_export.h"
 #include "app/io/capture.h"
 #include "app/io/image_io.h"
+#include "app/io/sweep_render.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
 #include "presets/file_reader.h"
 #include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/core/sun_arc.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/query.h"
 #include "renderer/gl/readback.h"
@@ -46,8 +50,10 @@
 #include "ui/camera_control.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
+#include "ui/file_names.h"
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
+#include "ui/sequence_panel.h"
 
 namespace sky::app {
 namespace {
@@ -147,8 +153,23 @@ class Editor final : public EditorActions {
   std::string MeasureAccuracy() override;
   bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
   std::string ApplyCheapest(double budget) override;
+  std::string SetTimeOfDay(double hours) override;
+  void PlayTimeOfDay(double hours_per_second) override;
+  void PauseTimeOfDay() override;
+  std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
+                             int height) override;
+  bool RenderingSequence() const override { return sequence_ != nullptr; }
+  std::string SaveAs(const std::string& path) override;
+  std::string AnswerOverwrite(bool replace) override;
+  std::string ResetField(const std::string& pointer, bool to_default) override;
+  std::string OpenDialog(const std::string& kind) override;
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool show) override { show_help_ = show; }
+  bool HintShown() const override { return show_hint_; }
 
  private:
+  void PlayFrame();
+  void SequenceFrame();
   void Start();
   void Shutdown();
   void SaveLayout();  // ImGui's window layout to imgui.ini in the settings folder
@@ -183,6 +204,11 @@ class Editor final : public EditorActions {
   ui::Document document_;
   presets::Preset meta_;  // name, description and unknown keys of the open preset; its scene is unused
   core::Camera preset_camera_;
+  core::Scene opened_scene_;    // the document as opened: the inspector's R goes back to it
+  std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
+  bool show_help_ = false;      // Help > Controls and shortcuts
+  bool show_hint_ =
+      false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
   ui::FileDialogState dialog_;
   ui::UnsavedChangesGuard guard_;
@@ -200,6 +226,8 @@ class Editor final : public EditorActions {
   bool looking_ = false;
   bool dragging_sun_ = false;
   bool flying_ = false;
+  bool was_playing_ = false;
+  double frame_dt_s_ = 0.0;  // the last frame's duration (at most 0.1 s): flying and playing
 
   std::optional<core::Scene> rendered_scene_;
   int rendered_width_ = 0;
@@ -225,6 +253,12 @@ class Editor final : public EditorActions {
   ui::AccuracyView accuracy_view_;
   ui::AccuracyPanelState accuracy_state_;
   bool show_accuracy_ = false;
+
+  // File > Render sequence: the sweep in progress (one frame per editor frame) and its window.
+  std::unique_ptr<SweepRender> sequence_;
+  ui::SequencePanelState sequence_state_;
+  ui::SequenceView sequence_view_;
+  bool show_sequence_ = false;
 
   std::string window_shot_;        // the next frame, UI included, goes to this PNG
   std::string window_shot_error_;  // why the last one failed, until a script reports it
@@ -270,6 +304,8 @@ void Editor::Start() {
   if (!ini_path_.empty()) {
     const presets::ReadResult layout = presets::ReadRegularFile(ini_path_, kMaxLayoutBytes, "an ImGui layout file");
     if (layout.Ok()) ImGui::LoadIniSettingsFromMemory(layout.text.data(), layout.text.size());
+    std::error_code error;
+    show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
   ImGui::StyleColorsDark();
@@ -332,7 +368,157 @@ std::string Editor::DefaultSaveDirectory() const {
   return std::filesystem::current_path(error).string();
 }
 
-void Editor::Commit(const core::Scene& scene, const std::string& merge_key) { document_.Edit(scene, merge_key); }
+// Every edit keeps the sun on its time-of-day arc (renderer/core/sun_arc.h): a moved sun turns the
+// arc, a changed arc moves the sun to the same time on it.
+void Editor::Commit(const core::Scene& scene, const std::string& merge_key) {
+  core::Scene kept = scene;
+  core::KeepSunOnArc(document_.scene().sun, kept.sun);
+  document_.Edit(kept, merge_key);
+}
+
+std::string Editor::SetTimeOfDay(double hours) {
+  if (!(hours >= 0.0 && hours <= 24.0)) return "time of day: expected hours in [0, 24]";
+  core::Scene scene = document_.scene();
+  core::SetTimeOfDay(scene.sun, hours);
+  Commit(scene, {});
+  return {};
+}
+
+void Editor::PlayTimeOfDay(double hours_per_second) {
+  inspector_state_.hours_per_second =
+      std::clamp(hours_per_second, ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond);
+  inspector_state_.playing = true;
+}
+
+void Editor::PauseTimeOfDay() {
+  inspector_state_.playing = false;
+  document_.EndEdit();
+}
+
+std::string Editor::RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+                                   int height) {
+  const auto fail = [this](const std::string& message) {
+    Status("sequence not started: " + message, true);
+    return message;
+  };
+  const SweepParse sweep = ParseSweep(sweep_text);
+  if (!sweep.sweep) return fail(sweep.error);
+  if (std::string error = CheckFramePattern(pattern); !error.empty()) return fail(error);
+  if (!ImageFormatFromPath(pattern))
+    return fail("\"" + pattern + "\": unknown image extension (use .png, .hdr or .exr)");
+  if (std::string error = render::CheckRenderSize(width, height); !error.empty()) return fail(error);
+  presets::Preset preset = CurrentPreset();
+  sequence_ = std::make_unique<SweepRender>(preset, *sweep.sweep, pattern, width, height,
+                                            render::Projection::kPerspective);
+  sequence_view_ = {true, 0, sequence_->count(), {}};
+  show_sequence_ = true;  // its window shows the progress and Cancel, and what is rendered
+  sequence_state_ = {
+      sweep.sweep->pointer, sweep.sweep->from, sweep.sweep->to, sweep.sweep->count, pattern, width, height};
+  Status("rendering a sequence: " + std::to_string(sequence_->count()) + " frames " + pattern);
+  return {};
+}
+
+// Save As: a file that exists is replaced only after "Replace?" (AnswerOverwrite), the menu's and a
+// script's alike.
+std::string Editor::SaveAs(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error)) {
+    overwrite_path_ = path;
+    Status(path + " exists: replace it?");
+    return {};
+  }
+  if (const std::string failed = Save(path); !failed.empty()) return failed;
+  if (save_then_continue_) {
+    save_then_continue_ = false;
+    RunGuarded(guard_.Discard(), guard_.argument());
+  }
+  return {};
+}
+
+std::string Editor::AnswerOverwrite(bool replace) {
+  if (overwrite_path_.empty()) return "no file is waiting to be replaced";
+  const std::string path = std::exchange(overwrite_path_, std::string());
+  if (!replace) {
+    save_then_continue_ = false;  // an unsaved-changes question asks again
+    Status("not saved: " + path + " kept");
+    return {};
+  }
+  if (const std::string failed = Save(path); !failed.empty()) return failed;
+  if (save_then_continue_) {
+    save_then_continue_ = false;
+    RunGuarded(guard_.Discard(), guard_.argument());
+  }
+  return {};
+}
+
+std::string Editor::ResetField(const std::string& pointer, bool to_default) {
+  const core::FieldDescriptor* field = core::FindField(pointer);
+  if (field == nullptr) return pointer + ": no such preset field";
+  core::Scene scene = document_.scene();
+  ui::ResetField(*field, scene, to_default ? core::Scene{} : opened_scene_);
+  Commit(scene, {});
+  Status(pointer + " = " + core::FormatValue(*field, document_.scene()) +
+         (to_default ? " (the default)" : " (as opened)"));
+  return {};
+}
+
+// The file dialogs start in the preset's folder with a file named after the preset (ui/file_names.h).
+std::string Editor::OpenDialog(const std::string& kind) {
+  const std::map<std::string, ui::FileDialogMode> kinds = {
+      {"open", ui::FileDialogMode::kOpen},
+      {"save-as", ui::FileDialogMode::kSaveAs},
+      {"export-environment", ui::FileDialogMode::kExportEnvironment},
+      {"export-cube", ui::FileDialogMode::kExportCubeMap},
+      {"export-sh", ui::FileDialogMode::kExportSh},
+      {"export-unreal", ui::FileDialogMode::kExportUnreal}};
+  const auto found = kinds.find(kind);
+  if (found == kinds.end()) return "unknown dialog " + kind;
+  const std::string directory = DefaultSaveDirectory();
+  std::string path = ui::SuggestedPath(found->second, directory, document_.name());
+  if (found->second == ui::FileDialogMode::kSaveAs && !document_.path().empty()) path = document_.path();
+  dialog_.Open(found->second, directory, path);
+  return {};
+}
+
+// One frame of the sequence in progress per editor frame, on the capture renderer (its LUTs carry
+// over from frame to frame).
+void Editor::SequenceFrame() {
+  if (!sequence_) return;
+  SweepFrame frame;
+  try {
+    frame = sequence_->Step(CaptureRenderer());
+  } catch (const std::exception& error) {
+    frame.error = error.what();
+  }
+  sequence_view_.done = sequence_->done();
+  sequence_view_.last = sequence_->Progress(frame);
+  if (!frame.error.empty()) {
+    Status("sequence stopped: " + sequence_view_.last, true);
+    sequence_.reset();
+    sequence_view_.running = false;
+  } else if (sequence_->Done()) {
+    Status("sequence: " + std::to_string(sequence_->count()) + " frames, last " + frame.path);
+    sequence_.reset();
+    sequence_view_.running = false;
+  } else {
+    Status(sequence_view_.last);
+  }
+}
+
+// Playing the time of day: the sun advances by the frame's time at the inspector's speed; one run
+// of playing is one undo step.
+void Editor::PlayFrame() {
+  if (!inspector_state_.playing) {
+    if (was_playing_) document_.EndEdit();
+    was_playing_ = false;
+    return;
+  }
+  was_playing_ = true;
+  core::Scene scene = document_.scene();
+  core::SetTimeOfDay(scene.sun, core::AdvanceTimeOfDay(core::TimeOfDay(scene.sun), frame_dt_s_,
+                                                       inspector_state_.hours_per_second));
+  Commit(scene, std::string(ui::kTimeOfDayMergeKey));
+}
 
 std::string Editor::Open(const std::string& preset) {
   const presets::LoadResult loaded = presets::LoadPreset(preset);
@@ -351,6 +537,7 @@ std::string Editor::Open(const std::string& preset) {
   meta_ = *loaded.preset;
   document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset, meta_.description);
   preset_camera_ = meta_.scene.camera;
+  opened_scene_ = meta_.scene;
   std::string message = "opened " + preset;
   const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
   if (!warnings.empty()) message += " (warnings: " + warnings + ")";
@@ -365,7 +552,7 @@ std::string Editor::Open(const std::string& preset) {
 std::string Editor::Save(const std::string& path) {
   const std::string target = path.empty() ? document_.path() : path;
   if (target.empty()) {
-    dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+    OpenDialog("save-as");
     return "no file to save to yet";
   }
   const presets::WriteResult written = presets::SavePresetFile(target, CurrentPreset());
@@ -412,6 +599,7 @@ void Editor::New() {
   meta_.name = "Untitled";
   document_.Opened(core::Scene{}, "Untitled", {});
   preset_camera_ = core::Scene{}.camera;
+  opened_scene_ = core::Scene{};
   Status("new preset (the defaults: Earth, clear sky)");
 }
 
@@ -425,7 +613,7 @@ std::string Editor::Screenshot(const std::string& path) {
   if (target.empty()) {
     const std::string stem = DefaultSaveDirectory() + "/skyeditor-" + Timestamp();
     target = stem + ".png";
-    preset_copy = stem + ".json";
+    preset_copy = stem + std::string(ui::kScreenshotSidecarSuffix);  // not offered by Open (ui/file_names.h)
   }
   const std::string error =
       RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kPerspective, target);
@@ -521,14 +709,16 @@ void Editor::HandleOne(const ui::Intent& intent) {
       break;
     case ui::IntentType::kSaveAs:
       if (intent.path.empty()) {
-        const std::string name = document_.path().empty()
-                                     ? DefaultSaveDirectory() + "/untitled.json"
-                                     : document_.path();
-        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), name);
-      } else if (Save(intent.path).empty() && save_then_continue_) {
-        save_then_continue_ = false;
-        RunGuarded(guard_.Discard(), guard_.argument());
+        OpenDialog("save-as");
+      } else {
+        SaveAs(intent.path);
       }
+      break;
+    case ui::IntentType::kOverwriteReplace:
+      AnswerOverwrite(true);
+      break;
+    case ui::IntentType::kOverwriteCancel:
+      AnswerOverwrite(false);
       break;
     case ui::IntentType::kUndo:
       Undo();
@@ -564,7 +754,7 @@ void Editor::HandleOne(const ui::Intent& intent) {
     case ui::IntentType::kUnsavedSave:
       if (document_.path().empty()) {
         save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
-        dialog_.Open(ui::FileDialogMode::kSaveAs, DefaultSaveDirectory(), DefaultSaveDirectory() + "/untitled.json");
+        OpenDialog("save-as");
       } else if (Save({}).empty()) {
         RunGuarded(guard_.Discard(), guard_.argument());
       }
@@ -607,6 +797,7 @@ void Editor::HandleViewportInput() {
   // At most 0.1 s: the first frame after a wait for input does not fly the time it waited.
   const double dt = std::min(std::chrono::duration<double>(now - last_frame_).count(), 0.1);
   last_frame_ = now;
+  frame_dt_s_ = dt;
 
   // Mouse: right-drag looks, Ctrl + left-drag moves the sun, the wheel scales the flying speed.
   const bool mouse_free = !io.WantCaptureMouse;
@@ -820,10 +1011,12 @@ void Editor::WriteWindowShot(const std::string& path, int width, int height) {
 void Editor::Frame() {
   // An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
   const bool interactive = options_.frames == 0 && !script_;
-  const bool held = ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_;
-  const double wait_s = ui::WaitTimeoutS({.busy = !interactive || !idle_ || held || accuracy_ || settle_frames_ > 0,
-                                          .full_size_pending = pacing_.full_size_pending(),
-                                          .seconds_until_full = pacing_.SecondsUntilFull(Now())});
+  const bool held =
+      ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_ || inspector_state_.playing;
+  const double wait_s = ui::WaitTimeoutS(
+      {.busy = !interactive || !idle_ || held || accuracy_ || sequence_ || settle_frames_ > 0,
+       .full_size_pending = pacing_.full_size_pending(),
+       .seconds_until_full = pacing_.SecondsUntilFull(Now())});
   if (wait_s > 0.0) {
     glfwWaitEventsTimeout(wait_s);
     settle_frames_ = 2;
@@ -850,6 +1043,7 @@ void Editor::Frame() {
 
   HandleShortcuts();
   HandleViewportInput();
+  PlayFrame();
 
   std::vector<ui::Intent> intents;
   ui::MenuState menu;
@@ -862,6 +1056,10 @@ void Editor::Frame() {
   menu.show_inspector = &show_inspector_;
   menu.render_scale = &render_scale_;
   menu.show_accuracy = &show_accuracy_;
+  menu.show_sequence = &show_sequence_;
+  menu.show_help = &show_help_;
+  menu.directory = DefaultSaveDirectory();
+  menu.name = document_.name();
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
 
@@ -869,13 +1067,22 @@ void Editor::Frame() {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->WorkPos);
     ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight));
-    if (ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                               ImGuiWindowFlags_NoCollapse)) {
-      ImGui::TextWrapped("%s", document_.name().c_str());
-      if (!document_.description().empty()) ImGui::TextDisabled("%s", document_.description().c_str());
+    if (ImGui::Begin("Inspector", nullptr,
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
       ImGui::PushItemWidth(-150.0f);
+      // Name and description: validated and undone like a script's `set /name ...` (one step per field).
+      const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
+      if (text.name_changed)
+        Set("/name", nlohmann::json(text.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+            "/name");
+      if (text.description_changed)
+        Set("/description",
+            nlohmann::json(text.description).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+            "/description");
+      if (text.finished) document_.EndEdit();
       core::Scene edited = document_.scene();
-      const ui::InspectorResult result = ui::DrawInspector(edited, core::Scene{}, inspector_state_);
+      const ui::InspectorResult result =
+          ui::DrawInspector(edited, opened_scene_, core::Scene{}, inspector_state_);
       ImGui::PopItemWidth();
       if (result.changed) Commit(edited, result.merge_key);
       if (result.edit_finished) document_.EndEdit();
@@ -901,6 +1108,24 @@ void Editor::Frame() {
     ImGui::End();
   }
 
+  SequenceFrame();
+  if (show_sequence_) {
+    ImGui::SetNextWindowSize(ImVec2(460.0f, 300.0f), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Render sequence", &show_sequence_)) {
+      const ui::SequenceAction action = ui::DrawSequencePanel(sequence_state_, sequence_view_);
+      if (action == ui::SequenceAction::kRender) {
+        RenderSequence(ui::SweepText(sequence_state_), sequence_state_.pattern, sequence_state_.width,
+                       sequence_state_.height);
+      }
+      if (action == ui::SequenceAction::kCancel && sequence_) {
+        Status("sequence cancelled after " + std::to_string(sequence_->done()) + " frames");
+        sequence_.reset();
+        sequence_view_.running = false;
+      }
+    }
+    ImGui::End();
+  }
+
   if (dialog_.needs_listing) {
     dialog_.needs_listing = false;
     dialog_.entries.clear();
@@ -920,6 +1145,10 @@ void Editor::Frame() {
   // The question waits while its Save goes through Save As (the file dialog); Cancel there asks again.
   const bool ask = guard_.Waiting() && dialog_.mode == ui::FileDialogMode::kClosed;
   const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(ask, document_.name());
+  const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
+  intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
+  ui::DrawHelpWindow(&show_help_);
+  if (show_hint_ && (ui::DrawFirstStartHint() || looking_ || flying_ || dragging_sun_)) show_hint_ = false;
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 
   if (!load_errors_.empty()) {
@@ -1014,7 +1243,7 @@ int Editor::Run() {
       exit_code_ = kExitFailure;
       break;
     }
-    if (script_ && pending_frames_ == 0 && !accuracy_) {
+    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

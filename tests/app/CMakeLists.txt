@@ -16,10 +16,11 @@ sky_add_gtest(app_tests app
   scene_options_test.cpp
   spherical_harmonics_test.cpp
   stability_suite_test.cpp
+  sweep_test.cpp
   stb_image_impl.cpp
   unreal_export_test.cpp
 )
 find_package(tinyexr REQUIRED)
-target_link_libraries(app_tests PRIVATE sky::analysis sky::io sky::cli sky::editor_script sky::renderer sky::presets
+target_link_libraries(app_tests PRIVATE sky::analysis sky::io sky::cli sky::editor_script sky::sweep sky::renderer sky::presets
                                         nlohmann_json::nlohmann_json tinyexr::tinyexr)
 target_compile_definitions(app_tests PRIVATE SKY_PLOT_EXAMPLE_PATH="${CMAKE_CURRENT_BINARY_DIR}/plot_example.png")

@@ -126,12 +126,47 @@ class FakeEditor : public EditorActions {
     pipeline_size = size;
     return {};
   }
+  std::string SetTimeOfDay(double hours) override {
+    time_of_day = hours;
+    return {};
+  }
+  void PlayTimeOfDay(double hours_per_second) override { speed = hours_per_second; }
+  void PauseTimeOfDay() override { speed = 0.0; }
+  std::string RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+                             int height) override {
+    sweep = sweep_text + " " + pattern + " " + std::to_string(width) + "x" + std::to_string(height);
+    return {};
+  }
+  bool RenderingSequence() const override { return false; }
+  std::string SaveAs(const std::string& path) override {
+    saved_as = path;
+    return {};
+  }
+  std::string AnswerOverwrite(bool replace) override { return replace ? "" : "nothing waits"; }
+  std::string ResetField(const std::string& pointer, bool to_default) override {
+    reset = pointer + (to_default ? " default" : " opened");
+    return {};
+  }
+  std::string OpenDialog(const std::string& kind) override {
+    dialog_.Open(ui::FileDialogMode::kExportEnvironment, "/d", "/d/" + kind + ".exr");
+    return {};
+  }
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool show) override { help = show; }
+  bool HintShown() const override { return true; }
+  std::string saved_as;
+  std::string reset;
+  bool help = false;
+  ui::FileDialogState dialog_;
 
   int frames = 0;
   int pipeline_size = 0;
   int exported_width = 0;
   int exported_height = 0;
   double budget_ = 0.0;
+  double time_of_day = -1.0;
+  double speed = 0.0;
+  std::string sweep;
 
  private:
   ui::Document document_;
@@ -157,6 +192,83 @@ TEST(EditorScript, RunsCheckedCommandsAndTurnsExceptionsIntoFailures) {
   EXPECT_EQ(script->Where(), "s.txt:5");
   EXPECT_EQ(script->Step(editor), "s.txt:6: failed: boom");
   EXPECT_TRUE(script->Done());
+}
+
+TEST(CheckScriptCommand, TimeOfDayArgumentsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand(Words("time-of-day 25")),
+            "time-of-day: expected hours from 0 to 24, got \"25\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-time-of-day noon")),
+            "expect-time-of-day: expected hours from 0 to 24, got \"noon\"");
+  EXPECT_EQ(CheckScriptCommand(Words("play 0")),
+            "play: expected a speed from 0.01 to 24 hours per second, got \"0\"");
+  EXPECT_NE(CheckScriptCommand(Words("pause now")).find("wrong number of arguments"), std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("time-of-day 17.5")), "");
+}
+
+TEST(EditorScript, TimeOfDayCommandsReachTheEditor) {
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt", "time-of-day 17.5\nplay 2\npause\nexpect-time-of-day 12\n", &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.time_of_day, 17.5);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.speed, 2.0);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.speed, 0.0);
+  EXPECT_EQ(script->Step(editor), "");  // the default scene's sun is at noon on its arc
+}
+
+TEST(CheckScriptCommand, RenderSequenceArgumentsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/gg=0:1:2 f_%d.png 64 32"))
+                .find("render-sequence: /mie/gg:"),
+            0u);
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:0 f_%d.png 64 32")),
+            "render-sequence: /mie/g: COUNT must be a whole number from 1 to 100000, got \"0\"");
+  EXPECT_NE(
+      CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:3 f.png 64 32")).find("exactly one frame index"),
+      std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("render-sequence /mie/g=0:0.5:3 f_%d.png 64 0")),
+            "render-sequence: the height must be a whole number from 1 to 16384, got \"0\"");
+  EXPECT_EQ(CheckScriptCommand(Words("expect-fail render-sequence /mie/g=0:0.5:3 f_%d.png 64 32")), "");
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt", "render-sequence /sun/time_of_day_h=6:18:13 out/f_%03d.png 64 32\n", &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.sweep, "/sun/time_of_day_h=6:18:13 out/f_%03d.png 64x32");
+}
+
+TEST(EditorScript, PresetManagementCommandsReachTheEditor) {
+  EXPECT_EQ(CheckScriptCommand(Words("answer-overwrite yes")),
+            "answer-overwrite: expected replace or cancel, got \"yes\"");
+  EXPECT_NE(CheckScriptCommand(Words("open-dialog export")).find("expected open, save-as"),
+            std::string::npos);
+  EXPECT_EQ(CheckScriptCommand(Words("help maybe")), "help: expected true or false, got \"maybe\"");
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt",
+                        "save-as a.json\nanswer-overwrite cancel\nreset /mie/g\nreset-default /mie/g\n"
+                        "open-dialog export-sh\nexpect-dialog-file export-sh.exr\nexpect-dialog-file x.exr\n"
+                        "help true\nexpect-hint false\n",
+                        &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.saved_as, "a.json");
+  EXPECT_EQ(script->Step(editor), "s.txt:2: nothing waits");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.reset, "/mie/g opened");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.reset, "/mie/g default");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "s.txt:7: expected the dialog's file \"x.exr\", got \"export-sh.exr\"");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_TRUE(editor.help);
+  EXPECT_EQ(script->Step(editor), "s.txt:9: expected the first-start hint hidden");
 }
 
 class ScratchFolder {

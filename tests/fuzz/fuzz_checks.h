@@ -104,6 +104,32 @@ class NullEditor : public app::EditorActions {
     if (size < 1 || size > 16384) problem = "export-pipeline size out of range";
     return {};
   }
+  std::string SetTimeOfDay(double hours) override {
+    if (!(hours >= 0.0 && hours <= 24.0)) problem = "time-of-day hours out of range";
+    return {};
+  }
+  void PlayTimeOfDay(double hours_per_second) override {
+    if (!(hours_per_second >= 0.01 && hours_per_second <= 24.0)) problem = "play speed out of range";
+  }
+  void PauseTimeOfDay() override {}
+  std::string RenderSequence(const std::string&, const std::string&, int width, int height) override {
+    if (width < 1 || width > 16384 || height < 1 || height > 16384)
+      problem = "render-sequence size out of range";
+    return {};
+  }
+  bool RenderingSequence() const override { return false; }
+  std::string SaveAs(const std::string&) override { return {}; }
+  std::string AnswerOverwrite(bool) override { return {}; }
+  std::string ResetField(const std::string&, bool) override { return {}; }
+  std::string OpenDialog(const std::string& kind) override {
+    if (kind != "open" && kind != "save-as" && !kind.starts_with("export-"))
+      problem = "open-dialog kind not checked";
+    return {};
+  }
+  const ui::FileDialogState& dialog() const override { return dialog_; }
+  void ShowHelp(bool) override {}
+  bool HintShown() const override { return false; }
+  ui::FileDialogState dialog_;
   std::string problem;
 
  private:
