@@ -7,7 +7,10 @@ layout(location = 1) out vec4 transmittance_out;
 void main() {
   vec2 ndc = 2.0 * UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy) - 1.0;
   vec3 d = normalize(camera_forward.xyz + ndc.x * camera_right.xyz + ndc.y * camera_up.xyz);
-  ViewMarch march = MarchView(d, AerialSliceDistance(float(lut_slice), lut_size.z));
+  // The view samples in proportion to the slice's index, at least 4 (Hillaire 2020's volume marches each
+  // froxel from the camera: a near slice's short ray needs few; the last slice gets the scene's count).
+  int count = max(4, int(ceil(float(samples.x) * float(lut_slice + 1) / float(lut_size.z))));
+  ViewMarch march = MarchViewSamples(d, AerialSliceDistance(float(lut_slice), lut_size.z), count);
   inscatter_out = vec4(march.inscatter, 1.0);
   transmittance_out = vec4(march.transmittance, 1.0);
 }

@@ -311,7 +311,8 @@ struct ViewMarch {
 // Segment boundaries t_begin + L (k / N)^2 from a camera inside the atmosphere, where the densest air
 // is near the camera; uniform from a camera in space. Each segment is integrated analytically at its
 // midpoint (SegmentIntegral), with the planet's shadow and the light march toward the sun there.
-ViewMarch MarchView(vec3 d, float t_limit) {
+// sample_count >= 1 segments (MarchView: the scene's view samples).
+ViewMarch MarchViewSamples(vec3 d, float t_limit, int sample_count) {
   vec3 s = sun_direction.xyz;
   vec3 oc = camera_from_center_km.xyz;
   float r0 = camera_from_center_km.w;
@@ -390,7 +391,7 @@ ViewMarch MarchView(vec3 d, float t_limit) {
       }
       int break_count = 0;
       for (int k = 0; k < 3; ++k) {
-        if (breaks[k] < kNoBreak && break_count < samples.x - 1) ++break_count;
+        if (breaks[k] < kNoBreak && break_count < sample_count - 1) ++break_count;
       }
       // A cheap first estimate of the optical depth along [march_begin, march_end]: kEstimateCells cells
       // (quadratic from a camera inside, uniform from space) with the break points as extra nodes, each
@@ -447,20 +448,20 @@ ViewMarch MarchView(vec3 d, float t_limit) {
       // one segment per piece; the segments of a piece are equal steps of W.
       int piece = 0;
       int piece_first = 0;  // segments before this piece
-      int first_rounded = int(floor(float(samples.x) * node_w[break_node[0]] + 0.5));
-      int piece_last = break_count > 0 ? clamp(first_rounded, 1, samples.x - break_count) : samples.x;
+      int first_rounded = int(floor(float(sample_count) * node_w[break_node[0]] + 0.5));
+      int piece_last = break_count > 0 ? clamp(first_rounded, 1, sample_count - break_count) : sample_count;
       float piece_w0 = 0.0;
       int cell = 0;
       float previous = march_begin;
       h_previous = max(AltitudeAlong(h0, r0, b, march_begin), 0.0);
-      for (int i = 1; i <= samples.x; ++i) {
+      for (int i = 1; i <= sample_count; ++i) {
         if (i > piece_last) {
           piece_w0 = node_w[break_node[piece]];
           piece_first = piece_last;
           ++piece;
-          int rounded = int(floor(float(samples.x) * node_w[break_node[piece]] + 0.5));
-          int latest = samples.x - break_count + piece;  // leaves one segment for each piece after this one
-          piece_last = piece < break_count ? clamp(rounded, piece_first + 1, latest) : samples.x;
+          int rounded = int(floor(float(sample_count) * node_w[break_node[piece]] + 0.5));
+          int latest = sample_count - break_count + piece;  // leaves one segment for each piece after this one
+          piece_last = piece < break_count ? clamp(rounded, piece_first + 1, latest) : sample_count;
         }
         float next;
         if (i == piece_last) {
@@ -509,6 +510,9 @@ ViewMarch MarchView(vec3 d, float t_limit) {
   march.transmittance = exp(-depth);
   return march;
 }
+
+// MarchView with the scene's view sample count.
+ViewMarch MarchView(vec3 d, float t_limit) { return MarchViewSamples(d, t_limit, samples.x); }
 
 // Radiance leaving a Lambertian surface point (per unit of sun irradiance times sun_irradiance):
 // albedo / pi x E x T_sun x (max(0, N.L) + ambient), T_sun the transmittance to the sun from the point
