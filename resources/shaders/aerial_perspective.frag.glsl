@@ -10,7 +10,9 @@ void main() {
   // The view samples in proportion to the slice's index, at least 4 (Hillaire 2020's volume marches each
   // froxel from the camera: a near slice's short ray needs few; the last slice gets the scene's count).
   int count = max(4, int(ceil(float(samples.x) * float(lut_slice + 1) / float(lut_size.z))));
-  ViewMarch march = MarchViewSamples(d, AerialSliceDistance(float(lut_slice), lut_size.z), count);
+  // Not stopped at the sphere: terrain stands on and above it, and a froxel a little below the horizon
+  // must not hold a ray cut short where its neighbour's terrain point is still in the air.
+  ViewMarch march = MarchViewSamples(d, AerialSliceDistance(float(lut_slice), lut_size.z), count, false);
   inscatter_out = vec4(march.inscatter, 1.0);
   transmittance_out = vec4(march.transmittance, 1.0);
 }

@@ -311,8 +311,10 @@ struct ViewMarch {
 // Segment boundaries t_begin + L (k / N)^2 from a camera inside the atmosphere, where the densest air
 // is near the camera; uniform from a camera in space. Each segment is integrated analytically at its
 // midpoint (SegmentIntegral), with the planet's shadow and the light march toward the sun there.
-// sample_count >= 1 segments (MarchView: the scene's view samples).
-ViewMarch MarchViewSamples(vec3 d, float t_limit, int sample_count) {
+// sample_count >= 1 segments (MarchView: the scene's view samples). Without stop_at_ground the march
+// goes on below the planet's sphere (the densities and sun of its surface, altitude clamped at 0), so that
+// values along neighbouring directions stay smooth for an interpolating volume (the aerial perspective's).
+ViewMarch MarchViewSamples(vec3 d, float t_limit, int sample_count, bool stop_at_ground) {
   vec3 s = sun_direction.xyz;
   vec3 oc = camera_from_center_km.xyz;
   float r0 = camera_from_center_km.w;
@@ -344,7 +346,7 @@ ViewMarch MarchViewSamples(vec3 d, float t_limit, int sample_count) {
     float t_end = top_t1;
     float ground_t0;
     float ground_t1;
-    if (b < 0.0 && SolveSphere(b, h0 * (r0 + ground_radius), ground_t0, ground_t1)) {
+    if (stop_at_ground && b < 0.0 && SolveSphere(b, h0 * (r0 + ground_radius), ground_t0, ground_t1)) {
       march.hits_ground = true;
       t_end = min(t_end, max(ground_t0, 0.0));
     }
@@ -512,7 +514,7 @@ ViewMarch MarchViewSamples(vec3 d, float t_limit, int sample_count) {
 }
 
 // MarchView with the scene's view sample count.
-ViewMarch MarchView(vec3 d, float t_limit) { return MarchViewSamples(d, t_limit, samples.x); }
+ViewMarch MarchView(vec3 d, float t_limit) { return MarchViewSamples(d, t_limit, samples.x, true); }
 
 // Radiance leaving a Lambertian surface point (per unit of sun irradiance times sun_irradiance):
 // albedo / pi x E x T_sun x (max(0, N.L) + ambient), T_sun the transmittance to the sun from the point

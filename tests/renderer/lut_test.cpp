@@ -469,8 +469,9 @@ TEST_F(GlTest, LutSunDiskAndBlackSky) {
 
 // The terrain through the aerial-perspective volume against the raymarch at high sample counts (the
 // same surface model; the LUT method's sun light comes from the transmittance LUT): small differences
-// over the image. Measured on llvmpipe: median 0.058 %, p95 0.75 % (the far terrain's air from the 32^3
-// volume: docs/limitations.md; with the old 40 km tile 0.16 %); held at 3x.
+// over the image. Measured on llvmpipe: median 0.017 %, p95 0.093 % (0.75 % while the volume's froxels
+// stopped at the planet's sphere, which the terrain to the horizon stands on: docs/limitations.md); held
+// at 3x.
 TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   core::Scene scene;
   scene.sun.show_disk = false;
@@ -492,7 +493,7 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
   std::printf("terrain scene, lut vs raymarch: median %.4f%%, p95 %.4f%%\n",
               100.0 * Percentile(differences, 0.5), 100.0 * Percentile(differences, 0.95));
   test::ExpectWithinMeasured({Percentile(differences, 0.5), Percentile(differences, 0.95), 0},
-                             {5.77e-4, 7.50e-3}, "lut terrain vs raymarch");
+                             {1.65e-4, 9.26e-4}, "lut terrain vs raymarch");
 }
 
 }  // namespace

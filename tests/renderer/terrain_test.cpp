@@ -404,7 +404,7 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 // Measured on the level-of-detail mesh (raymarch 128 x 32 samples, 147 terrain probes): radiance median
 // 0.0045 %, p95 0.0047 %, max 0.017 %; with the smooth surface's normals instead median 0.005 %, p95 3.9 % —
 // the mesh's facets, not the air. The LUT method (single scattering; the terrain through the
-// aerial-perspective volume, sunlight from the transmittance LUT): median 0.084 %, p95 0.58 %. Distances:
+// aerial-perspective volume, sunlight from the transmittance LUT): median 0.011 %, p95 0.047 %. Distances:
 // median 8.6e-8, max 5.4e-5 relative. Each held at 3x.
 struct TerrainOracleFigures {
   test::MeasuredError radiance;
@@ -479,7 +479,7 @@ TEST_F(GlTest, TerrainPixelsMatchTheCpuOracle) {
 }
 
 TEST_F(GlTest, LutTerrainPixelsMatchTheCpuOracle) {
-  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{8.37e-4, 5.82e-3}, 8.6e-8, 5.4e-5});
+  ExpectTerrainPixelsMatchTheCpuOracle(core::Method::kLut, {{1.08e-4, 4.71e-4}, 8.6e-8, 5.4e-5});
 }
 
 }  // namespace
