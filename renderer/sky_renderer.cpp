@@ -423,9 +423,8 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     terrain_key = TerrainProgramKey(defines, lut, reversed_z);
     terrain_program = &programs_.Get(*terrain_key);
     composite_program = &programs_.Get(AerialCompositeProgramKey(defines, lut));
-    core::TerrainView view = TerrainViewOf(params, !overrides_.no_terrain_culling);
-    view.position_km = RenderedCameraKm(scene);  // in double (the block holds float)
-    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km, view);
+    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km,
+                         TerrainViewOf(scene, params, !overrides_.no_terrain_culling));
   }
   report_.variant_key =
       std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";

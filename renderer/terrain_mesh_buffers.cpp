@@ -6,9 +6,9 @@
 
 namespace sky::render {
 
-core::TerrainView TerrainViewOf(const SkyParams& params, bool cull) {
+core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull) {
   core::TerrainView view;
-  view.position_km = glm::dvec3(params.camera_position_km);
+  view.position_km = RenderedCameraKm(scene);  // the block holds it in float
   view.forward = glm::dvec3(params.camera_forward);
   view.right = glm::dvec3(params.camera_right);
   view.up = glm::dvec3(params.camera_up);

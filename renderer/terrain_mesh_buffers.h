@@ -13,9 +13,10 @@
 
 namespace sky::render {
 
-// The view the terrain is built for: the camera of `params` (position, forward and the scaled right and
-// up the shaders project with, the near plane at kNearDepthKm); `cull` false keeps every node.
-core::TerrainView TerrainViewOf(const SkyParams& params, bool cull);
+// The view the terrain is built for: the camera RenderedCameraKm places (in double), with the forward and
+// the scaled right and up of `params` (made from `scene`) that the shaders project with, the near plane at
+// kNearDepthKm; `cull` false keeps every node.
+core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull);
 
 class TerrainMeshBuffers {
  public:

@@ -168,6 +168,7 @@ class Editor final : public EditorActions {
   bool HintShown() const override { return show_hint_; }
 
  private:
+  std::string SaveAndContinue(const std::string& path);
   void PlayFrame();
   void SequenceFrame();
   void Start();
@@ -427,6 +428,12 @@ std::string Editor::SaveAs(const std::string& path) {
     Status(path + " exists: replace it?");
     return {};
   }
+  return SaveAndContinue(path);
+}
+
+// Saves to `path`, then runs the action an unsaved-changes question was holding, if it was waiting on
+// this save.
+std::string Editor::SaveAndContinue(const std::string& path) {
   if (const std::string failed = Save(path); !failed.empty()) return failed;
   if (save_then_continue_) {
     save_then_continue_ = false;
@@ -443,12 +450,7 @@ std::string Editor::AnswerOverwrite(bool replace) {
     Status("not saved: " + path + " kept");
     return {};
   }
-  if (const std::string failed = Save(path); !failed.empty()) return failed;
-  if (save_then_continue_) {
-    save_then_continue_ = false;
-    RunGuarded(guard_.Discard(), guard_.argument());
-  }
-  return {};
+  return SaveAndContinue(path);
 }
 
 std::string Editor::ResetField(const std::string& pointer, bool to_default) {

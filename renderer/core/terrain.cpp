@@ -169,6 +169,16 @@ glm::dvec3 TerrainNormal(const Terrain& terrain, double planet_radius_km, double
   return glm::normalize(glm::cross(p_dz, p_dx));
 }
 
+void AppendTerrainCell(TerrainMesh& mesh, TerrainMesh::Group& group, std::uint32_t a, std::uint32_t b,
+                       std::uint32_t c, std::uint32_t d) {
+  // Seen from above (+Y), x to the right and z toward the viewer: a-c-b and b-c-d wind CCW.
+  mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+  for (const std::uint32_t v : {a, b, c, d}) {
+    group.lo = glm::min(group.lo, mesh.positions[v]);
+    group.hi = glm::max(group.hi, mesh.positions[v]);
+  }
+}
+
 TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, double x0_km, double z0_km,
                              double side_km, int resolution, bool normals) {
   TerrainMesh mesh;
@@ -191,13 +201,8 @@ TerrainMesh BuildTerrainGrid(const Terrain& terrain, double planet_radius_km, do
       TerrainMesh::Group group{mesh.indices.size(), 0, glm::dvec3(1e300), glm::dvec3(-1e300)};
       for (int j = gj; j < std::min(gj + kGroupCells, n - 1); ++j) {
         for (int i = gi; i < std::min(gi + kGroupCells, n - 1); ++i) {
-          const std::uint32_t a = j * n + i, b = a + 1, c = a + n, d = c + 1;
-          // Seen from above (+Y), x to the right and z toward the viewer: a-c-b and b-c-d wind CCW.
-          mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
-          for (const std::uint32_t v : {a, b, c, d}) {
-            group.lo = glm::min(group.lo, mesh.positions[v]);
-            group.hi = glm::max(group.hi, mesh.positions[v]);
-          }
+          const std::uint32_t a = j * n + i;
+          AppendTerrainCell(mesh, group, a, a + 1, a + n, a + n + 1);
         }
       }
       group.index_count = mesh.indices.size() - group.first_index;

@@ -66,6 +66,12 @@ struct TerrainMesh {
   std::size_t triangle_count() const noexcept { return indices.size() / 3; }
 };
 
+// Appends grid cell (a, b, c, d) — a at (i, j), b at (i + 1, j), c at (i, j + 1), d at (i + 1, j + 1) — as
+// its two triangles a-c-b and b-c-d (counter-clockwise seen from above; the diagonal b-c, which the level-of-
+// detail morph relies on: every grid here is split the same way) to `mesh` and grows `group`'s box by them.
+void AppendTerrainCell(TerrainMesh& mesh, TerrainMesh::Group& group, std::uint32_t a, std::uint32_t b,
+                       std::uint32_t c, std::uint32_t d);
+
 // A (resolution x resolution) vertex grid over the square of side `side_km` centred on terrain coordinates
 // (x0, z0), with all the terrain's detail (cell 0), in groups of 16 x 16 cells. The reference grids of the
 // level-of-detail tests. resolution >= 2. Without `normals`, every normal is the sphere's (cheaper, for tests

@@ -17,6 +17,7 @@ constexpr int kVerticesPerSide = kTerrainNodeCells + 1;
 constexpr std::size_t kNodeVertices = static_cast<std::size_t>(kVerticesPerSide) * kVerticesPerSide;
 // Nodes kept between builds: about 32 KB each. Past this, the nodes the last build did not use are dropped.
 constexpr std::size_t kMaxCachedNodes = 1024;
+constexpr std::size_t kMaxCachedBoxes = 65536;  // node boxes (the selection visits several per drawn node)
 
 std::uint64_t NodeKey(int level, std::int64_t i, std::int64_t j) {
   return (static_cast<std::uint64_t>(level) << 58) | (static_cast<std::uint64_t>(i) << 29) |
@@ -85,7 +86,14 @@ double TerrainLod::Coordinate(std::int64_t finest_index) const {
   return static_cast<double>(finest_index - offset) * finest_cell_km_;
 }
 
-TerrainLod::Box TerrainLod::NodeBox(int level, std::int64_t i, std::int64_t j) const {
+const TerrainLod::Box& TerrainLod::NodeBox(int level, std::int64_t i, std::int64_t j) {
+  // A node's box depends on the terrain and the radius only: computed once, kept with the node grids.
+  const auto [entry, inserted] = boxes_.try_emplace(NodeKey(level, i, j));
+  if (inserted) entry->second = ComputeNodeBox(level, i, j);
+  return entry->second;
+}
+
+TerrainLod::Box TerrainLod::ComputeNodeBox(int level, std::int64_t i, std::int64_t j) const {
   // The node's patch of the planet between radii R - sag and R + max_height, from a 9 x 9 sample of its
   // directions, widened by how far the sphere bulges between samples (S/8)^2 / 8R; sag covers the mesh's
   // chords below the sphere (a cell's diagonal, 2 L^2 / 8R).
@@ -144,7 +152,7 @@ const TerrainLod::Node& TerrainLod::GetNode(int level, std::int64_t i, std::int6
   }
   // The parent's grid: its vertices (this grid's even ones) at the parent's band limit; the others on the
   // parent's triangles, i.e. the midpoint of the parent edge they split: along x, along z, or for a
-  // cell's centre the diagonal b-c (core::BuildTerrainGrid's triangulation, which every level shares).
+  // cell's centre the diagonal b-c (core::AppendTerrainCell's triangulation, which every level shares).
   for (int b = 0; b < kVerticesPerSide; b += 2) {
     for (int a = 0; a < kVerticesPerSide; a += 2) {
       const std::size_t v = VertexIndex(a, b);
@@ -179,7 +187,7 @@ bool TerrainLod::Select(int level, std::int64_t i, std::int64_t j, const Terrain
   const double nearest_z = std::clamp(0.0, z0, z0 + side);
   if (std::hypot(nearest_x, nearest_z) > kPi * radius_km_) return true;
 
-  const Box box = NodeBox(level, i, j);
+  const Box& box = NodeBox(level, i, j);
   const double distance = NearestDistance(view.position_km, box.lo, box.hi);
   if (distance > range_km(level)) return false;  // the parent draws this area
   if (view.cull) {
@@ -235,13 +243,7 @@ void TerrainLod::Append(int level, std::int64_t i, std::int64_t j, unsigned quad
     for (int b = b0; b < b0 + kHalf; ++b) {
       for (int a = a0; a < a0 + kHalf; ++a) {
         const std::uint32_t p = first_vertex + static_cast<std::uint32_t>(VertexIndex(a, b));
-        const std::uint32_t pb = p + 1, pc = p + kVerticesPerSide, pd = pc + 1;
-        // As core::BuildTerrainGrid winds them: a-c-b and b-c-d, counter-clockwise from above.
-        mesh_.indices.insert(mesh_.indices.end(), {p, pc, pb, pb, pc, pd});
-        for (const std::uint32_t w : {p, pb, pc, pd}) {
-          group.lo = glm::min(group.lo, mesh_.positions[w]);
-          group.hi = glm::max(group.hi, mesh_.positions[w]);
-        }
+        AppendTerrainCell(mesh_, group, p, p + 1, p + kVerticesPerSide, p + kVerticesPerSide + 1);
       }
     }
   }
@@ -253,6 +255,7 @@ const TerrainMesh& TerrainLod::Build(const Terrain& terrain, double planet_radiu
                                      const TerrainView& view) {
   if (!configured_ || !(terrain == terrain_) || planet_radius_km != radius_km_) {
     cache_.clear();
+    boxes_.clear();
     terrain_ = terrain;
     radius_km_ = planet_radius_km;
     finest_cell_km_ = TerrainFinestCellKm(terrain);
@@ -277,6 +280,7 @@ const TerrainMesh& TerrainLod::Build(const Terrain& terrain, double planet_radiu
   if (cache_.size() > kMaxCachedNodes) {
     std::erase_if(cache_, [&](const auto& entry) { return entry.second.used != build_; });
   }
+  if (boxes_.size() > kMaxCachedBoxes) boxes_.clear();  // 48 bytes each; rebuilt as nodes are visited
   return mesh_;
 }
 

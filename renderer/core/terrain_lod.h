@@ -80,7 +80,8 @@ class TerrainLod {
     glm::dvec3 hi;
   };
   bool Select(int level, std::int64_t i, std::int64_t j, const TerrainView& view);
-  Box NodeBox(int level, std::int64_t i, std::int64_t j) const;
+  const Box& NodeBox(int level, std::int64_t i, std::int64_t j);  // cached ComputeNodeBox
+  Box ComputeNodeBox(int level, std::int64_t i, std::int64_t j) const;
   const Node& GetNode(int level, std::int64_t i, std::int64_t j);
   void Append(int level, std::int64_t i, std::int64_t j, unsigned quadrants, const TerrainView& view);
   double Coordinate(std::int64_t finest_index) const;
@@ -93,6 +94,7 @@ class TerrainLod {
   std::vector<double> ranges_;  // per level below the top
   bool configured_ = false;
   std::unordered_map<std::uint64_t, Node> cache_;
+  std::unordered_map<std::uint64_t, Box> boxes_;
   std::uint64_t build_ = 0;
   std::size_t nodes_built_ = 0;
   TerrainMesh mesh_;

@@ -119,8 +119,8 @@ struct Measured {
 
 Measured MeasureSilhouettes(const core::Scene& scene, bool near) {
   const double radius = scene.atmosphere.planet.radius_km;
-  core::TerrainView view = TerrainViewOf(MakeSkyParams(scene, kW, kH, Projection::kPerspective), true);
-  view.position_km = RenderedCameraKm(scene);
+  const core::TerrainView view =
+      TerrainViewOf(scene, MakeSkyParams(scene, kW, kH, Projection::kPerspective), true);
   core::TerrainLod lod;
   const core::TerrainMesh& mesh = lod.Build(scene.terrain, radius, view);
   // The skyline: a square out to the farthest terrain the camera can see over the horizon; near: one of
