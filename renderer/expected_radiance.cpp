@@ -2,12 +2,14 @@
 #include "renderer/expected_radiance.h"
 
 #include <algorithm>
+#include <limits>
 #include <glm/geometric.hpp>
 
 #include "renderer/core/geometry.h"
 #include "renderer/core/sky_irradiance.h"
 #include "renderer/core/terrain.h"
 #include "renderer/core/terrain_albedo.h"
+#include "renderer/core/terrain_shadow.h"
 #include "renderer/sky_params.h"
 
 namespace sky::render {
@@ -22,10 +24,11 @@ core::Rgb TerrainAlbedoAt(const core::Scene& scene, const glm::dvec3& point, con
 }
 
 glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo) {
+                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo,
+                           bool sun_visible) {
   const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
   const glm::dvec3 up = glm::normalize(point - core::PlanetCenter(scene.atmosphere.planet.radius_km));
-  const glm::dvec3 sun_transmittance = reference.TransmittanceToSpace(point, sun);
+  const glm::dvec3 sun_transmittance = sun_visible ? reference.TransmittanceToSpace(point, sun) : glm::dvec3(0.0);
   const double direct = std::max(glm::dot(normal, sun), 0.0);
   const double sky_fraction = 0.5 * (1.0 + std::clamp(glm::dot(normal, up), -1.0, 1.0));
   const core::Atmosphere& atmosphere = reference.atmosphere();
@@ -38,13 +41,29 @@ glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const cor
 
 glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
                             const glm::dvec3& direction, std::optional<double> terrain_distance_km,
-                            std::optional<glm::dvec3> terrain_normal) {
+                            std::optional<glm::dvec3> terrain_normal, const core::TerrainMesh* casters) {
   const glm::dvec3 camera = RenderedCameraKm(scene);
   const glm::dvec3 sun = core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg);
+  // The terrain's shadow, where the renderer's map reaches (a sphere of its last cascade's radius).
+  std::optional<core::TerrainShadowFrame> frame;
+  if (casters != nullptr && (scene.render.terrain_shadows || scene.render.light_shafts)) {
+    frame = core::FitTerrainShadow(scene.terrain, scene.atmosphere.planet.radius_km, camera, sun);
+  }
+  const double reach = frame ? frame->distance_km() : 0.0;
+  core::SunOccluder occluder;
+  if (frame && scene.render.light_shafts) {
+    occluder.top_altitude_km = scene.terrain.max_height_km;
+    occluder.hides_sun = [casters, camera, sun, reach](const glm::dvec3& x) {
+      return glm::length(x - camera) < reach && core::RayMeetsTerrainMesh(*casters, x, sun);
+    };
+  }
+  const core::SunOccluder* air = occluder.hides_sun ? &occluder : nullptr;
   core::ReferenceIntegrator::Segment segment{};
   const bool in_atmosphere = reference.ViewSegment(camera, direction, &segment);
   const double radius = scene.atmosphere.planet.radius_km;
-  if (terrain_distance_km && (!in_atmosphere || *terrain_distance_km <= segment.t_end)) {
+  // A terrain hit stands even a little beyond the sphere's: where the terrain is the plains, its triangles
+  // are chords just below the sphere, which a grazing ray meets first.
+  if (terrain_distance_km && (!in_atmosphere || segment.hits_ground || *terrain_distance_km <= segment.t_end)) {
     const double t = *terrain_distance_km;
     const glm::dvec3 point = camera + t * direction;
     glm::dvec3 normal;
@@ -54,9 +73,11 @@ glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const co
       const glm::dvec2 below = core::SurfaceCoordinates(radius, point);
       normal = core::TerrainNormal(scene.terrain, radius, below.x, below.y);
     }
-    glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance, t);
+    glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance, t, air);
+    const bool sun_visible = !(frame && scene.render.terrain_shadows && t < reach &&
+                               core::TerrainHidesSun(*casters, point, normal, sun));
     const glm::dvec3 surface =
-        SurfaceRadiance(reference, scene, point, normal, TerrainAlbedoAt(scene, point, normal));
+        SurfaceRadiance(reference, scene, point, normal, TerrainAlbedoAt(scene, point, normal), sun_visible);
     const glm::dvec3 begin = in_atmosphere ? segment.origin + std::min(segment.t_begin, t) * direction : point;
     return radiance + surface * reference.Transmittance(begin, point);
   }
@@ -69,7 +90,8 @@ glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const co
     }
     return glm::dvec3(0.0);
   }
-  glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance);
+  glm::dvec3 radiance = reference.SingleScattering(camera, direction, sun, scene.sun.irradiance,
+                                                   std::numeric_limits<double>::infinity(), air);
   if (!segment.hits_ground) return radiance;
   const glm::dvec3 begin = segment.origin + segment.t_begin * direction;
   const glm::dvec3 ground = segment.origin + segment.t_end * direction;

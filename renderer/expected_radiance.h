@@ -18,10 +18,15 @@ namespace sky::render {
 // `terrain_distance_km`, the ray ends on the terrain there, with TerrainAlbedoAt and `terrain_normal`
 // (the normal the rasterizer interpolates, core::IntersectTerrainMesh's), or without one the smooth
 // surface's (core::TerrainNormal); otherwise it ends on the planet's ground or in space.
+// `casters`: the terrain mesh that shadows the sun (the renderer's, TerrainMeshBuffers::mesh()), within the
+// reach of the renderer's shadow map (core::FitTerrainShadow for the scene; none where it fits no map): with
+// render.terrain_shadows the surface's sunlight is 0 where core::TerrainHidesSun, with render.light_shafts
+// the air's single scattering too (core::SunOccluder).
 glm::dvec3 ExpectedRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
                             const glm::dvec3& direction,
                             std::optional<double> terrain_distance_km = std::nullopt,
-                            std::optional<glm::dvec3> terrain_normal = std::nullopt);
+                            std::optional<glm::dvec3> terrain_normal = std::nullopt,
+                            const core::TerrainMesh* casters = nullptr);
 
 // The terrain's albedo at a surface point (scene coordinates, km) with unit normal `normal`, as the terrain
 // pass computes it: core::TerrainAlbedo at the point's altitude above the sphere (>= 0) and N.up with the
@@ -32,7 +37,9 @@ core::Rgb TerrainAlbedoAt(const core::Scene& scene, const glm::dvec3& point, con
 // renderer's model: albedo / pi x E x (T_sun(p) max(0, N.L) + E_sky(h, mu_s) (1 + N.up) / 2), E_sky the
 // single-scattered sky's irradiance on a horizontal surface (core::SkyIrradianceTable, the renderer's
 // nodes and interpolation).
+// sun_visible false: the terrain hides the sun (the sky light stays).
 glm::dvec3 SurfaceRadiance(const core::ReferenceIntegrator& reference, const core::Scene& scene,
-                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo);
+                           const glm::dvec3& point, const glm::dvec3& normal, const core::Rgb& albedo,
+                           bool sun_visible = true);
 
 }  // namespace sky::render

@@ -128,4 +128,33 @@ std::string SharedConstantsGlsl() {
          constant("kSkyIrradianceTopKm", core::kSkyIrradianceTopKm);
 }
 
+ShadowParams MakeShadowParams(const std::optional<core::TerrainShadowFrame>& frame,
+                              const std::array<ShadowCascadeMap, core::kShadowCascades>& maps,
+                              const glm::dvec3& camera_km) {
+  ShadowParams params{};
+  if (!frame) return params;
+  const auto f = [](double value) { return static_cast<float>(value); };
+  const double depth_scale = 1.0 / (2.0 * frame->depth_half_km);
+  const glm::dvec3 depth = -frame->sun * depth_scale;
+  for (int c = 0; c < core::kShadowCascades; ++c) {
+    const ShadowCascadeMap& map = maps[static_cast<std::size_t>(c)];
+    const core::ShadowCascade& cascade = map.cascade;
+    // A point at q from the camera is at q + travel from where the map was drawn.
+    const glm::dvec3 travel = camera_km - map.origin_km;
+    const double scale = 1.0 / (2.0 * cascade.half_size_km);
+    const glm::dvec3 u = frame->u * scale;
+    const glm::dvec3 v = frame->v * scale;
+    params.shadow_u[c] =
+        glm::vec4(f(u.x), f(u.y), f(u.z), f(0.5 - cascade.center_uv_km.x * scale + glm::dot(travel, u)));
+    params.shadow_v[c] =
+        glm::vec4(f(v.x), f(v.y), f(v.z), f(0.5 - cascade.center_uv_km.y * scale + glm::dot(travel, v)));
+    params.shadow_depth[c] = glm::vec4(f(depth.x), f(depth.y), f(depth.z), f(0.5 + glm::dot(travel, depth)));
+    params.shadow_radius[c] = f(cascade.radius_km);
+    params.shadow_texel[c] = f(cascade.texel_km());
+  }
+  params.shadow_options =
+      glm::vec4(static_cast<float>(core::kShadowCascades), f(core::kShadowBlendFraction), 0.0f, 0.0f);
+  return params;
+}
+
 }  // namespace sky::render

@@ -2,13 +2,16 @@
 // resources/shaders/atmosphere_common.glsl, and the pixel -> view direction mappings they use.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <glm/vec4.hpp>
 #include <string>
 #include <string_view>
 
 #include "renderer/core/scene.h"
+#include "renderer/core/terrain_shadow.h"
 
 namespace sky::render {
 
@@ -71,6 +74,42 @@ static_assert(offsetof(SkyParams, viewport) == 192);
 static_assert(offsetof(SkyParams, camera_position_km) == 208);
 static_assert(offsetof(SkyParams, ground_albedo) == 224);
 static_assert(offsetof(SkyParams, lut_params) == 240);
+
+// The ShadowParams block (std140) of resources/shaders/terrain_shadow.glsl: the terrain shadow map's
+// cascades as affine maps from camera-relative km to the map's texture coordinates and depth.
+struct alignas(16) ShadowParams {
+  glm::vec4 shadow_u[core::kShadowCascades];      // xyz: u / (2 half side) (1/km); w: 0.5 - centre_u / (2 half side)
+  glm::vec4 shadow_v[core::kShadowCascades];      // the same for v
+  glm::vec4 shadow_depth[core::kShadowCascades];  // xyz: -sun / (2 depth range) (1/km); w: 0.5 + the camera's
+                                                  // travel since the map was drawn, along -sun / (2 depth range)
+  glm::vec4 shadow_radius;                        // per cascade: receivers nearer than this (km)
+  glm::vec4 shadow_texel;                         // per cascade: a texel's side (km)
+  glm::vec4 shadow_options;  // x: cascades in use (0: no terrain shadow); y: blend fraction
+};
+static_assert(core::kShadowCascades == 4, "terrain_shadow.glsl declares four cascades");
+static_assert(sizeof(ShadowParams) == 15 * 16);
+inline constexpr UniformMember kShadowParamsMembers[] = {
+    {"shadow_u[0]", offsetof(ShadowParams, shadow_u)},
+    {"shadow_v[0]", offsetof(ShadowParams, shadow_v)},
+    {"shadow_depth[0]", offsetof(ShadowParams, shadow_depth)},
+    {"shadow_radius", offsetof(ShadowParams, shadow_radius)},
+    {"shadow_texel", offsetof(ShadowParams, shadow_texel)},
+    {"shadow_options", offsetof(ShadowParams, shadow_options)},
+};
+
+// A cascade's map as it was drawn: the cascade (its centre relative to `origin_km`) and the camera position
+// it was drawn from (scene coordinates, km).
+struct ShadowCascadeMap {
+  core::ShadowCascade cascade;
+  glm::dvec3 origin_km{0.0};
+};
+
+// The block for the maps of a frame's light (core::FitTerrainShadow's sun, axes and depth range) seen
+// from the camera at `camera_km`: each cascade's mapping moved by the camera's travel since its map was
+// drawn, in double. Without a frame, no cascade is in use (every point lit).
+ShadowParams MakeShadowParams(const std::optional<core::TerrainShadowFrame>& frame,
+                              const std::array<ShadowCascadeMap, core::kShadowCascades>& maps,
+                              const glm::dvec3& camera_km);
 
 // The LUT method's aerial-perspective volume reaches this far from the camera (km); terrain beyond it
 // marches its view ray instead (Hillaire 2020's demo: 32 slices of 4 km nominal).

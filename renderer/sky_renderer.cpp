@@ -26,8 +26,8 @@ constexpr GLuint kSkyParamsBinding = 0;
 const std::string kConstants(kSharedConstantsChunk);
 
 // ---- The pass table. Every pass a Render may run, in order: its shader, what it reads (samplers) and
-// writes, and what makes it run. The LUT passes (the first five) are run by one loop from this table
-// (SkyRenderer::UpdateLuts); the frame passes run every frame their scene needs them.
+// writes, and what makes it run. The LUT passes (the five after the shadow map) are run by one loop from this
+// table (SkyRenderer::UpdateLuts); the frame passes run every frame their scene needs them.
 enum class RunsWhen {
   kAtmosphereChanges,         // the atmosphere or the variant (defines) changed
   kViewChanges,               // ... or the camera's position, the sun or the view samples
@@ -48,34 +48,42 @@ struct PassSpec {
 const std::vector<PassSpec>& PassTable() {
   // clang-format off
   static const std::vector<PassSpec> table = {
+      // The sun's depth map of the terrain (both methods; terrain drawn with render.terrain_shadows or
+      // light_shafts and a sun that can light it): drawn when the sun, the camera's position or the terrain
+      // moved the map (TerrainShadowKey). First: the aerial-perspective volume's shafts read it.
+      {kTerrainShadowPass, "terrain_shadow.frag.glsl", "terrain_shadow.frag.glsl", {}, {"terrain_shadow_map"},
+       RunsWhen::kViewChanges, {}},
       // The raymarch runs the transmittance and sky irradiance passes too, with the LUT method's variant:
       // its ground's sky light.
       {kTransmittancePass, "transmittance_lut.frag.glsl", "transmittance_lut.frag.glsl", {}, {"transmittance_lut"},
-       RunsWhen::kAtmosphereChanges, {"TRANSMITTANCE_LUT", "MULTIPLE_SCATTERING"}},
+       RunsWhen::kAtmosphereChanges, {"TRANSMITTANCE_LUT", "MULTIPLE_SCATTERING", "TERRAIN_SHAFTS"}},
       // Reads the sky irradiance LUT of the round before (zero in the first): the ground's light from the sky.
       {kMultipleScatteringPass, "multiple_scattering_lut.frag.glsl", nullptr,
        {"transmittance_lut", "sky_irradiance_lut"}, {"multiple_scattering_lut"}, RunsWhen::kAtmosphereChanges,
-       {"MULTIPLE_SCATTERING"}},
+       {"MULTIPLE_SCATTERING", "TERRAIN_SHAFTS"}},
       // Both methods (the raymarch's has no higher orders).
       {kSkyIrradiancePass, "sky_irradiance_lut.frag.glsl", "sky_irradiance_lut.frag.glsl",
-       {"transmittance_lut", "multiple_scattering_lut"}, {"sky_irradiance_lut"}, RunsWhen::kAtmosphereChanges, {}},
+       {"transmittance_lut", "multiple_scattering_lut"}, {"sky_irradiance_lut"}, RunsWhen::kAtmosphereChanges,
+       {"TERRAIN_SHAFTS"}},
       {kSkyViewPass, "sky_view_lut.frag.glsl", nullptr, {"transmittance_lut", "multiple_scattering_lut"},
-       {"sky_view_lut"}, RunsWhen::kViewChanges, {}},
+       {"sky_view_lut"}, RunsWhen::kViewChanges, {"TERRAIN_SHAFTS"}},
+      // With light shafts (TERRAIN_SHAFTS) it reads the shadow map, and is rebuilt when the map is.
       {kAerialPerspectivePass, "aerial_perspective.frag.glsl", nullptr,
-       {"transmittance_lut", "multiple_scattering_lut"}, {"aerial_inscatter", "aerial_transmittance"},
-       RunsWhen::kViewOrOrientationChanges, {}},
+       {"transmittance_lut", "multiple_scattering_lut", "terrain_shadow_map"},
+       {"aerial_inscatter", "aerial_transmittance", "aerial_shaft_loss"}, RunsWhen::kViewOrOrientationChanges, {}},
       // The lit terrain surface and its distance (the sun's transmittance from the LUT with that method).
-      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {"transmittance_lut", "sky_irradiance_lut"}, {},
-       RunsWhen::kEveryFrame, {}},
+      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl",
+       {"transmittance_lut", "sky_irradiance_lut", "terrain_shadow_map"}, {}, RunsWhen::kEveryFrame, {}},
       // The air in front of the terrain, once per covered pixel.
       {kAerialCompositePass, "aerial_composite.frag.glsl", "aerial_composite.frag.glsl",
        {"terrain_distance", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
-        "aerial_transmittance"},
+        "aerial_transmittance", "terrain_shadow_map"},
        {}, RunsWhen::kEveryFrame, {}},
       // The sky and the planet's ground where no terrain is (stencil 0).
       {kSkyPass, "sky_lut.frag.glsl", "sky_raymarch.frag.glsl",
-       {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut", "sky_irradiance_lut"}, {},
-       RunsWhen::kEveryFrame, {}},
+       {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut", "sky_irradiance_lut", "terrain_shadow_map",
+        "aerial_shaft_loss"},
+       {}, RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
       {kTonemapPass, "tonemap.frag.glsl", "tonemap.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -86,9 +94,22 @@ const std::vector<PassSpec>& PassTable() {
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
 // distance.
-constexpr std::array<const char*, 8> kSamplerUnits = {
+constexpr std::array<const char*, 10> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
-    "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut"};
+    "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
+    "terrain_shadow_map", "aerial_shaft_loss"};
+
+// The table's LUT rows, in order (UpdateLuts' k): after the shadow map's.
+constexpr std::size_t kFirstLutRow = 1;
+const PassSpec& LutPass(std::size_t k) { return PassTable()[kFirstLutRow + k]; }
+constexpr GLuint kShadowParamsBinding = 1;
+
+// The chunk of the terrain's shadow map, for the programs whose variant reads it.
+void AddShadowChunk(std::vector<std::string>& chunks, const gl::Defines& defines) {
+  if (defines.count("TERRAIN_SHADOW") != 0 || defines.count("TERRAIN_SHAFTS") != 0) {
+    chunks.emplace_back("terrain_shadow.glsl");
+  }
+}
 
 const PassSpec& Pass(std::string_view name) {
   for (const PassSpec& pass : PassTable()) {
@@ -147,23 +168,34 @@ gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool 
   std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl"};
   if (lut) fragment.emplace_back("lut_common.glsl");
   if (sun_disk) fragment.emplace_back("sun_disk.glsl");
+  AddShadowChunk(fragment, defines);
   fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
   return {{"fullscreen.vert.glsl"}, std::move(fragment), defines};
 }
 
 // The terrain pass: the lit surface only (its sunlight from the transmittance LUT with the LUT method).
-gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z) {
+gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z, bool shadow) {
   defines.erase("MULTIPLE_SCATTERING");
+  defines.erase("TERRAIN_SHAFTS");  // the surface only: no view march
   defines[reversed_z ? "REVERSED_Z" : "LOG_DEPTH"] = "";
+  if (shadow) defines["TERRAIN_SHADOW"] = "";
   const PassSpec& pass = Pass(kTerrainPass);
+  std::vector<std::string> vertex = {kConstants, "atmosphere_common.glsl"};
+  std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl"};
   if (lut) {
-    return {{kConstants, "atmosphere_common.glsl", "lut_common.glsl", "terrain.vert.glsl"},
-            {kConstants, "atmosphere_common.glsl", "lut_common.glsl", "terrain_albedo.glsl", pass.fragment},
-            defines};
+    vertex.emplace_back("lut_common.glsl");
+    fragment.emplace_back("lut_common.glsl");
   }
-  return {{kConstants, "atmosphere_common.glsl", "terrain.vert.glsl"},
-          {kConstants, "atmosphere_common.glsl", "terrain_albedo.glsl", pass.raymarch_fragment},
-          defines};
+  vertex.emplace_back("terrain.vert.glsl");
+  AddShadowChunk(fragment, defines);
+  fragment.emplace_back("terrain_albedo.glsl");
+  fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
+  return {std::move(vertex), std::move(fragment), defines};
+}
+
+// The terrain_shadow pass: the mesh projected along the sun, depth only.
+gl::ProgramKey TerrainShadowProgramKey() {
+  return {{"terrain_shadow.glsl", "terrain_shadow.vert.glsl"}, {Pass(kTerrainShadowPass).fragment}, {}};
 }
 
 // The aerial-perspective composite's draws (aerial_composite.frag.glsl): the view march (the raymarch's
@@ -175,19 +207,21 @@ gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut, Composit
   const PassSpec& pass = Pass(kAerialCompositePass);
   if (draw == CompositeDraw::kVolume) defines["AERIAL_PERSPECTIVE"] = "";
   if (draw == CompositeDraw::kFarMask) defines["AERIAL_FAR_MASK"] = "";
-  if (lut) {
-    return {{"fullscreen.vert.glsl"},
-            {kConstants, "atmosphere_common.glsl", "lut_common.glsl", pass.fragment},
-            defines};
-  }
-  return {{"fullscreen.vert.glsl"}, {kConstants, "atmosphere_common.glsl", pass.raymarch_fragment}, defines};
+  // The volume's draw reads the shafts baked into the volume; the march and the mask need no shadow map.
+  if (draw != CompositeDraw::kMarch) defines.erase("TERRAIN_SHAFTS");
+  std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl"};
+  if (lut) fragment.emplace_back("lut_common.glsl");
+  AddShadowChunk(fragment, defines);
+  fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
+  return {{"fullscreen.vert.glsl"}, std::move(fragment), defines};
 }
 
 // A LUT writer pass: the full-screen triangle and `fragment` after the common chunks.
 gl::ProgramKey LutPassKey(const char* fragment, gl::Defines defines) {
-  return {{"fullscreen.vert.glsl"},
-          {kConstants, "atmosphere_common.glsl", "lut_common.glsl", fragment},
-          std::move(defines)};
+  std::vector<std::string> chunks = {kConstants, "atmosphere_common.glsl", "lut_common.glsl"};
+  AddShadowChunk(chunks, defines);
+  chunks.emplace_back(fragment);
+  return {{"fullscreen.vert.glsl"}, std::move(chunks), std::move(defines)};
 }
 
 // The uniforms of terrain_albedo.glsl from the scene's terrain (the program in use).
@@ -244,7 +278,8 @@ SkyRenderer::SkyRenderer()
         return path == kSharedConstantsChunk ? SharedConstantsGlsl() : std::string(gl::EmbeddedShader(path));
       }),
       empty_(gl::VertexArray::Create("sky fullscreen")),
-      params_(gl::UniformBuffer<SkyParams>::Create("SkyParams")) {}
+      params_(gl::UniformBuffer<SkyParams>::Create("SkyParams")),
+      shadow_params_(gl::UniformBuffer<ShadowParams>::Create("ShadowParams")) {}
 
 void SkyRenderer::EnsureTargets(int width, int height) {
   if (hdr_ && hdr_.width() == width && hdr_.height() == height) return;
@@ -328,7 +363,7 @@ void SkyRenderer::EnsureLutTargets() {
   if (!luts_[0].textures.empty()) return;
   const std::array<glm::ivec3, kLutCount> extents = LutExtents(built_lut_sizes_);
   for (std::size_t k = 0; k < kLutCount; ++k) {
-    const PassSpec& pass = PassTable()[k];
+    const PassSpec& pass = LutPass(k);
     LutTarget& lut = luts_[k];
     lut.framebuffer = gl::Framebuffer::Create(pass.name);
     for (std::size_t output = 0; output < pass.writes.size(); ++output) {
@@ -380,8 +415,9 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
       [this](std::string_view sampler) -> const gl::Texture* {
         if (sampler == "hdr_image") return &hdr_;
         if (sampler == "terrain_distance") return &terrain_distance_;
+        if (sampler == "terrain_shadow_map") return &shadow_map_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
-          const std::vector<std::string>& writes = PassTable()[k].writes;
+          const std::vector<std::string>& writes = LutPass(k).writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
                ++output) {
             if (sampler == writes[output]) return &luts_[k].textures[output];
@@ -397,6 +433,7 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
   const auto scope = timer_.Measure(pass);
   program.Use();
   gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
+  gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
   BindSamplers(program, pass);
   const glm::ivec2 cells = depth == 1 ? glm::ivec2(1) : AtlasCells(depth);
   program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
@@ -423,8 +460,57 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
   report_.ran.emplace_back(pass);
 }
 
+void SkyRenderer::DrawTerrainShadow(const gl::Program& program, const core::TerrainShadowFrame& frame,
+                                    const glm::dvec3& camera_km,
+                                    const std::array<bool, core::kShadowCascades>& redraw) {
+  if (!shadow_map_) {
+    shadow_map_ = gl::Texture::Create2DArray("terrain shadow map", core::kShadowMapSize, core::kShadowMapSize,
+                                             core::kShadowCascades, gl::TextureFormat::kDepth32F);
+    shadow_map_.SetFilter(GL_LINEAR);  // with the comparison: bilinear percentage-closer filtering
+    shadow_map_.SetDepthCompare(GL_LEQUAL);
+    for (int c = 0; c < core::kShadowCascades; ++c) {
+      gl::Framebuffer& target = shadow_targets_[static_cast<std::size_t>(c)];
+      target = gl::Framebuffer::Create("terrain shadow cascade " + std::to_string(c));
+      target.AttachDepthLayer(shadow_map_, c);
+      target.CheckComplete();
+    }
+  }
+  const auto scope = timer_.Measure(kTerrainShadowPass);
+  program.Use();
+  gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
+  glViewport(0, 0, core::kShadowMapSize, core::kShadowMapSize);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  // Casters nearer the sun than the depth range still cast (clamped onto the near plane). Only the faces
+  // turned away from the sun are drawn (u x v = sun: the sun-facing ones are counter-clockwise): a lit
+  // slope then meets the depth of the hill's far side, not its own, so no bias is needed against acne
+  // there; a small slope-scaled offset covers the faces at the terminator.
+  glEnable(GL_DEPTH_CLAMP);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_FRONT);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(0.0f, 1.0f);
+  for (int c = 0; c < core::kShadowCascades; ++c) {
+    if (!redraw[static_cast<std::size_t>(c)]) continue;
+    shadow_targets_[static_cast<std::size_t>(c)].Bind();
+    glClear(GL_DEPTH_BUFFER_BIT);
+    program.SetInt("shadow_cascade", c);
+    terrain_mesh_.DrawGroups([&](const core::TerrainMesh::Group& group) {
+      return core::BoxCastsIntoShadowFrame(frame, camera_km, group.lo, group.hi, c);
+    });
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_DEPTH_TEST);
+  report_.ran.emplace_back(kTerrainShadowPass);
+}
+
 void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
-                             bool sky_view, bool terrain) {
+                             bool sky_view, bool terrain, bool shadow_changed) {
   // The sky irradiance lights the ground and the terrain (both methods); under a black ground it is
   // multiplied by 0.
   const bool lut = scene.render.method == core::Method::kLut;
@@ -443,7 +529,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   std::array<const gl::Program*, kLutCount> programs{};
   std::array<bool, kLutCount> rebuilt{};
   for (std::size_t k = 0; k < kLutCount; ++k) {
-    const PassSpec& pass = PassTable()[k];
+    const PassSpec& pass = LutPass(k);
     LutKey& key = keys[k];
     key.atmosphere = scene.atmosphere;
     key.defines = defines;
@@ -461,8 +547,12 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.
     bool stale = luts_[k].built_for != key;
+    // A pass that reads the terrain's shadow map (the volume's light shafts) after the map was redrawn.
+    const bool reads_shadow =
+        std::find(pass.reads.begin(), pass.reads.end(), "terrain_shadow_map") != pass.reads.end();
+    if (reads_shadow && shadow_changed && key.defines.count("TERRAIN_SHAFTS") != 0) stale = true;
     for (std::size_t earlier = 0; earlier < k; ++earlier) {
-      for (const std::string& output : PassTable()[earlier].writes) {
+      for (const std::string& output : LutPass(earlier).writes) {
         const bool reads = std::find(pass.reads.begin(), pass.reads.end(), output) != pass.reads.end();
         if (reads && rebuilt[earlier]) stale = true;
       }
@@ -474,11 +564,11 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   constexpr std::size_t kMs = 1;
   constexpr std::size_t kIrradiance = 2;
   const auto draw = [&](std::size_t k, int rows = 0) {
-    DrawLutPass(*programs[k], PassTable()[k].name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows);
+    DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows);
   };
   for (std::size_t k = 0; k < kLutCount; ++k) {
     if (programs[k] == nullptr) {
-      report_.skipped.emplace_back(PassTable()[k].name);
+      report_.skipped.emplace_back(LutPass(k).name);
       continue;
     }
     // The first multiple-scattering round sees a ground lit by the sun alone.
@@ -519,9 +609,20 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   info_ = {scene.render.method,        width,   height,    projection, params.samples.x,
            lut ? 0 : params.samples.y, terrain, reversed_z};
   report_ = {};
+  // The terrain's shadow map: fitted around the camera when the terrain is drawn and can be seen shadowed.
+  shadow_frame_.reset();
+  if (terrain && (scene.render.terrain_shadows || scene.render.light_shafts)) {
+    shadow_frame_ = core::FitTerrainShadow(scene.terrain, scene.atmosphere.planet.radius_km, RenderedCameraKm(scene),
+                                           core::DirectionFromAngles(scene.sun.elevation_deg, scene.sun.azimuth_deg));
+  }
+  const bool surface_shadow = shadow_frame_ && scene.render.terrain_shadows;
+  const bool shafts = shadow_frame_ && scene.render.light_shafts;
+  info_.terrain_shadow = shadow_frame_.has_value();
+  info_.light_shafts = shafts;
 
   // Variants. The sky-view LUT serves a camera inside the atmosphere below the switch altitude.
-  const gl::Defines defines = SceneDefines(scene, overrides_);
+  gl::Defines defines = SceneDefines(scene, overrides_);
+  if (shafts) defines["TERRAIN_SHAFTS"] = "";
   const double altitude = params.planet.w;
   const bool sky_view = lut && !overrides_.direct_sky_march &&
                         altitude < kSkyViewMaxAltitudeFraction * scene.atmosphere.planet.atmosphere_height_km;
@@ -546,17 +647,19 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   const gl::Program* composite_volume = nullptr;
   const gl::Program* composite_far_mask = nullptr;
   std::optional<gl::ProgramKey> terrain_key;
+  core::TerrainView terrain_view;
   if (terrain) {
-    terrain_key = TerrainProgramKey(defines, lut, reversed_z);
+    terrain_key = TerrainProgramKey(defines, lut, reversed_z, surface_shadow);
     terrain_program = &programs_.Get(*terrain_key);
     composite_march = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kMarch));
     if (lut) {
       composite_volume = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume));
       composite_far_mask = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask));
     }
-    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km,
-                         TerrainViewOf(scene, params, !overrides_.no_terrain_culling));
+    terrain_view = TerrainViewOf(scene, params, !overrides_.no_terrain_culling, shadow_frame_);
+    terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km, terrain_view);
   }
+  const gl::Program* shadow_program = shadow_frame_ ? &programs_.Get(TerrainShadowProgramKey()) : nullptr;
   report_.variant_key =
       std::string(MethodName(scene.render.method)) + " sky[" + DefinesText(sky_key.defines) + "]";
   if (terrain_key) report_.variant_key += " terrain[" + DefinesText(terrain_key->defines) + "]";
@@ -587,7 +690,40 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     lut_defines.erase("LIGHT_MARCH");
     lut_defines["TRANSMITTANCE_LUT"] = "";
   }
-  UpdateLuts(scene, params, lut_defines, sky_view, terrain);
+  // The shadow map first (the aerial-perspective volume's shafts read it): the cascades whose light, view
+  // orientation or terrain changed, or from whose drawing the camera has moved too far; the others keep
+  // their maps, their mapping moved with the camera (MakeShadowParams).
+  bool shadow_changed = false;
+  std::array<bool, core::kShadowCascades> redraw{};
+  const glm::dvec3 camera_km = RenderedCameraKm(scene);
+  if (shadow_frame_) {
+    for (std::size_t c = 0; c < redraw.size(); ++c) {
+      const core::ShadowCascade& cascade = shadow_frame_->cascades[c];
+      const TerrainShadowKey key{scene.terrain,
+                                 scene.atmosphere.planet.radius_km,
+                                 shadow_frame_->sun,
+                                 shadow_frame_->depth_half_km,
+                                 shadow_frame_->shadow_length_km,
+                                 cascade.radius_km,
+                                 terrain_view.forward,
+                                 terrain_view.right,
+                                 terrain_view.up,
+                                 overrides_.no_terrain_culling};
+      const double travel = glm::length(camera_km - shadow_maps_[c].origin_km);
+      redraw[c] = shadow_keys_[c] != key || travel > core::kShadowTravelTexels * shadow_maps_[c].cascade.texel_km();
+      if (!redraw[c]) continue;
+      shadow_keys_[c] = key;
+      shadow_maps_[c] = {cascade, camera_km};
+      shadow_changed = true;
+    }
+  }
+  shadow_params_.Update(MakeShadowParams(shadow_frame_, shadow_maps_, camera_km));
+  if (shadow_changed) {
+    DrawTerrainShadow(*shadow_program, *shadow_frame_, camera_km, redraw);
+  } else {
+    report_.skipped.emplace_back(kTerrainShadowPass);
+  }
+  UpdateLuts(scene, params, lut_defines, sky_view, terrain, shadow_changed);
 
   glViewport(0, 0, width, height);
   if (terrain) {
@@ -604,9 +740,17 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
+      gl::BindUniformBlock(*terrain_program, "ShadowParams", kShadowParamsBinding, shadow_params_);
       BindSamplers(*terrain_program, kTerrainPass);
       SetTerrainAlbedoUniforms(*terrain_program, scene.terrain);
-      info_.terrain_triangles = terrain_mesh_.Draw();
+      if (shadow_frame_ && terrain_view.cull) {
+        // The mesh holds the shadow's casters out of view too: draw only the groups in view.
+        info_.terrain_triangles = terrain_mesh_.DrawGroups([&terrain_view](const core::TerrainMesh::Group& group) {
+          return !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
+        });
+      } else {
+        info_.terrain_triangles = terrain_mesh_.Draw();
+      }
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);
@@ -622,6 +766,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         glStencilFunc(GL_EQUAL, stencil, stencil_mask);
         program.Use();
         gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
+        gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
         BindSamplers(program, kAerialCompositePass);
         gl::DrawFullscreenTriangle(empty_);
       };
@@ -657,6 +802,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const auto scope = timer_.Measure(kSkyPass);
     sky.Use();
     gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
+    gl::BindUniformBlock(sky, "ShadowParams", kShadowParamsBinding, shadow_params_);
     const double sun_radius = core::Radians(scene.sun.angular_radius_deg);
     const double half_sin = std::sin(0.5 * sun_radius);
     sky.SetVec4("sun_disk", static_cast<float>(sun_radius), static_cast<float>(half_sin * half_sin), 0.0f, 0.0f);
@@ -746,7 +892,7 @@ std::vector<float> SkyRenderer::ReadLinearRgba() const {
 
 std::vector<float> SkyRenderer::ReadLut(std::string_view sampler, int* width, int* height) const {
   for (std::size_t k = 0; k < kLutCount; ++k) {
-    const std::vector<std::string>& writes = PassTable()[k].writes;
+    const std::vector<std::string>& writes = LutPass(k).writes;
     for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size(); ++output) {
       const gl::Texture& texture = luts_[k].textures[output];
       if (writes[output] != sampler || texture.depth() != 1) continue;

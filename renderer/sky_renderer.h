@@ -15,6 +15,7 @@
 #include "renderer/core/exposure.h"
 #include "renderer/core/scene.h"
 #include "renderer/core/sky_irradiance.h"
+#include "renderer/core/terrain_shadow.h"
 #include "renderer/gl/framebuffer.h"
 #include "renderer/gl/gpu_timer.h"
 #include "renderer/gl/program_cache.h"
@@ -37,6 +38,8 @@ struct RenderInfo {
   bool terrain = false;   // the terrain pass ran (terrain.enabled and a perspective projection)
   bool reversed_z = false;  // the terrain's depth: reversed-Z float (clip control), else log depth
   std::size_t terrain_triangles = 0;  // drawn: the level-of-detail nodes in view (TerrainMeshBuffers::Draw)
+  bool terrain_shadow = false;  // the terrain's shadow map was in use (render.terrain_shadows or light_shafts)
+  bool light_shafts = false;    // the air was shadowed by it too
 };
 
 const char* ProjectionName(Projection projection);
@@ -44,6 +47,7 @@ const char* MethodName(core::Method method);  // "raymarch", "lut"
 
 // The passes a Render may run, in order, by the names the timers and reports use (the pass table in
 // renderer/sky_renderer.cpp describes each: shader, inputs, outputs, what makes it run).
+inline constexpr const char* kTerrainShadowPass = "terrain_shadow";  // the sun's depth map of the terrain
 inline constexpr const char* kTransmittancePass = "transmittance_lut";
 inline constexpr const char* kMultipleScatteringPass = "multiple_scattering_lut";
 inline constexpr const char* kSkyIrradiancePass = "sky_irradiance_lut";  // the sky's light on the ground
@@ -145,6 +149,24 @@ struct RendererOverrides {
   int ground_bounce_rounds = kGroundBounceRounds;  // interreflection rounds (measurements of 0, 1, 2, ...)
 };
 
+// What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
+// light (core::FitTerrainShadow's frame: its axes, depth range and shadow length, the cascade's size) and
+// the view's orientation (the mesh holds the casters whose shadows can fall into the view). A cascade is
+// redrawn when this changes or the camera has moved core::kShadowTravelTexels of its texels.
+struct TerrainShadowKey {
+  core::Terrain terrain;
+  double planet_radius_km = 0.0;
+  glm::dvec3 sun{0.0};
+  double depth_half_km = 0.0;
+  double shadow_length_km = 0.0;
+  double radius_km = 0.0;
+  glm::dvec3 forward{0.0};
+  glm::dvec3 right{0.0};
+  glm::dvec3 up{0.0};
+  bool no_culling = false;
+  bool operator==(const TerrainShadowKey&) const = default;
+};
+
 class SkyRenderer {
  public:
   // Builds nothing yet: programs are compiled on first use, targets sized on the first Render.
@@ -202,6 +224,8 @@ class SkyRenderer {
   const FrameReport& report() const noexcept { return report_; }
   const gl::GpuTimer& timer() const noexcept { return timer_; }
   const TerrainMeshBuffers& terrain_mesh() const noexcept { return terrain_mesh_; }
+  // The shadow map's frame of the last Render (nothing when no terrain shadow was drawn).
+  const std::optional<core::TerrainShadowFrame>& shadow_frame() const noexcept { return shadow_frame_; }
   gl::GpuTimer& timer() noexcept { return timer_; }
 
  private:
@@ -236,7 +260,11 @@ class SkyRenderer {
   // The LUT method's passes, from the pass table in dependency order: each runs when the frame needs it
   // and what it was built for differs, or a LUT it reads was rebuilt this frame.
   void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
-                  bool sky_view, bool terrain);
+                  bool sky_view, bool terrain, bool shadow_changed);
+  // The terrain_shadow pass: each cascade's depth map from the mesh's groups that can cast into it.
+  // Draws the cascades flagged in `redraw` (their maps in shadow_maps_ and the block already set for them).
+  void DrawTerrainShadow(const gl::Program& program, const core::TerrainShadowFrame& frame,
+                         const glm::dvec3& camera_km, const std::array<bool, core::kShadowCascades>& redraw);
   // Points every active sampler of `program` at its texture (the LUTs that exist, the terrain's distance,
   // the HDR image); throws gl::GlError naming a sampler that has none, which would silently read unit 0,
   // or one that `pass`'s row of the pass table does not list among what it reads.
@@ -256,6 +284,13 @@ class SkyRenderer {
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
   gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
+  // The terrain's shadow map (core::kShadowCascades layers of DEPTH32F), a framebuffer per layer, its block.
+  gl::Texture shadow_map_;
+  std::array<gl::Framebuffer, core::kShadowCascades> shadow_targets_;
+  gl::UniformBuffer<ShadowParams> shadow_params_;
+  std::optional<core::TerrainShadowFrame> shadow_frame_;
+  std::array<std::optional<TerrainShadowKey>, core::kShadowCascades> shadow_keys_;
+  std::array<ShadowCascadeMap, core::kShadowCascades> shadow_maps_{};
   gl::Texture display_;
   gl::Framebuffer display_target_;
   // The exposure pass (auto exposure, the histogram): log2 luminance per block; what the last frame used.

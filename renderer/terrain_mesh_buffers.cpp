@@ -6,7 +6,8 @@
 
 namespace sky::render {
 
-core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull) {
+core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull,
+                                const std::optional<core::TerrainShadowFrame>& casters) {
   core::TerrainView view;
   view.position_km = RenderedCameraKm(scene);  // the block holds it in float
   view.forward = glm::dvec3(params.camera_forward);
@@ -14,6 +15,7 @@ core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& param
   view.up = glm::dvec3(params.camera_up);
   view.near_km = kNearDepthKm;
   view.cull = cull;
+  view.casters = casters;
   return view;
 }
 
@@ -60,6 +62,33 @@ std::size_t TerrainMeshBuffers::Draw() const {
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   return index_count_ / 3;
+}
+
+std::size_t TerrainMeshBuffers::DrawGroups(const std::function<bool(const core::TerrainMesh::Group&)>& keep) const {
+  if (index_count_ == 0) return 0;
+  vertex_array_.Bind();
+  std::size_t drawn = 0;
+  std::size_t run_first = 0;
+  std::size_t run_count = 0;
+  const auto flush = [&] {
+    if (run_count == 0) return;
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(run_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(run_first * sizeof(std::uint32_t)));
+    drawn += run_count / 3;
+    run_count = 0;
+  };
+  for (const core::TerrainMesh::Group& group : lod_.mesh().groups) {
+    if (!keep(group)) {
+      flush();
+      continue;
+    }
+    if (run_count > 0 && run_first + run_count != group.first_index) flush();
+    if (run_count == 0) run_first = group.first_index;
+    run_count += group.index_count;
+  }
+  flush();
+  glBindVertexArray(0);
+  return drawn;
 }
 
 }  // namespace sky::render

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 
 #include "renderer/core/scene.h"
 #include "renderer/core/terrain_lod.h"
@@ -15,8 +17,9 @@ namespace sky::render {
 
 // The view the terrain is built for: the camera RenderedCameraKm places (in double), with the forward and
 // the scaled right and up of `params` (made from `scene`) that the shaders project with, the near plane at
-// kNearDepthKm; `cull` false keeps every node.
-core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull);
+// kNearDepthKm; `cull` false keeps every node; `casters`: also every node that can shadow that frame's map.
+core::TerrainView TerrainViewOf(const core::Scene& scene, const SkyParams& params, bool cull,
+                                const std::optional<core::TerrainShadowFrame>& casters = std::nullopt);
 
 class TerrainMeshBuffers {
  public:
@@ -27,6 +30,9 @@ class TerrainMeshBuffers {
 
   // Draws the mesh with the caller's program and targets bound; returns the number of triangles drawn.
   std::size_t Draw() const;
+  // Draws only the mesh's groups (core::TerrainMesh::Group, one per level-of-detail region) that `keep`
+  // accepts, consecutive ones in one call; returns the number of triangles drawn.
+  std::size_t DrawGroups(const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
 
   // The mesh as last built (scene coordinates, double): what the oracle ray-traces.
   const core::TerrainMesh& mesh() const noexcept { return lod_.mesh(); }

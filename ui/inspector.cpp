@@ -337,6 +337,9 @@ std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scen
   if (field.Section() == "terrain" && pointer != "/terrain/enabled" && !scene.terrain.enabled) {
     return "the terrain is off";
   }
+  if ((pointer == "/render/terrain_shadows" || pointer == "/render/light_shafts") && !scene.terrain.enabled) {
+    return "the terrain is off (only the terrain casts these shadows)";
+  }
   if (pointer == "/render/light_samples" && scene.render.method == core::Method::kLut) {
     return "the LUT method reads the sun's transmittance from its LUT (method raymarch marches toward the "
            "sun)";

@@ -164,8 +164,9 @@ void AccuracyMeasurement::ReferenceSlice() {
           normal = hit->normal;
         }
       }
-      probe.reference =
-          render::ExpectedRadiance(reference, scene_, probe.direction, probe.terrain_km, normal);
+      // The same mesh shadows the sun (the terrain's shadows and light shafts of the render).
+      probe.reference = render::ExpectedRadiance(reference, scene_, probe.direction, probe.terrain_km, normal,
+                                                 mesh_ ? &*mesh_ : nullptr);
     }
   } else {
     core::PathTracerOptions pt_options;

@@ -36,6 +36,7 @@ struct BenchOptions : SceneOptions {
   bool floor = false;
   bool cold = false;
   bool moving = false;
+  bool turning = false;
 };
 
 // The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
@@ -126,6 +127,9 @@ int Run(const BenchOptions& options, const CommandContext& context) {
             if (options.moving && frame % 2 == 1) {
               frame_scene.camera.position_km.x += 1e-6 * std::max(1.0, glm::length(frame_scene.camera.position_km));
             }
+            // --turning: the view turns by 0.01 degrees every other frame, as while the user looks around:
+            // the terrain's mesh, its shadow map and the aerial-perspective volume are redrawn.
+            if (options.turning && frame % 2 == 1) frame_scene.camera.yaw_deg += 0.01;
             renderer.Render(frame_scene, options.width, options.height, projection);
           },
           [&] { return renderer.report(); });
@@ -158,6 +162,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
         {"timing", timing},
         {"cold", options.cold},
         {"moving", options.moving},
+        {"turning", options.turning},
     };
     nlohmann::json reports = nlohmann::json::array();
     for (const render::FrameReport& report : result.reports) reports.push_back(ReportJson(report));
@@ -173,7 +178,8 @@ int Run(const BenchOptions& options, const CommandContext& context) {
     context.out << "bench " << options.preset << ": " << options.width << "x" << options.height << " "
                 << render::ProjectionName(projection) << ", method " << method << ", " << view_samples
                 << " view samples, " << light_samples << " light samples"
-                << (options.cold ? ", cold LUTs" : "") << (options.moving ? ", moving camera" : "");
+                << (options.cold ? ", cold LUTs" : "") << (options.moving ? ", moving camera" : "")
+                << (options.turning ? ", turning camera" : "");
   }
   context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
   context.out << "frame (GPU, median): " << Ms(result.frame_ms)
@@ -212,6 +218,9 @@ Command RegisterBenchCommand(CLI::App& root) {
                     "Rebuild every LUT of the LUT method each frame, as after an atmosphere change");
   command->add_flag("--moving", options->moving,
                     "Move the camera every frame (by a millimetre), as while flying: view-dependent LUTs rebuild");
+  command->add_flag("--turning", options->turning,
+                    "Turn the camera every frame (by 0.01 deg), as while looking around: the terrain's mesh, its "
+                    "shadow map and the aerial-perspective volume redraw");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
   command->footer(

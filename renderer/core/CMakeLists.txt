@@ -12,6 +12,7 @@ add_library(sky_core
   sun_disk.cpp
   terrain.cpp
   terrain_lod.cpp
+  terrain_shadow.cpp
   terrain_albedo.cpp
 )
 add_library(sky::core ALIAS sky_core)

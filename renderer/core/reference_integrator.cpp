@@ -239,7 +239,7 @@ bool ReferenceIntegrator::ViewSegment(const glm::dvec3& camera_km, const glm::dv
 
 Rgb ReferenceIntegrator::SingleScattering(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
                                           const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
-                                          double max_distance_km) const {
+                                          double max_distance_km, const SunOccluder* occluder) const {
   Segment segment;
   if (!ViewSegment(camera_km, view_direction, &segment)) return Rgb(0.0);
   if (max_distance_km < segment.t_end) {
@@ -254,9 +254,44 @@ Rgb ReferenceIntegrator::SingleScattering(const glm::dvec3& camera_km, const glm
 
   double shadow_t[2] = {0.0, 0.0};
   const int shadow_count = ShadowBoundaryCrossings(ray.origin, ray.direction, sun_direction, center_, radius_, shadow_t);
-  const std::vector<double> points =
+  std::vector<double> points =
       BreakPoints(ray, segment.t_begin, segment.t_end, atmosphere_, center_,
                   {shadow_count > 0 ? shadow_t[0] : -1.0, shadow_count > 1 ? shadow_t[1] : -1.0});
+  // The occluder's shadow: where its visibility changes along the ray (sampled below its top, each change
+  // bisected to 1e-9 km) are break points too, and each piece is lit or dark as its midpoint.
+  std::vector<bool> piece_hidden;
+  if (occluder != nullptr && occluder->hides_sun) {
+    const double top = radius_ + occluder->top_altitude_km;
+    const auto hidden = [&](double t) {
+      const glm::dvec3 x = ray.origin + t * ray.direction;
+      return glm::length(x - center_) < top && occluder->hides_sun(x);
+    };
+    const double t0 = segment.t_begin;
+    const double t1 = segment.t_end;
+    const int steps = std::max(1, static_cast<int>(std::ceil((t1 - t0) / occluder->step_km)));
+    bool previous = hidden(t0);
+    double t_previous = t0;
+    std::vector<double> changes;
+    for (int k = 1; k <= steps; ++k) {
+      const double t = k == steps ? t1 : t0 + (t1 - t0) * k / steps;
+      const bool now = hidden(t);
+      if (now != previous) {
+        double lo = t_previous;
+        double hi = t;
+        while (hi - lo > 1e-9) {
+          const double mid = 0.5 * (lo + hi);
+          (hidden(mid) == previous ? lo : hi) = mid;
+        }
+        changes.push_back(0.5 * (lo + hi));
+      }
+      previous = now;
+      t_previous = t;
+    }
+    points.insert(points.end(), changes.begin(), changes.end());
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) piece_hidden.push_back(hidden(0.5 * (points[i] + points[i + 1])));
+  }
 
   // Integrated densities from t_begin to each break point, and their total (the scale of every
   // partial view-path integral below).
@@ -273,6 +308,7 @@ Rgb ReferenceIntegrator::SingleScattering(const glm::dvec3& camera_km, const glm
     // The piece holding t: view depth = depth at its start + the integral from there to t.
     const size_t i = std::min<size_t>(std::upper_bound(points.begin(), points.end(), t) - points.begin(),
                                       points.size() - 1) - 1;
+    if (!piece_hidden.empty() && piece_hidden[i]) return 0.0;
     const Vec<3> to_x = depth_at[i] + IntegratePieces(density, {points[i], t}, options_, depth_scale);
     const auto top = IntersectSphere(x, sun_direction, center_, top_radius_);
     const Densities to_sun =

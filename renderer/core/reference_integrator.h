@@ -3,6 +3,7 @@
 // no code with the shaders, only the scene structs and the geometry/physics primitives.
 #pragma once
 
+#include <functional>
 #include <glm/vec3.hpp>
 #include <limits>
 
@@ -15,6 +16,16 @@ struct ReferenceOptions {
   double relative_tolerance = 1e-8;  // per integral, relative to its L1 norm
   unsigned max_depth = 12;           // bisection depth of the adaptive quadrature
   long max_subdivisions = 1000;      // bisections per integral: bounds the work on degenerate geometry
+};
+
+// An occluder of the sun besides the planet (the terrain): whether it hides the sun from a point, and the
+// altitude above which it cannot (its highest point). The reference finds where along a view ray the
+// visibility changes by testing it every `step_km` below that altitude and bisecting each change, and
+// integrates each piece between them as lit or dark: a shadow narrower than the step can be missed.
+struct SunOccluder {
+  std::function<bool(const glm::dvec3& point_km)> hides_sun;
+  double top_altitude_km = 0.0;
+  double step_km = 0.05;
 };
 
 class ReferenceIntegrator {
@@ -38,9 +49,11 @@ class ReferenceIntegrator {
   // planet's shadow on the sun path and a black ground. Cameras below the ground are clamped
   // onto it; cameras in space integrate from where the ray enters the atmosphere.
   // `max_distance_km` ends the view ray earlier (at a terrain surface), measured from the clamped camera.
+  // `occluder`: the sun is hidden from the points it says (the terrain's shadow in the air, light shafts).
   Rgb SingleScattering(const glm::dvec3& camera_km, const glm::dvec3& view_direction,
                        const glm::dvec3& sun_direction, const Rgb& sun_irradiance,
-                       double max_distance_km = std::numeric_limits<double>::infinity()) const;
+                       double max_distance_km = std::numeric_limits<double>::infinity(),
+                       const SunOccluder* occluder = nullptr) const;
 
   // The view-ray segment [t_begin, t_end] inside the atmosphere and above the ground, if any.
   struct Segment {

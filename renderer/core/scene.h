@@ -99,6 +99,8 @@ struct RenderSettings {
   bool multiple_scattering = true;
   Tonemap tonemap = Tonemap::kAces;
   double lut_scale = 1.0;  // lut: every LUT's resolution times this (1: Hillaire 2020's sizes)
+  bool terrain_shadows = true;  // the terrain shadows itself (the sun's shadow map, renderer/core/terrain_shadow.h)
+  bool light_shafts = true;     // ... and the air in front of the camera (volumetric shadows)
   bool operator==(const RenderSettings&) const = default;
 };
 

@@ -221,6 +221,11 @@ constexpr std::array kFields{
            "LUT method: every LUT's resolution times this (1: Hillaire 2020's; the Accuracy panel's Apply "
            "sets it)",
            [](Scene& s) { return &s.render.lut_scale; }),
+    Boolean("/render/terrain_shadows", "The terrain casts the sun's shadow on itself (a shadow map around the camera)",
+            [](Scene& s) { return &s.render.terrain_shadows; }),
+    Boolean("/render/light_shafts",
+            "The terrain's shadow in the air too: light shafts (volumetric shadows) in the sky and the haze",
+            [](Scene& s) { return &s.render.light_shafts; }),
 };
 
 constexpr bool TableIsConsistent() {

@@ -286,4 +286,19 @@ std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const gl
   return TerrainHit{best, glm::normalize(normal)};
 }
 
+bool RayMeetsTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction) {
+  const glm::dvec3 inverse_direction = 1.0 / direction;
+  const double infinity = std::numeric_limits<double>::infinity();
+  for (const TerrainMesh::Group& group : mesh.groups) {
+    if (!HitsBox(origin, inverse_direction, group.lo, group.hi, infinity)) continue;
+    for (std::size_t i = group.first_index; i < group.first_index + group.index_count; i += 3) {
+      const TriangleHit hit =
+          IntersectTriangle(origin, direction, mesh.positions[mesh.indices[i]],
+                            mesh.positions[mesh.indices[i + 1]], mesh.positions[mesh.indices[i + 2]]);
+      if (hit.t > 0.0) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace sky::core

@@ -91,5 +91,8 @@ struct TerrainHit {
 // Trumbore 1997's ray-triangle test, in double). The terrain oracle's hit points come from here.
 std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
                                                const glm::dvec3& direction);
+// Whether origin + t * direction meets a triangle of `mesh` at some t > 0 (the first hit found ends the
+// search: the sun-visibility rays of the shadow oracle, renderer/core/terrain_shadow.h).
+bool RayMeetsTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction);
 
 }  // namespace sky::core

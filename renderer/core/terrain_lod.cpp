@@ -50,7 +50,19 @@ bool OutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dv
   return false;
 }
 
+// Whether a box's shadow can fall into the view: the box swept along -sun by the frame's shadow length
+// (the bounding box of both ends) is not wholly outside the frustum.
+bool ShadowMayReachView(const TerrainView& view, const TerrainShadowFrame& frame, const glm::dvec3& lo,
+                        const glm::dvec3& hi) {
+  const glm::dvec3 sweep = -frame.sun * frame.shadow_length_km;
+  return !OutsideFrustum(view, glm::min(lo, lo + sweep), glm::max(hi, hi + sweep));
+}
+
 }  // namespace
+
+bool TerrainBoxOutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dvec3& hi) {
+  return OutsideFrustum(view, lo, hi);
+}
 
 double TerrainFinestCellKm(const Terrain& terrain) {
   return std::max(terrain.feature_km / 256.0, terrain.max_height_km / 48.0);
@@ -196,7 +208,12 @@ bool TerrainLod::Select(int level, std::int64_t i, std::int64_t j, const Terrain
     const double camera_radius = glm::length(view.position_km - PlanetCenter(r));
     const double top = r + terrain_.max_height_km;
     const double horizon = SafeSqrt(camera_radius * camera_radius - r * r) + SafeSqrt(top * top - r * r);
-    if (distance > horizon || OutsideFrustum(view, box.lo, box.hi)) return true;
+    const bool hidden = distance > horizon || OutsideFrustum(view, box.lo, box.hi);
+    const bool caster = hidden && view.casters && ShadowMayReachView(view, *view.casters, box.lo, box.hi) &&
+                        BoxCastsIntoShadowFrame(*view.casters, view.position_km, box.lo, box.hi);
+    if (hidden && !caster) {
+      return true;
+    }
   }
   if (level == 0 || distance > range_km(level - 1)) {
     Append(level, i, j, 0xF, view);

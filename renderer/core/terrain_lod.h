@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <unordered_map>
@@ -14,6 +15,7 @@
 
 #include "renderer/core/scene.h"
 #include "renderer/core/terrain.h"
+#include "renderer/core/terrain_shadow.h"
 
 namespace sky::core {
 
@@ -27,8 +29,16 @@ struct TerrainView {
   glm::dvec3 up{0.0, 1.0, 0.0};
   double near_km = 0.001;
   bool cull = true;  // leave out the nodes wholly outside the view or below the horizon
+  // With cull: keep too the nodes out of view that can cast a shadow into this frame's map
+  // (BoxCastsIntoShadowFrame) and into the view (the node's box swept away from the sun by the frame's
+  // shadow length meets the frustum), so that the mesh holds every caster of the shadows seen.
+  std::optional<TerrainShadowFrame> casters;
   bool operator==(const TerrainView&) const = default;
 };
+
+// Whether the box [lo, hi] (scene coordinates, km) lies wholly outside the view's frustum (behind its near
+// plane or beyond a side): the terrain pass skips such groups of a mesh built with casters.
+bool TerrainBoxOutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dvec3& hi);
 
 // Each node is a grid of 16 x 16 cells; level l's nodes have side 16 L0 2^l (L0 the finest cell).
 inline constexpr int kTerrainNodeCells = 16;

@@ -90,6 +90,16 @@ void Framebuffer::AttachColor(int index, const Texture& texture, int level) {
   UpdateDrawBuffers();
 }
 
+void Framebuffer::AttachDepthLayer(const Texture& texture, int layer, int level) {
+  if (layer < 0 || layer >= texture.depth()) {
+    throw std::out_of_range("framebuffer '" + label_ + "': layer " + std::to_string(layer) +
+                            " of a texture with " + std::to_string(texture.depth()) + " layers");
+  }
+  const auto bound = BindDrawScoped(id());
+  glFramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture.id(), level, layer);
+  UpdateDrawBuffers();
+}
+
 void Framebuffer::AttachColorLayer(int index, const Texture& texture, int layer, int level) {
   CheckIndex(index);
   if (layer < 0 || layer >= texture.depth()) {

@@ -44,6 +44,8 @@ class Framebuffer {
   void AttachColor(int index, const Texture& texture, int level = 0);
   // Attaches slice `layer` of a 3D texture as colour attachment `index` and adds it to the draw buffers.
   void AttachColorLayer(int index, const Texture& texture, int layer, int level = 0);
+  // Attaches layer `layer` of a depth texture array (or slice of a 3D one) as the depth attachment.
+  void AttachDepthLayer(const Texture& texture, int layer, int level = 0);
   // Attaches a renderbuffer at `attachment` (GL_DEPTH_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT, ...).
   void AttachRenderbuffer(GLenum attachment, const Renderbuffer& renderbuffer);
 

@@ -32,11 +32,14 @@ FormatInfo Info(TextureFormat format) {
       return {GL_RGBA32F, GL_RGBA, 4, "RGBA32F"};
     case TextureFormat::kRGBA8:
       return {GL_RGBA8, GL_RGBA, 4, "RGBA8"};
+    case TextureFormat::kDepth32F:
+      return {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, 1, "DEPTH32F"};
   }
   throw std::invalid_argument("unknown TextureFormat");
 }
 
 GLenum BindingQuery(GLenum target) {
+  if (target == GL_TEXTURE_2D_ARRAY) return GL_TEXTURE_BINDING_2D_ARRAY;
   return target == GL_TEXTURE_3D ? GL_TEXTURE_BINDING_3D : GL_TEXTURE_BINDING_2D;
 }
 
@@ -53,7 +56,7 @@ auto UnbindPixelUnpackBuffer() {
 void Specify(GLenum target, TextureFormat format, int width, int height, int depth, const float* texels) {
   const FormatInfo info = Info(format);
   const auto internal_format = static_cast<GLint>(info.internal_format);
-  if (target == GL_TEXTURE_3D) {
+  if (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY) {
     glTexImage3D(target, 0, internal_format, width, height, depth, 0, info.pixel_format, GL_FLOAT, texels);
   } else {
     glTexImage2D(target, 0, internal_format, width, height, 0, info.pixel_format, GL_FLOAT, texels);
@@ -63,7 +66,7 @@ void Specify(GLenum target, TextureFormat format, int width, int height, int dep
 // glTexSubImage over the whole of level 0.
 void Replace(GLenum target, TextureFormat format, int width, int height, int depth, const float* texels) {
   const FormatInfo info = Info(format);
-  if (target == GL_TEXTURE_3D) {
+  if (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY) {
     glTexSubImage3D(target, 0, 0, 0, 0, width, height, depth, info.pixel_format, GL_FLOAT, texels);
   } else {
     glTexSubImage2D(target, 0, 0, 0, width, height, info.pixel_format, GL_FLOAT, texels);
@@ -82,6 +85,10 @@ Texture Texture::Create2D(std::string_view label, int width, int height, Texture
 
 Texture Texture::Create3D(std::string_view label, int width, int height, int depth, TextureFormat format) {
   return Create(label, GL_TEXTURE_3D, width, height, depth, format);
+}
+
+Texture Texture::Create2DArray(std::string_view label, int width, int height, int layers, TextureFormat format) {
+  return Create(label, GL_TEXTURE_2D_ARRAY, width, height, layers, format);
 }
 
 Texture Texture::Create(std::string_view label, GLenum target, int width, int height, int depth,
@@ -133,6 +140,12 @@ void Texture::SetFilter(GLenum filter) {
   const auto bound = BindScoped(target_, id());
   glTexParameteri(target_, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));
   glTexParameteri(target_, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
+}
+
+void Texture::SetDepthCompare(GLenum func) {
+  const auto bound = BindScoped(target_, id());
+  glTexParameteri(target_, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(target_, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(func));
 }
 
 void Texture::SetWrap(GLenum wrap) {

@@ -162,6 +162,9 @@ vec3 TransmittanceToTopLut(float h, float mu);
 #ifdef MULTIPLE_SCATTERING
 vec3 MultipleScatteringLut(float h, float mu_s);
 #endif
+#if defined(TERRAIN_SHADOW) || defined(TERRAIN_SHAFTS)
+float TerrainSunVisibility(vec3 q, vec3 n, bool filtered);  // terrain_shadow.glsl
+#endif
 
 // Optical depth (per channel) from a point at altitude h and radius r, b = dot(point - centre, direction),
 // along the ray to length_km (the top of the atmosphere), in m steps. The ray is split at its perigee
@@ -317,6 +320,7 @@ struct ViewMarch {
   vec3 transmittance;
   bool hits_ground;
   float t_end;
+  vec3 shaft_loss;  // TERRAIN_SHAFTS: the single scattering the terrain's shadow took out of inscatter
 };
 
 // Single scattering along the unit view direction d from the camera, up to t_limit km (the terrain's
@@ -352,6 +356,7 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
   march.transmittance = vec3(1.0);
   march.hits_ground = false;
   march.t_end = 0.0;
+  march.shaft_loss = vec3(0.0);
   vec3 depth = vec3(0.0);  // optical depth from the camera (or the atmosphere's entry) so far
   float top_t0;
   float top_t1;
@@ -511,6 +516,13 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
         float b_sun = b_sun0 + t * d_dot_s;
         vec3 sun = SunTransmittance(h, max(r, ground_radius), b_sun);
         vec3 source = (rayleigh * densities.x + mie * densities.y) * sun;
+#ifdef TERRAIN_SHAFTS
+        // Light shafts: the sun's single scattering only where the terrain does not hide the sun (the
+        // shadow map at the step's midpoint, relative to the camera); the higher orders stay unshadowed.
+        float sun_visible = TerrainSunVisibility(oc - camera_from_center_km.xyz + t * d, vec3(0.0), false);
+        march.shaft_loss += exp(-depth) * source * (1.0 - sun_visible) * SegmentIntegral(sigma, dt);
+        source *= sun_visible;
+#endif
 #ifdef MULTIPLE_SCATTERING
         // Hillaire 2020, section 5.5: every higher order as sigma_s x Psi_ms(h, mu_s) of the MS LUT.
         float mu_s = clamp(b_sun / max(r, ground_radius), -1.0, 1.0);
@@ -557,16 +569,22 @@ vec3 SkyIrradianceLut(float h, float mu_s) {
 // albedo / pi x E x (T_sun max(0, N.L) + E_sky (1 + N.up) / 2), T_sun the transmittance to the sun from the
 // point (0 in the planet's shadow) and E_sky the sky's irradiance on a horizontal surface there
 // (SkyIrradianceLut), of which a tilted surface sees the fraction (1 + N.up) / 2 of a uniform sky (the
-// part of its hemisphere above the horizon; the light from the ground below it is left out). No
-// self-shadowing of the terrain. h, r: the point's altitude and radius (km); b_sun = dot(point - centre,
-// sun); n: unit normal; up: unit radial direction.
-vec3 SurfaceRadiance(vec3 albedo, float h, float r, float b_sun, vec3 n, vec3 up) {
+// part of its hemisphere above the horizon; the light from the ground below it is left out); the
+// sky light is not occluded by the terrain. sun_visibility: the fraction of the sun the terrain leaves
+// visible (its shadow map, terrain_shadow.glsl; 1 elsewhere). h, r: the
+// point's altitude and radius (km); b_sun = dot(point - centre, sun); n: unit normal; up: unit radial
+// direction.
+vec3 SurfaceRadianceShadowed(vec3 albedo, float h, float r, float b_sun, vec3 n, vec3 up, float sun_visibility) {
   float radius = max(r, planet.x);
-  vec3 sun = SunTransmittance(max(h, 0.0), radius, b_sun);
+  vec3 sun = SunTransmittance(max(h, 0.0), radius, b_sun) * sun_visibility;
   float direct = max(dot(n, sun_direction.xyz), 0.0);
   float sky_fraction = 0.5 * (1.0 + clamp(dot(n, up), -1.0, 1.0));
   vec3 sky = SkyIrradianceLut(max(h, 0.0), clamp(b_sun / radius, -1.0, 1.0));
   return albedo / kPi * sun_irradiance.rgb * (sun * direct + sky * sky_fraction);
+}
+
+vec3 SurfaceRadiance(vec3 albedo, float h, float r, float b_sun, vec3 n, vec3 up) {
+  return SurfaceRadianceShadowed(albedo, h, r, b_sun, n, up, 1.0);
 }
 
 // A view ray the march does not cut short: it ends at the top of the atmosphere or the ground.

@@ -6,6 +6,8 @@ uniform sampler2D multiple_scattering_lut;  // rgb: Psi_ms (1/sr per unit of sun
 uniform sampler2D sky_view_lut;             // rgb: in-scattered radiance per unit of sun irradiance
 uniform sampler3D aerial_inscatter;         // rgb: in-scattered radiance camera -> froxel
 uniform sampler3D aerial_transmittance;     // rgb: transmittance camera -> froxel
+uniform sampler3D aerial_shaft_loss;        // rgb: single scattering camera -> froxel that the terrain's shadow
+                                            // takes out (TERRAIN_SHAFTS; 0 without)
 
 // Writer passes: the size (texels: x, y, z) of the LUT they fill; a 3D one is drawn as an atlas of its
 // slices, lut_size.w slices a row (renderer/sky_renderer.cpp, DrawLutPass).

@@ -1,7 +1,8 @@
 // Sky pass of the LUT method: with SKY_VIEW_LUT (camera inside the atmosphere, below the switch
 // altitude) the in-scattering comes from the sky-view LUT and the transmittances from the transmittance
 // LUT; otherwise each pixel marches its view ray (MarchView with the transmittance and multiple-scattering
-// LUTs, no light march). Then the sun disk (SUN_DISK: limb-darkened with an anti-aliased edge,
+// LUTs, no light march). TERRAIN_SHAFTS: the terrain's shadow in the in-scattered light, from the
+// aerial-perspective volume's shaft loss with the sky-view LUT, in the march otherwise. Then the sun disk (SUN_DISK: limb-darkened with an anti-aliased edge,
 // sun_disk.glsl) and the planet's shaded ground. Linear radiance out.
 out vec4 frag_color;
 
@@ -21,6 +22,17 @@ void main() {
   float t_ground = max(g0, 0.0);
   vec3 inscatter = texture(sky_view_lut, SkyViewUv(MakeSkyViewFrame(), d, hits_ground)).rgb;
   vec3 transmittance = hits_ground ? TransmittanceAlongLut(h0, r0, mu, t_ground, true) : TransmittanceToTopLut(h0, mu);
+#ifdef TERRAIN_SHAFTS
+  // Light shafts: the sky-view LUT holds the open sky's light; take out what the terrain's shadow removes
+  // within the aerial-perspective volume's depth (its last slice along this pixel's direction).
+  {
+    vec3 size = vec3(textureSize(aerial_shaft_loss, 0));
+    vec2 unit = gl_FragCoord.xy / viewport.xy;
+    vec3 uvw = vec3(TextureCoordFromUnitRange(unit.x, size.x), TextureCoordFromUnitRange(unit.y, size.y),
+                    (size.z - 0.5) / size.z);
+    inscatter = max(inscatter - texture(aerial_shaft_loss, uvw).rgb, vec3(0.0));
+  }
+#endif
 #else
   ViewMarch march = MarchView(d, kNoLimit);
   bool hits_ground = march.hits_ground;

@@ -6,6 +6,7 @@ sky_add_gtest(core_tests core
   extreme_test.cpp
   terrain_test.cpp
   terrain_lod_test.cpp
+  terrain_shadow_test.cpp
   terrain_albedo_test.cpp
   path_tracer_test.cpp
   sun_arc_test.cpp

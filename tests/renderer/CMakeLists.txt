@@ -12,6 +12,7 @@ add_executable(sky_renderer_tests
   golden_test.cpp
   stiff_media_test.cpp
   sky_irradiance_lut_test.cpp
+  terrain_shadow_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gl/gl_test_main.cpp
 )
 target_link_libraries(sky_renderer_tests PRIVATE sky::renderer sky::presets sky_test_support GTest::gmock GTest::gtest)

@@ -390,8 +390,9 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   scene.render.method = core::Method::kLut;
   SkyRenderer renderer;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  for (const char* pass : {kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass, kSkyViewPass,
-                           kAerialPerspectivePass, kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}) {
+  for (const char* pass : {kTerrainShadowPass, kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass,
+                           kSkyViewPass, kAerialPerspectivePass, kTerrainPass, kAerialCompositePass, kSkyPass,
+                           kTonemapPass}) {
     EXPECT_TRUE(Ran(renderer, pass)) << pass;
   }
 
@@ -399,8 +400,8 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   EXPECT_EQ(renderer.report().ran,
             (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
   EXPECT_EQ(renderer.report().skipped,
-            (std::vector<std::string>{kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass,
-                                      kSkyViewPass, kAerialPerspectivePass, kExposurePass}));
+            (std::vector<std::string>{kTerrainShadowPass, kTransmittancePass, kMultipleScatteringPass,
+                                      kSkyIrradiancePass, kSkyViewPass, kAerialPerspectivePass, kExposurePass}));
 
   scene.sun.elevation_deg = 12.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);

@@ -30,8 +30,8 @@ gl::ProgramCache RendererCache() {
 }
 
 // The driver's offset of each active member of the SkyParams block, by name.
-std::map<std::string, GLint> BlockOffsets(const gl::Program& program) {
-  const GLuint block = glGetUniformBlockIndex(program.id(), "SkyParams");
+std::map<std::string, GLint> BlockOffsets(const gl::Program& program, const char* block_name = "SkyParams") {
+  const GLuint block = glGetUniformBlockIndex(program.id(), block_name);
   EXPECT_NE(block, GL_INVALID_INDEX);
   GLint count = 0;
   glGetActiveUniformBlockiv(program.id(), block, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &count);
@@ -69,6 +69,24 @@ TEST_F(GlTest, SkyParamsOffsetsMatchTheCppStruct) {
   glGetActiveUniformBlockiv(program.id(), glGetUniformBlockIndex(program.id(), "SkyParams"),
                             GL_UNIFORM_BLOCK_DATA_SIZE, &size);
   EXPECT_EQ(static_cast<std::size_t>(size), sizeof(SkyParams));
+}
+
+// The same for the terrain shadow map's block (terrain_shadow.glsl), read by the terrain pass with shadows.
+TEST_F(GlTest, ShadowParamsOffsetsMatchTheCppStruct) {
+  gl::ProgramCache cache = RendererCache();
+  const gl::Program& program =
+      cache.Get({{"terrain_shadow.glsl", "terrain_shadow.vert.glsl"}, {"terrain_shadow.frag.glsl"}, {}});
+  const std::map<std::string, GLint> offsets = BlockOffsets(program, "ShadowParams");
+  EXPECT_EQ(offsets.size(), std::size(kShadowParamsMembers));
+  for (const UniformMember& member : kShadowParamsMembers) {
+    const auto it = offsets.find(member.name);
+    ASSERT_NE(it, offsets.end()) << member.name << " is not in the GLSL block";
+    EXPECT_EQ(static_cast<std::size_t>(it->second), member.offset) << member.name;
+  }
+  GLint size = 0;
+  glGetActiveUniformBlockiv(program.id(), glGetUniformBlockIndex(program.id(), "ShadowParams"),
+                            GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+  EXPECT_EQ(static_cast<std::size_t>(size), sizeof(ShadowParams));
 }
 
 // The generated chunk holds the C++ values exactly (as float), one line each.

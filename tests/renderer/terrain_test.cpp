@@ -260,11 +260,13 @@ TEST_F(GlTest, TerrainPixelsAreFinite) {
   }
 }
 
-// The level-of-detail mesh is built for a camera, a terrain and a planet radius: a sun change reuses it, a
-// camera change (position or orientation: the nodes are culled to the view) rebuilds it; terrain off and
-// equirect images build nothing. The terrain pass is timed.
+// The level-of-detail mesh is built for a camera, a terrain and a planet radius: a sun change reuses it
+// (without terrain shadows, whose casters follow the sun), a camera change (position or orientation: the
+// nodes are culled to the view) rebuilds it; terrain off and equirect images build nothing.
 TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   core::Scene scene = DefaultScene();
+  scene.render.terrain_shadows = false;  // the shadow's casters: below
+  scene.render.light_shafts = false;
   SkyRenderer renderer;
   scene.terrain.enabled = false;
   renderer.Render(scene, 16, 9, Projection::kPerspective);
@@ -294,6 +296,18 @@ TEST_F(GlTest, TerrainMeshIsRebuiltOnlyWhenItChanges) {
   scene.atmosphere.planet.radius_km = 3390.0;
   renderer.Render(scene, 16, 9, Projection::kPerspective);
   EXPECT_EQ(renderer.terrain_mesh().builds(), 5);
+  // With terrain shadows the mesh holds their casters out of view, which follow the sun: a moved sun
+  // rebuilds it, an exposure does not; the terrain pass draws only the part in view.
+  scene.render.terrain_shadows = true;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 6);
+  EXPECT_LE(renderer.info().terrain_triangles, renderer.terrain_mesh().mesh().triangle_count());
+  scene.camera.exposure_ev = 2.0;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 6);
+  scene.sun.elevation_deg = 11.0;
+  renderer.Render(scene, 16, 9, Projection::kPerspective);
+  EXPECT_EQ(renderer.terrain_mesh().builds(), 7);
   renderer.timer().Wait();
   EXPECT_TRUE(renderer.timer().LatestMs("terrain").has_value());
 }
@@ -439,6 +453,7 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
   scene.render.multiple_scattering = false;
   scene.render.view_samples = 128;
   scene.render.light_samples = 32;
+  scene.render.light_shafts = false;  // the surface's shadows are in the oracle; the air's: terrain_shadow_test.cpp
   SkyRenderer renderer;
   renderer.Render(scene, kW, kH, Projection::kPerspective);
   const std::vector<float> image = renderer.ReadLinearRgba();
@@ -479,7 +494,7 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
       probes.snow += w.snow > 0.0 ? 1 : 0;
       probes.blends += (w.rock > 0.0 && w.rock < 1.0) || (w.snow > 0.0 && w.snow < 1.0) ? 1 : 0;
       const glm::dvec3 expected =
-          ExpectedRadiance(reference, scene, direction, hit->distance_km, hit->normal);
+          ExpectedRadiance(reference, scene, direction, hit->distance_km, hit->normal, &mesh);
       const glm::dvec3 smooth = ExpectedRadiance(reference, scene, direction, hit->distance_km);
       const glm::dvec3 actual = Pixel(image, kW, i, j);
       errors.push_back(glm::length(actual - expected) / glm::length(expected));

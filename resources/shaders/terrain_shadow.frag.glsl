@@ -1,0 +1,2 @@
+// Terrain shadow pass fragment stage: depth only (the rasterizer's), no colour.
+void main() {}
