@@ -49,10 +49,11 @@ const std::vector<PassSpec>& PassTable() {
   // clang-format off
   static const std::vector<PassSpec> table = {
       // The sun's depth map of the terrain (both methods; terrain drawn with render.terrain_shadows or
-      // light_shafts and a sun that can light it): drawn when the sun, the camera's position or the terrain
-      // moved the map (TerrainShadowKey). First: the aerial-perspective volume's shafts read it.
+      // light_shafts and a sun that can light it), cascade by cascade when its light, the terrain or the
+      // view's orientation changed or the camera moved 4 of its texels (TerrainShadowKey). First: the
+      // aerial-perspective volume's shafts read it.
       {kTerrainShadowPass, "terrain_shadow.frag.glsl", "terrain_shadow.frag.glsl", {}, {"terrain_shadow_map"},
-       RunsWhen::kViewChanges, {}},
+       RunsWhen::kViewOrOrientationChanges, {}},
       // The raymarch runs the transmittance and sky irradiance passes too, with the LUT method's variant:
       // its ground's sky light.
       {kTransmittancePass, "transmittance_lut.frag.glsl", "transmittance_lut.frag.glsl", {}, {"transmittance_lut"},
@@ -92,8 +93,8 @@ const std::vector<PassSpec>& PassTable() {
   return table;
 }
 
-// Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
-// distance.
+// Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, the terrain's
+// distance and the terrain's shadow map.
 constexpr std::array<const char*, 10> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
@@ -486,7 +487,8 @@ void SkyRenderer::DrawTerrainShadow(const gl::Program& program, const core::Terr
   // Casters nearer the sun than the depth range still cast (clamped onto the near plane). Only the faces
   // turned away from the sun are drawn (u x v = sun: the sun-facing ones are counter-clockwise): a lit
   // slope then meets the depth of the hill's far side, not its own, so no bias is needed against acne
-  // there; a small slope-scaled offset covers the faces at the terminator.
+  // there; a constant offset of one depth unit covers the faces at the terminator (a slope-scaled one let
+  // light leak under a low sun, where the far sides are nearly parallel to it: docs/conventions.md).
   glEnable(GL_DEPTH_CLAMP);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT);

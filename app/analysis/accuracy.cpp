@@ -157,15 +157,19 @@ void AccuracyMeasurement::ReferenceSlice() {
       Probe& probe = probes_[next_probe_];
       // The normal the rasterizer interpolated there: the same triangles' (the smooth surface's where the
       // CPU's ray misses them, a silhouette pixel).
+      // There the CPU's own hit on the same triangles, in double: the GPU's float distance can put the
+      // point a millimetre under the surface, where its ray toward the sun would meet the surface itself.
       std::optional<glm::dvec3> normal;
+      std::optional<double> distance = probe.terrain_km;
       if (probe.terrain_km && mesh_) {
         if (const auto hit =
                 core::IntersectTerrainMesh(*mesh_, render::RenderedCameraKm(scene_), probe.direction)) {
           normal = hit->normal;
+          distance = hit->distance_km;
         }
       }
       // The same mesh shadows the sun (the terrain's shadows and light shafts of the render).
-      probe.reference = render::ExpectedRadiance(reference, scene_, probe.direction, probe.terrain_km, normal,
+      probe.reference = render::ExpectedRadiance(reference, scene_, probe.direction, distance, normal,
                                                  mesh_ ? &*mesh_ : nullptr);
     }
   } else {
