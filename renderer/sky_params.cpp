@@ -130,7 +130,7 @@ std::string SharedConstantsGlsl() {
 
 ShadowParams MakeShadowParams(const std::optional<core::TerrainShadowFrame>& frame,
                               const std::array<ShadowCascadeMap, core::kShadowCascades>& maps,
-                              const glm::dvec3& camera_km) {
+                              const glm::dvec3& camera_km, double hills_km) {
   ShadowParams params{};
   if (!frame) return params;
   const auto f = [](double value) { return static_cast<float>(value); };
@@ -153,7 +153,7 @@ ShadowParams MakeShadowParams(const std::optional<core::TerrainShadowFrame>& fra
     params.shadow_texel[c] = f(cascade.texel_km());
   }
   params.shadow_options =
-      glm::vec4(static_cast<float>(core::kShadowCascades), f(core::kShadowBlendFraction), 0.0f, 0.0f);
+      glm::vec4(static_cast<float>(core::kShadowCascades), f(core::kShadowBlendFraction), f(hills_km), 0.0f);
   return params;
 }
 

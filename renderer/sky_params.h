@@ -84,7 +84,8 @@ struct alignas(16) ShadowParams {
                                                   // travel since the map was drawn, along -sun / (2 depth range)
   glm::vec4 shadow_radius;                        // per cascade: receivers nearer than this (km)
   glm::vec4 shadow_texel;                         // per cascade: a texel's side (km)
-  glm::vec4 shadow_options;  // x: cascades in use (0: no terrain shadow); y: blend fraction
+  glm::vec4 shadow_options;  // x: cascades in use (0: no terrain shadow); y: blend fraction; z: the hills'
+                             // highest altitude (km)
 };
 static_assert(core::kShadowCascades == 4, "terrain_shadow.glsl declares four cascades");
 static_assert(sizeof(ShadowParams) == 15 * 16);
@@ -106,10 +107,11 @@ struct ShadowCascadeMap {
 
 // The block for the maps of a frame's light (core::FitTerrainShadow's sun, axes and depth range) seen
 // from the camera at `camera_km`: each cascade's mapping moved by the camera's travel since its map was
-// drawn, in double. Without a frame, no cascade is in use (every point lit).
+// drawn, in double; `hills_km` the terrain's highest altitude. Without a frame, no cascade is in use (every
+// point lit).
 ShadowParams MakeShadowParams(const std::optional<core::TerrainShadowFrame>& frame,
                               const std::array<ShadowCascadeMap, core::kShadowCascades>& maps,
-                              const glm::dvec3& camera_km);
+                              const glm::dvec3& camera_km, double hills_km);
 
 // The LUT method's aerial-perspective volume reaches this far from the camera (km); terrain beyond it
 // marches its view ray instead (Hillaire 2020's demo: 32 slices of 4 km nominal).

@@ -719,7 +719,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       shadow_changed = true;
     }
   }
-  shadow_params_.Update(MakeShadowParams(shadow_frame_, shadow_maps_, camera_km));
+  shadow_params_.Update(MakeShadowParams(shadow_frame_, shadow_maps_, camera_km, scene.terrain.max_height_km));
   if (shadow_changed) {
     DrawTerrainShadow(*shadow_program, *shadow_frame_, camera_km, redraw);
   } else {
@@ -745,14 +745,13 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       gl::BindUniformBlock(*terrain_program, "ShadowParams", kShadowParamsBinding, shadow_params_);
       BindSamplers(*terrain_program, kTerrainPass);
       SetTerrainAlbedoUniforms(*terrain_program, scene.terrain);
-      if (shadow_frame_ && terrain_view.cull) {
-        // The mesh holds the shadow's casters out of view too: draw only the groups in view.
-        info_.terrain_triangles = terrain_mesh_.DrawGroups([&terrain_view](const core::TerrainMesh::Group& group) {
-          return !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
-        });
-      } else {
-        info_.terrain_triangles = terrain_mesh_.Draw();
-      }
+      // Nearest first (early depth rejects what a nearer hill hides); with terrain shadows the mesh holds
+      // their casters out of view too: only the groups in view.
+      const bool in_view_only = shadow_frame_ && terrain_view.cull;
+      info_.terrain_triangles = terrain_mesh_.DrawGroupsNearestFirst(
+          terrain_view.position_km, [&](const core::TerrainMesh::Group& group) {
+            return !in_view_only || !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
+          });
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);

@@ -1,6 +1,9 @@
 // TerrainMeshBuffers: interleaved float position + normal vertices, 32-bit indices, two attributes.
 #include "renderer/terrain_mesh_buffers.h"
 
+#include <algorithm>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <span>
 #include <vector>
 
@@ -87,6 +90,25 @@ std::size_t TerrainMeshBuffers::DrawGroups(const std::function<bool(const core::
     run_count += group.index_count;
   }
   flush();
+  glBindVertexArray(0);
+  return drawn;
+}
+
+std::size_t TerrainMeshBuffers::DrawGroupsNearestFirst(
+    const glm::dvec3& camera_km, const std::function<bool(const core::TerrainMesh::Group&)>& keep) const {
+  if (index_count_ == 0) return 0;
+  std::vector<std::pair<double, const core::TerrainMesh::Group*>> order;
+  for (const core::TerrainMesh::Group& group : lod_.mesh().groups) {
+    if (keep(group)) order.emplace_back(glm::length(glm::clamp(camera_km, group.lo, group.hi) - camera_km), &group);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  vertex_array_.Bind();
+  std::size_t drawn = 0;
+  for (const auto& [distance, group] : order) {
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group->index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(group->first_index * sizeof(std::uint32_t)));
+    drawn += group->index_count / 3;
+  }
   glBindVertexArray(0);
   return drawn;
 }

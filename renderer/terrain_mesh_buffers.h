@@ -33,6 +33,10 @@ class TerrainMeshBuffers {
   // Draws only the mesh's groups (core::TerrainMesh::Group, one per level-of-detail region) that `keep`
   // accepts, consecutive ones in one call; returns the number of triangles drawn.
   std::size_t DrawGroups(const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
+  // The same, nearest group first (by the distance from `camera_km` to its box): the depth test then rejects
+  // most hidden fragments before they are shaded.
+  std::size_t DrawGroupsNearestFirst(const glm::dvec3& camera_km,
+                                     const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
 
   // The mesh as last built (scene coordinates, double): what the oracle ray-traces.
   const core::TerrainMesh& mesh() const noexcept { return lod_.mesh(); }

@@ -163,7 +163,8 @@ vec3 TransmittanceToTopLut(float h, float mu);
 vec3 MultipleScatteringLut(float h, float mu_s);
 #endif
 #if defined(TERRAIN_SHADOW) || defined(TERRAIN_SHAFTS)
-float TerrainSunVisibility(vec3 q, vec3 n, bool filtered);  // terrain_shadow.glsl
+float TerrainSunVisibility(vec3 q, vec3 n);  // terrain_shadow.glsl
+float TerrainShadowTopKm();
 #endif
 
 // Optical depth (per channel) from a point at altitude h and radius r, b = dot(point - centre, direction),
@@ -519,7 +520,9 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
 #ifdef TERRAIN_SHAFTS
         // Light shafts: the sun's single scattering only where the terrain does not hide the sun (the
         // shadow map at the step's midpoint, relative to the camera); the higher orders stay unshadowed.
-        float sun_visible = TerrainSunVisibility(oc - camera_from_center_km.xyz + t * d, vec3(0.0), false);
+        // (Only below the hills' top: no hill shadows the air above it.)
+        float sun_visible =
+            h < TerrainShadowTopKm() ? TerrainSunVisibility(oc - camera_from_center_km.xyz + t * d, vec3(0.0)) : 1.0;
         march.shaft_loss += exp(-depth) * source * (1.0 - sun_visible) * SegmentIntegral(sigma, dt);
         source *= sun_visible;
 #endif

@@ -23,8 +23,8 @@ void main() {
   vec3 n = normalize(surface_normal);
   vec3 albedo = TerrainAlbedo(ground_albedo.rgb, h, dot(n, up));
 #ifdef TERRAIN_SHADOW
-  // The terrain's own shadow from the sun's shadow map, filtered, the point lifted along its normal.
-  float sun_visible = TerrainSunVisibility(from_camera_km, n, true);
+  // The terrain's own shadow from the sun's shadow map, the point lifted along its normal.
+  float sun_visible = TerrainSunVisibility(from_camera_km, n);
 #else
   float sun_visible = 1.0;
 #endif

@@ -11,9 +11,13 @@ layout(std140) uniform ShadowParams {
                         // the camera's travel along -sun since the map was drawn, / (2 depth range)
   vec4 shadow_radius;   // per cascade: receivers nearer the camera than this (km) read it
   vec4 shadow_texel;    // per cascade: a texel's side (km)
-  vec4 shadow_options;  // x: cascades in use (0: every point lit); y: the blend fraction at a cascade's end
+  vec4 shadow_options;  // x: cascades in use (0: every point lit); y: the blend fraction at a cascade's end;
+                        // z: the hills' highest altitude (km): nothing above it is in a terrain shadow
 };
 uniform sampler2DArrayShadow terrain_shadow_map;
+
+// The hills' highest altitude (km): no terrain shadow above it.
+float TerrainShadowTopKm() { return shadow_options.z; }
 
 // Where q falls in cascade c's map: texture x, y and the depth toward the sun.
 vec3 ShadowCoord(int c, vec3 q) {
@@ -21,17 +25,11 @@ vec3 ShadowCoord(int c, vec3 q) {
               dot(q, shadow_depth[c].xyz) + shadow_depth[c].w);
 }
 
-// The fraction of cascade c's (bilinearly filtered) comparisons that find q lit; `filtered`: four such taps
-// half a texel apart (a 3 x 3 texel footprint, for surfaces), else one (points in the air).
-float CascadeVisibility(int c, vec3 q, bool filtered) {
+// The fraction of cascade c's comparisons around q that find it lit: one bilinearly filtered tap (2 x 2
+// texels of percentage-closer filtering).
+float CascadeVisibility(int c, vec3 q) {
   vec3 coord = ShadowCoord(c, q);
-  float layer = float(c);
-  if (!filtered) return texture(terrain_shadow_map, vec4(coord.xy, layer, coord.z));
-  vec2 half_texel = 0.5 / vec2(textureSize(terrain_shadow_map, 0).xy);
-  return 0.25 * (texture(terrain_shadow_map, vec4(coord.xy + vec2(-half_texel.x, -half_texel.y), layer, coord.z)) +
-                 texture(terrain_shadow_map, vec4(coord.xy + vec2(half_texel.x, -half_texel.y), layer, coord.z)) +
-                 texture(terrain_shadow_map, vec4(coord.xy + vec2(-half_texel.x, half_texel.y), layer, coord.z)) +
-                 texture(terrain_shadow_map, vec4(coord.xy + vec2(half_texel.x, half_texel.y), layer, coord.z)));
+  return texture(terrain_shadow_map, vec4(coord.xy, float(c), coord.z));
 }
 
 // The sun's visibility through the terrain at q (camera-relative km), 0 to 1: the nearest cascade that
@@ -39,16 +37,16 @@ float CascadeVisibility(int c, vec3 q, bool filtered) {
 // lit, as beyond the reach nothing is shadowed by the terrain). A surface passes its unit normal n, along
 // which the point is lifted by 1.5 texels of each cascade (normal offset: no acne on lit slopes); a point
 // in the air passes vec3(0).
-float TerrainSunVisibility(vec3 q, vec3 n, bool filtered) {
+float TerrainSunVisibility(vec3 q, vec3 n) {
   int count = int(shadow_options.x);
   float d = length(q);
   int c = 0;
   while (c < count && d >= shadow_radius[c]) ++c;
   if (c >= count) return 1.0;
-  float visibility = CascadeVisibility(c, q + n * (1.5 * shadow_texel[c]), filtered);
+  float visibility = CascadeVisibility(c, q + n * (1.5 * shadow_texel[c]));
   float blend_start = shadow_radius[c] * (1.0 - shadow_options.y);
   if (d > blend_start) {
-    float next = c + 1 < count ? CascadeVisibility(c + 1, q + n * (1.5 * shadow_texel[c + 1]), filtered) : 1.0;
+    float next = c + 1 < count ? CascadeVisibility(c + 1, q + n * (1.5 * shadow_texel[c + 1])) : 1.0;
     visibility = mix(visibility, next, (d - blend_start) / (shadow_radius[c] - blend_start));
   }
   return visibility;

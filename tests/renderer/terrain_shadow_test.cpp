@@ -209,8 +209,8 @@ TEST(ShadowParams, FollowTheCameraExactly) {
     drawn_at_a[c] = {frame_a->cascades[c], a};
     drawn_at_b[c] = {frame_b->cascades[c], b};
   }
-  const ShadowParams stale = MakeShadowParams(frame_a, drawn_at_a, b);
-  const ShadowParams fresh = MakeShadowParams(frame_b, drawn_at_b, b);
+  const ShadowParams stale = MakeShadowParams(frame_a, drawn_at_a, b, scene.terrain.max_height_km);
+  const ShadowParams fresh = MakeShadowParams(frame_b, drawn_at_b, b, scene.terrain.max_height_km);
   for (const glm::dvec3& point : {glm::dvec3(0.3, 0.8, 0.1), glm::dvec3(-2.0, 0.2, 3.0), glm::dvec3(20.0, 1.0, -9.0)}) {
     const glm::dvec3 q = point - b;
     for (int c = 0; c < core::kShadowCascades; ++c) {
