@@ -7,10 +7,12 @@ add_library(sky_ui
   editor_panels.cpp
   exposure_panel.cpp
   field_edit.cpp
+  field_names.cpp
   file_names.cpp
   frame_pacing.cpp
   inspector.cpp
   sequence_panel.cpp
+  undo_label.cpp
   viewport_layout.cpp
 )
 add_library(sky::ui ALIAS sky_ui)

@@ -3,15 +3,24 @@
 
 #include <utility>
 
+#include "ui/undo_label.h"
+
 namespace sky::ui {
 
 Document::Document(const core::Scene& scene, std::string name)
-    : undo_(DocumentState{scene, name, {}}), saved_(undo_.Current()) {}
+    : undo_(DocumentState{scene, name, {}}, 512, DescribeDocumentEdit), saved_(undo_.Current()) {}
 
-bool Document::Edit(const core::Scene& scene, const std::string& merge_key) {
+bool Document::Edit(const core::Scene& scene, const std::string& merge_key, const std::string& label) {
   DocumentState state = undo_.Current();
   state.scene = scene;
-  return undo_.Commit(state, merge_key);
+  return undo_.Commit(state, merge_key, label);
+}
+
+std::vector<std::string> Document::History() const {
+  std::vector<std::string> steps;
+  for (std::size_t i = 0; i < undo_.size(); ++i)
+    steps.push_back(i == 0 ? std::string("Opened") : undo_.label(i));
+  return steps;
 }
 
 bool Document::Rename(std::string name, const std::string& merge_key) {

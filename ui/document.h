@@ -3,7 +3,9 @@
 // state: reading and writing files is the app's job, which reports the outcome here.
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "renderer/core/scene.h"
 #include "ui/undo_stack.h"
@@ -31,12 +33,24 @@ class Document {
   bool Dirty() const { return undo_.Current() != saved_; }
 
   // One edit; edits with the same non-empty merge key in a row are one undo step (a slider drag).
-  bool Edit(const core::Scene& scene, const std::string& merge_key = {});
+  // The step is labelled `label`, or else by what changed (DescribeDocumentEdit, ui/undo_label.h).
+  bool Edit(const core::Scene& scene, const std::string& merge_key = {}, const std::string& label = {});
   void EndEdit() { undo_.EndMerge(); }
   bool CanUndo() const { return undo_.CanUndo(); }
   bool CanRedo() const { return undo_.CanRedo(); }
   void Undo() { undo_.Undo(); }
   void Redo() { undo_.Redo(); }
+  // The scene an edit with `merge_key` is labelled against (the step before a drag that continues).
+  const core::Scene& EditBase(const std::string& merge_key) const { return undo_.Base(merge_key).scene; }
+
+  // The labelled history (Edit > History): step 0 is the document as opened ("Opened"), step i the
+  // edit that led to it; `HistoryIndex()` is the current step, and GoTo jumps to one (later steps
+  // stay for redo, until the next edit).
+  std::string UndoLabel() const { return undo_.UndoLabel(); }
+  std::string RedoLabel() const { return undo_.RedoLabel(); }
+  std::vector<std::string> History() const;
+  std::size_t HistoryIndex() const { return undo_.index(); }
+  void GoTo(std::size_t step) { undo_.GoTo(step); }
 
   // Name and description edits: one undo step each (merged like Edit), and they make the document dirty.
   bool Rename(std::string name, const std::string& merge_key = {});

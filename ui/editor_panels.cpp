@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "ui/file_names.h"
+#include "ui/undo_label.h"
 
 namespace sky::ui {
 namespace {
@@ -111,8 +112,16 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.can_undo)) intents.push_back({IntentType::kUndo, {}});
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.can_redo)) intents.push_back({IntentType::kRedo, {}});
+    const std::string undo = state.can_undo ? "Undo " + ForDisplay(state.undo_label) : std::string("Undo");
+    const std::string redo = state.can_redo ? "Redo " + ForDisplay(state.redo_label) : std::string("Redo");
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, state.can_undo))
+      intents.push_back({IntentType::kUndo, {}});
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, state.can_redo))
+      intents.push_back({IntentType::kRedo, {}});
+    if (state.show_history) {
+      ImGui::Separator();
+      ImGui::MenuItem("History", nullptr, state.show_history);
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -242,6 +251,35 @@ std::vector<Intent> DrawOverwriteDialog(const std::string& path) {
   return intents;
 }
 
+std::vector<Intent> DrawHistoryWindow(bool* open, const std::vector<std::string>& steps,
+                                      std::size_t current) {
+  std::vector<Intent> intents;
+  if (!*open) return intents;
+  ImGui::SetNextWindowSize(ImVec2(420.0f, 320.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("History", open)) {
+    ImGui::TextDisabled("Click a step to go back (or forward) to it;");
+    ImGui::TextDisabled("the next edit drops the steps after it.");
+    if (ImGui::BeginChild("steps")) {
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        const std::string text = std::to_string(i) + "  " + ForDisplay(steps[i]);
+        if (i > current)
+          ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        if (ImGui::Selectable(text.c_str(), i == current) && i != current) {
+          Intent intent{IntentType::kGoToHistory, {}};
+          intent.width = static_cast<int>(i);
+          intents.push_back(intent);
+        }
+        if (i > current) ImGui::PopStyleColor();
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndChild();
+  }
+  ImGui::End();
+  return intents;
+}
+
 std::span<const ControlHelp> ViewportControls() {
   static const ControlHelp kControls[] = {
       {"Right-drag", "Look around"},
@@ -345,10 +383,11 @@ void DrawStatusLine(const std::string& message, bool error, float height) {
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                                  ImGuiWindowFlags_NoMove;
   if (ImGui::Begin("status", nullptr, flags)) {
+    const std::string text = ForDisplay(message);  // undo labels' arrows
     if (error) {
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.c_str());
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", text.c_str());
     } else {
-      ImGui::TextUnformatted(message.c_str());
+      ImGui::TextUnformatted(text.c_str());
     }
   }
   ImGui::End();

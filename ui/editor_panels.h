@@ -31,6 +31,7 @@ enum class IntentType {
   kUnsavedCancel,
   kOverwriteReplace,  // the Save As target exists: the question's answers (path: the target)
   kOverwriteCancel,
+  kGoToHistory,  // width: the step of the undo history to go to (Edit > History)
 };
 
 struct Intent {
@@ -43,6 +44,9 @@ struct Intent {
 struct MenuState {
   bool can_undo = false;
   bool can_redo = false;
+  std::string undo_label;  // what Undo / Redo would undo / redo ("Mie g 0.76 → 0.8"), empty for none
+  std::string redo_label;
+  bool* show_history = nullptr;  // Edit > History
   bool has_path = false;  // Save writes without asking
   std::vector<std::string> builtins;  // built-in preset names
   std::vector<std::string> recent;    // recently used files, newest first
@@ -83,6 +87,10 @@ struct FileDialogState {
 // The main menu bar with File (New, Open, Save, Save As, built-ins, recent, screenshot, export, quit),
 // Edit (undo, redo) and View. Shortcuts are shown here and handled by the app.
 std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog);
+
+// Edit > History while `*open`: the undo steps (`steps[0]` the start), the current one selected;
+// a click on a step returns an intent to go there (kGoToHistory).
+std::vector<Intent> DrawHistoryWindow(bool* open, const std::vector<std::string>& steps, std::size_t current);
 
 // The modal file dialog when open: a path field (typed paths work), the directory's entries (folders
 // first; .json or image files for the mode), Up, and OK / Cancel.

@@ -24,18 +24,6 @@ using core::FieldType;
 // left end is exactly 0 (the constituent switched off).
 constexpr double kScaleDecades = 8.0;
 
-std::string SectionTitle(std::string_view section) {
-  if (section == "planet") return "Planet";
-  if (section == "rayleigh") return "Rayleigh";
-  if (section == "mie") return "Mie";
-  if (section == "ozone") return "Ozone";
-  if (section == "sun") return "Sun";
-  if (section == "camera") return "Camera";
-  if (section == "terrain") return "Terrain";
-  if (section == "render") return "Render";
-  return std::string(section);
-}
-
 std::string NumberFormat(const FieldDescriptor& field) {
   std::string format = "%.6g";
   if (!field.unit.empty()) {
@@ -305,18 +293,6 @@ void TimeOfDay(core::Scene& scene, InspectorState& state, InspectorResult& resul
 
 }  // namespace
 
-std::string FieldLabel(const FieldDescriptor& field) {
-  std::string key(field.Key());
-  for (const std::string_view suffix : {"_per_km", "_km", "_deg", "_ev"}) {
-    if (key.size() > suffix.size() && key.ends_with(suffix)) {
-      key.resize(key.size() - suffix.size());
-      break;
-    }
-  }
-  std::replace(key.begin(), key.end(), '_', ' ');
-  return key;
-}
-
 std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scene) {
   const std::string_view pointer = field.pointer;
   const core::Mie& mie = scene.atmosphere.mie;
@@ -408,6 +384,17 @@ InspectorResult DrawInspector(core::Scene& scene, const core::Scene& opened, con
     if (state.expand_all || collapse_all) ImGui::SetNextItemOpen(state.expand_all, ImGuiCond_Always);
     if (!ImGui::CollapsingHeader(title.c_str(), flags)) continue;
     ImGui::PushID(title.c_str());
+    if (ImGui::SmallButton("Copy")) result.copy_section = std::string(section);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Copy the %s section to the clipboard as preset JSON", title.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Paste")) result.paste_section = std::string(section);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip(
+          "Paste preset JSON from the clipboard into %s ({\"%s\": {...}} or the section's object):\n"
+          "the keys given replace those fields, one undo step; an invalid paste changes nothing",
+          title.c_str(), std::string(section).c_str());
+    }
     if (section == "sun") TimeOfDay(scene, state, result);
     for (const FieldDescriptor& field : core::SceneFields()) {
       if (field.Section() == section) editor.Draw(field);

@@ -10,6 +10,7 @@
 
 #include "renderer/core/scene.h"
 #include "renderer/core/scene_fields.h"
+#include "ui/field_names.h"
 
 namespace sky::ui {
 
@@ -31,6 +32,8 @@ struct InspectorResult {
   bool edit_finished = false;  // a control was released after an edit: the undo step is complete
   std::vector<std::string> messages;  // clamped values, for the status line
   bool reset_camera = false;          // "Preset camera" was pressed: the app restores the opened camera
+  std::string copy_section;   // a section's Copy was pressed ("mie"): the app puts its JSON on the clipboard
+  std::string paste_section;  // a section's Paste was pressed: the app pastes the clipboard into it
 };
 
 // Draws the inspector into the current ImGui window. A field's R goes back to its value in `opened`
@@ -50,10 +53,6 @@ struct PresetTextEdit {
   bool finished = false;  // a field lost focus after an edit: the undo step is complete
 };
 PresetTextEdit DrawPresetText(const std::string& name, const std::string& description);
-
-// "scale height" for "scale_height_km", "scattering" for "scattering_per_km": the key without its unit
-// suffix, underscores as spaces.
-std::string FieldLabel(const core::FieldDescriptor& field);
 
 // Why a field's control is disabled by another one in `scene` ("no Mie scattering or absorption"), or
 // empty when it is enabled.

@@ -30,6 +30,7 @@
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
+#include "app/editor/section_clipboard.h"
 #include "app/io/capture.h"
 #include "app/io/image_io.h"
 #include "app/io/sweep_render.h"
@@ -55,6 +56,7 @@
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
 #include "ui/sequence_panel.h"
+#include "ui/undo_label.h"
 #include "ui/viewport_layout.h"
 
 namespace sky::app {
@@ -172,6 +174,15 @@ class Editor final : public EditorActions {
   void ShowExposure(bool show) override { show_exposure_ = show; }
   std::optional<double> ViewportExposureEv() const override;
   bool HintShown() const override { return show_hint_; }
+  std::string GoToHistory(int step) override;
+  void ShowHistory(bool show) override { show_history_ = show; }
+  std::string CopySection(const std::string& section) override;
+  std::string PasteSection(const std::string& section) override;
+  void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
+  std::string Clipboard() const override {
+    const char* text = imgui_ready_ ? ImGui::GetClipboardText() : nullptr;
+    return text != nullptr ? text : "";
+  }
 
  private:
   std::string SaveAndContinue(const std::string& path);
@@ -193,7 +204,7 @@ class Editor final : public EditorActions {
   render::SkyRenderer& CaptureRenderer();
   void AccuracyFrame();
   void FinishAccuracy();
-  void Commit(const core::Scene& scene, const std::string& merge_key);
+  void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {});
   presets::Preset CurrentPreset() const;
   std::string DefaultSaveDirectory() const;
 
@@ -215,6 +226,7 @@ class Editor final : public EditorActions {
   core::Scene opened_scene_;    // the document as opened: the inspector's R goes back to it
   std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
   bool show_help_ = false;      // Help > Controls and shortcuts
+  bool show_history_ = false;   // Edit > History
   bool show_hint_ =
       false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
@@ -384,10 +396,11 @@ std::string Editor::DefaultSaveDirectory() const {
 
 // Every edit keeps the sun on its time-of-day arc (renderer/core/sun_arc.h): a moved sun turns the
 // arc, a changed arc moves the sun to the same time on it.
-void Editor::Commit(const core::Scene& scene, const std::string& merge_key) {
+// The step is labelled `label`, or by what changed (ui/undo_label.h).
+void Editor::Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label) {
   core::Scene kept = scene;
   core::KeepSunOnArc(document_.scene().sun, kept.sun);
-  document_.Edit(kept, merge_key);
+  document_.Edit(kept, merge_key, label);
 }
 
 std::string Editor::SetTimeOfDay(double hours) {
@@ -471,7 +484,8 @@ std::string Editor::ResetField(const std::string& pointer, bool to_default) {
   if (field == nullptr) return pointer + ": no such preset field";
   core::Scene scene = document_.scene();
   ui::ResetField(*field, scene, to_default ? core::Scene{} : opened_scene_);
-  Commit(scene, {});
+  const std::string change = ui::DescribeSceneEdit(document_.scene(), scene);
+  if (!change.empty()) Commit(scene, {}, (to_default ? "Reset to the default: " : "Reset: ") + change);
   Status(pointer + " = " + core::FormatValue(*field, document_.scene()) +
          (to_default ? " (the default)" : " (as opened)"));
   return {};
@@ -599,14 +613,55 @@ std::string Editor::Set(const std::string& pointer, const std::string& value, co
 
 void Editor::Undo() {
   if (!document_.CanUndo()) return Status("nothing to undo");
+  const std::string label = document_.UndoLabel();
   document_.Undo();
-  Status("undone");
+  Status("undone: " + label);
 }
 
 void Editor::Redo() {
   if (!document_.CanRedo()) return Status("nothing to redo");
   document_.Redo();
-  Status("redone");
+  Status("redone: " + document_.UndoLabel());
+}
+
+// A section's Copy: its fields as preset JSON on the clipboard (app/editor/section_clipboard.h).
+std::string Editor::CopySection(const std::string& section) {
+  const std::string text = SectionJson(CurrentPreset(), section);
+  if (text.empty()) return section + ": not a preset section";
+  SetClipboard(text);
+  Status("copied the " + ui::SectionTitle(section) + " section as JSON (" + std::to_string(text.size()) +
+         " bytes)");
+  return {};
+}
+
+// A section's Paste: validated as a preset file is; one undo step, or an error and no change.
+std::string Editor::PasteSection(const std::string& section) {
+  const SectionPaste paste = app::PasteSection(CurrentPreset(), section, Clipboard());
+  if (!paste.scene) {
+    const std::string message = "not pasted into " + section + ": " + paste.error;
+    Status(message, true);
+    return message;
+  }
+  if (*paste.scene == document_.scene()) {
+    Status("pasted into " + ui::SectionTitle(section) + ": nothing changed");
+    return {};
+  }
+  const std::string change = ui::DescribeSceneEdit(document_.scene(), *paste.scene);
+  Commit(*paste.scene, {}, "Paste " + ui::SectionTitle(section) + ": " + change);
+  Status("pasted into " + ui::SectionTitle(section) + ": " + change);
+  return {};
+}
+
+// Edit > History: a click on a step goes there; the steps after it stay for redo until the next edit.
+std::string Editor::GoToHistory(int step) {
+  const std::vector<std::string> history = document_.History();
+  if (step < 0 || static_cast<std::size_t>(step) >= history.size()) {
+    return "history: no step " + std::to_string(step) + " (the history has steps 0 to " +
+           std::to_string(history.size() - 1) + ")";
+  }
+  document_.GoTo(static_cast<std::size_t>(step));
+  Status("history: step " + std::to_string(step) + ", " + history[static_cast<std::size_t>(step)]);
+  return {};
 }
 
 void Editor::New() {
@@ -793,10 +848,13 @@ void Editor::HandleOne(const ui::Intent& intent) {
     case ui::IntentType::kResetCamera: {
       core::Scene scene = document_.scene();
       scene.camera = preset_camera_;
-      Commit(scene, {});
+      Commit(scene, {}, "Preset camera");
       Status("camera of the preset restored");
       break;
     }
+    case ui::IntentType::kGoToHistory:
+      GoToHistory(intent.width);
+      break;
     case ui::IntentType::kQuit:
       RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
       break;
@@ -892,7 +950,7 @@ void Editor::HandleViewportInput() {
                       (looking_ && (fly.look_dx_px != 0.0 || fly.look_dy_px != 0.0));
   if (moving) {
     scene.camera = ui::FlyCamera(scene.camera, fly, scene.atmosphere.planet.radius_km);
-    Commit(scene, "/camera/fly");
+    Commit(scene, "/camera/fly", "Camera moved");
     flying_ = true;
   } else if (flying_ && !looking_) {
     document_.EndEdit();
@@ -1056,7 +1114,7 @@ std::string Editor::ApplyCheapest(double budget) {
   const ui::AccuracyRow& row = accuracy_view_.rows[static_cast<std::size_t>(*best)];
   core::Scene scene = document_.scene();
   ui::ApplyRow(row, scene);
-  Commit(scene, {});
+  Commit(scene, {}, "Accuracy: apply " + row.label);
   Status("applied " + row.label);
   return {};
 }
@@ -1128,6 +1186,9 @@ void Editor::Frame() {
   ui::MenuState menu;
   menu.can_undo = document_.CanUndo();
   menu.can_redo = document_.CanRedo();
+  menu.undo_label = document_.UndoLabel();
+  menu.redo_label = document_.RedoLabel();
+  menu.show_history = &show_history_;
   menu.has_path = !document_.path().empty();
   menu.builtins = builtin_names_;
   if (recent_) menu.recent = recent_->paths();
@@ -1181,6 +1242,8 @@ void Editor::Frame() {
       if (result.edit_finished) document_.EndEdit();
       if (!result.messages.empty()) Status(result.messages.back());
       if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
+      if (!result.copy_section.empty()) CopySection(result.copy_section);
+      if (!result.paste_section.empty()) PasteSection(result.paste_section);
     }
     ImGui::End();
   }
@@ -1256,6 +1319,11 @@ void Editor::Frame() {
   const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
   ui::DrawHelpWindow(&show_help_);
+  if (show_history_) {
+    const std::vector<ui::Intent> history_intents =
+        ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());
+    intents.insert(intents.end(), history_intents.begin(), history_intents.end());
+  }
   if (show_hint_ && (ui::DrawFirstStartHint() || looking_ || flying_ || dragging_sun_)) show_hint_ = false;
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 

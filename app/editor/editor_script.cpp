@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "app/io/sweep.h"
 #include "presets/file_reader.h"
 #include "presets/preset.h"
@@ -32,7 +34,9 @@ enum class Form {
   kNear,
   kOverwrite,
   kDialog,
-  kExposure
+  kExposure,
+  kHistory,
+  kStep
 };
 
 struct CommandSpec {
@@ -80,6 +84,15 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"overlay", {1, 1, Form::kBoolean}},
       {"exposure-panel", {1, 1, Form::kBoolean}},
       {"expect-exposure", {2, 2, Form::kExposure}},
+      {"history", {1, 1, Form::kBoolean}},
+      {"history-go", {1, 1, Form::kStep}},
+      {"expect-history", {2, 2, Form::kHistory}},
+      {"expect-undo-label", {0, 64, Form::kAny}},
+      {"copy-section", {1, 1, Form::kAny}},
+      {"paste-section", {1, 1, Form::kAny}},
+      {"set-clipboard", {1, 256, Form::kAny}},
+      {"expect-clipboard", {2, 64, Form::kAny}},
+      {"expect-redo-label", {0, 64, Form::kAny}},
   };
   return commands;
 }
@@ -146,6 +159,16 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
       return {};
     case Form::kBoolean:
       if (w[1] != "true" && w[1] != "false") return command + ": expected true or false, got " + Quoted(w[1]);
+      return {};
+    case Form::kStep:
+      if (!DecimalInRange(w[1], 0, kMaxScriptFrames))
+        return command + ": expected a step number, got " + Quoted(w[1]);
+      return {};
+    case Form::kHistory:  // expect-history COUNT CURRENT
+      if (!DecimalInRange(w[1], 1, kMaxScriptFrames) || !DecimalInRange(w[2], 0, kMaxScriptFrames)) {
+        return command + ": expected the number of steps and the current step, got " + Quoted(w[1]) + " " +
+               Quoted(w[2]);
+      }
       return {};
     case Form::kFrames:
       if (!DecimalInRange(w[1], 1, kMaxScriptFrames)) {
@@ -418,6 +441,55 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     if (!(std::abs(*ev - *NumberInRange(w[1], -100.0, 100.0)) <= *NumberInRange(w[2], 0.0, 100.0))) {
       return "expected the viewport's exposure " + w[1] + " +- " + w[2] + " EV, got " +
              core::FormatNumber(std::round(*ev * 1000.0) / 1000.0) + " EV";
+    }
+    return {};
+  }
+  if (command == "copy-section") return editor.CopySection(w[1]);
+  if (command == "paste-section") return editor.PasteSection(w[1]);
+  if (command == "set-clipboard") {  // the words joined by single blanks
+    editor.SetClipboard(Join(w, 1));
+    return {};
+  }
+  if (command == "expect-clipboard") {  // expect-clipboard POINTER JSON: the clipboard's JSON there
+    const nlohmann::json clipboard = nlohmann::json::parse(editor.Clipboard(), nullptr, false);
+    if (clipboard.is_discarded()) return "the clipboard holds no JSON";
+    const nlohmann::json expected = nlohmann::json::parse(Join(w, 2), nullptr, false);
+    if (expected.is_discarded()) return "expect-clipboard: " + Quoted(Join(w, 2)) + " is not JSON";
+    nlohmann::json actual;
+    try {
+      actual = clipboard.at(nlohmann::json::json_pointer(w[1]));
+    } catch (const nlohmann::json::exception&) {
+      return "the clipboard's JSON has nothing at " + w[1];
+    }
+    if (actual != expected)
+      return "expected the clipboard's " + w[1] + " = " + expected.dump() + ", got " + actual.dump();
+    return {};
+  }
+  if (command == "history") {
+    editor.ShowHistory(w[1] == "true");
+    return {};
+  }
+  if (command == "history-go") return editor.GoToHistory(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+  if (command == "expect-history") {  // the number of steps (the start included) and the current one
+    const std::size_t count = editor.document().History().size();
+    const std::size_t current = editor.document().HistoryIndex();
+    if (count != static_cast<std::size_t>(*DecimalInRange(w[1], 1, kMaxScriptFrames)) ||
+        current != static_cast<std::size_t>(*DecimalInRange(w[2], 0, kMaxScriptFrames))) {
+      return "expected " + w[1] + " history steps at step " + w[2] + ", got " + std::to_string(count) +
+             " at step " + std::to_string(current);
+    }
+    return {};
+  }
+  if (command == "expect-undo-label" || command == "expect-redo-label") {  // no text: nothing to undo/redo
+    const bool undo = command == "expect-undo-label";
+    const ui::Document& document = editor.document();
+    const std::string actual = undo ? (document.CanUndo() ? document.UndoLabel() : std::string())
+                                    : (document.CanRedo() ? document.RedoLabel() : std::string());
+    const std::string expected = Join(w, 1);
+    if (actual != expected) {
+      const bool any = undo ? document.CanUndo() : document.CanRedo();
+      return std::string("expected the ") + (undo ? "undo" : "redo") + " label " + Quoted(expected) +
+             ", got " + (any ? Quoted(actual) : std::string("nothing"));
     }
     return {};
   }

@@ -71,6 +71,15 @@ class EditorActions {
   virtual void ShowExposure(bool show) = 0;
   // The EV the viewport's last frame used (auto exposure as measured there); nullopt before one.
   virtual std::optional<double> ViewportExposureEv() const = 0;
+  // Edit > History: go to step `step` (0: as opened), as a click in the list; show the list.
+  virtual std::string GoToHistory(int step) = 0;
+  virtual void ShowHistory(bool show) = 0;
+  // A section's Copy and Paste in the inspector (app/editor/section_clipboard.h): the clipboard is the
+  // system's (ImGui's, through GLFW); scripts can set and read it.
+  virtual std::string CopySection(const std::string& section) = 0;
+  virtual std::string PasteSection(const std::string& section) = 0;
+  virtual void SetClipboard(const std::string& text) = 0;
+  virtual std::string Clipboard() const = 0;
 };
 
 class EditorScript {

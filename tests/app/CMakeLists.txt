@@ -14,6 +14,7 @@ sky_add_gtest(app_tests app
   plot_test.cpp
   report_test.cpp
   scene_options_test.cpp
+  section_clipboard_test.cpp
   spherical_harmonics_test.cpp
   stability_suite_test.cpp
   sweep_test.cpp

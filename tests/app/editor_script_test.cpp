@@ -158,6 +158,25 @@ class FakeEditor : public EditorActions {
   void ShowOverlay(bool show) override { overlay = show; }
   void ShowExposure(bool show) override { exposure_panel = show; }
   std::optional<double> ViewportExposureEv() const override { return viewport_ev; }
+  std::string GoToHistory(int step) override {
+    history_step = step;
+    return {};
+  }
+  void ShowHistory(bool show) override { history = show; }
+  std::string CopySection(const std::string& section) override {
+    clipboard = "{\"" + section + "\": {\"g\": 0.5}}";
+    return {};
+  }
+  std::string PasteSection(const std::string& section) override {
+    pasted = section + " " + clipboard;
+    return {};
+  }
+  void SetClipboard(const std::string& text) override { clipboard = text; }
+  std::string Clipboard() const override { return clipboard; }
+  int history_step = -1;
+  bool history = false;
+  std::string clipboard;
+  std::string pasted;
   std::string saved_as;
   std::string reset;
   bool help = false;
@@ -347,6 +366,51 @@ TEST(LoadEditorScript, OnlyRegularFilesOfBoundedSizeAreRead) {
   std::string error;
   EXPECT_EQ(LoadEditorScript((dir.Path() / "big.txt").string(), &error), nullptr);
   EXPECT_NE(error.find("larger than"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace sky::app
+
+namespace sky::app {
+namespace {
+
+TEST(EditorScript, HistoryAndClipboardCommandsAreChecked) {
+  EXPECT_EQ(CheckScriptCommand({"history-go", "0"}), "");
+  EXPECT_NE(CheckScriptCommand({"history-go", "-1"}), "");
+  EXPECT_NE(CheckScriptCommand({"expect-history", "3", "x"}), "");
+  EXPECT_EQ(CheckScriptCommand({"expect-undo-label"}), "");
+  EXPECT_NE(CheckScriptCommand({"copy-section"}), "");
+  EXPECT_NE(CheckScriptCommand({"expect-clipboard", "/mie/g"}), "");
+  EXPECT_NE(CheckScriptCommand({"history", "maybe"}), "");
+}
+
+TEST(EditorScript, HistoryAndClipboardCommandsReachTheEditor) {
+  std::string error;
+  auto script =
+      ParseEditorScript("s.txt",
+                        "expect-undo-label\nexpect-undo-label Mie g\nexpect-history 1 0\n"
+                        "expect-history 2 1\nhistory-go 3\nhistory true\n"
+                        "set-clipboard {\"g\":   0.25}\npaste-section mie\ncopy-section sun\n"
+                        "expect-clipboard /sun/g 0.5\nexpect-clipboard /sun/g 0.6\nexpect-clipboard /x 1\n",
+                        &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");  // a new document: nothing to undo
+  EXPECT_EQ(script->Step(editor), "s.txt:2: expected the undo label \"Mie g\", got nothing");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_NE(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.history_step, 3);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_TRUE(editor.history);
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.clipboard, "{\"g\": 0.25}");  // the words joined by one blank
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.pasted, "mie {\"g\": 0.25}");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_NE(script->Step(editor).find("got 0.5"), std::string::npos);
+  EXPECT_NE(script->Step(editor).find("nothing at /x"), std::string::npos);
 }
 
 }  // namespace

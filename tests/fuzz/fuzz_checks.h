@@ -133,6 +133,16 @@ class NullEditor : public app::EditorActions {
   void ShowOverlay(bool) override {}
   void ShowExposure(bool) override {}
   std::optional<double> ViewportExposureEv() const override { return 1.0; }
+  std::string GoToHistory(int step) override {
+    if (step < 0) problem = "history-go step out of range";
+    return {};
+  }
+  void ShowHistory(bool) override {}
+  std::string CopySection(const std::string&) override { return {}; }
+  std::string PasteSection(const std::string&) override { return {}; }
+  void SetClipboard(const std::string& text) override { clipboard_ = text; }
+  std::string Clipboard() const override { return clipboard_; }
+  std::string clipboard_;
   ui::FileDialogState dialog_;
   std::string problem;
 

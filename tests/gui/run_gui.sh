@@ -6,6 +6,7 @@
 # time_of_day (the time-of-day slider, play and arc, File > Render sequence: tests/gui/time_of_day_session.txt),
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
+# history (the labelled undo history, Edit > History, a section's copy and paste: tests/gui/history_session.txt).
 # exposure (auto exposure, the viewport-framed capture, F12's sidecar, the histogram and false colour:
 # tests/gui/exposure_session.txt).
 # What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
@@ -72,6 +73,17 @@ case $case in
     # The hint shows on the first start only (imgui.ini exists now).
     printf 'expect-hint false\n' >second.txt
     "${xvfb[@]}" "$skyeditor" --size 320x180 --script second.txt || fail "the hint showed again"
+    ;;
+  history)
+    cp "$data/history_session.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" --size 800x400 --script history_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    "$png_check" history.png 800 400 || fail "window screenshot"
+    # The bad pastes said why, naming the JSON pointer.
+    grep -q "not pasted into mie: /mie/g: " out.txt || fail "a paste out of range does not name /mie/g"
+    grep -q "not pasted into mie: /mie/gee: " out.txt || fail "an unknown key does not name /mie/gee"
+    grep -q "undone: Paste Mie" out.txt || fail "undo does not name the step it undid"
     ;;
   exposure)
     cp "$data/exposure_session.txt" .

@@ -85,3 +85,60 @@ TEST(UndoStack, ResetForgetsTheHistory) {
 
 }  // namespace
 }  // namespace sky::ui
+
+namespace sky::ui {
+namespace {
+
+std::string Difference(const core::Scene& before, const core::Scene& after) {
+  return std::to_string(before.sun.elevation_deg) + ">" + std::to_string(after.sun.elevation_deg);
+}
+
+TEST(UndoStack, EachStepCarriesTheLabelOfItsChange) {
+  UndoStack stack(WithSun(10), 512, Difference);
+  EXPECT_EQ(stack.UndoLabel(), "");
+  stack.Commit(WithSun(20));
+  stack.Commit(WithSun(30), {}, "explicit");
+  EXPECT_EQ(stack.UndoLabel(), "explicit");
+  stack.Undo();
+  EXPECT_EQ(stack.UndoLabel(), Difference(WithSun(10), WithSun(20)));
+  EXPECT_EQ(stack.RedoLabel(), "explicit");
+  stack.Undo();
+  EXPECT_EQ(stack.UndoLabel(), "");
+  EXPECT_EQ(stack.RedoLabel(), Difference(WithSun(10), WithSun(20)));
+}
+
+TEST(UndoStack, AMergedDragIsLabelledFromBeforeTheDrag) {
+  UndoStack stack(WithSun(10), 512, Difference);
+  stack.Commit(WithSun(11), "/sun/elevation_deg");
+  EXPECT_EQ(stack.Base("/sun/elevation_deg").sun.elevation_deg, 10);  // the drag continues from 10
+  EXPECT_EQ(stack.Base("/mie/g").sun.elevation_deg, 11);              // another edit starts from 11
+  stack.Commit(WithSun(25), "/sun/elevation_deg");
+  EXPECT_EQ(stack.UndoLabel(), Difference(WithSun(10), WithSun(25)));
+  EXPECT_EQ(stack.size(), 2u);
+}
+
+TEST(UndoStack, GoToJumpsAndKeepsTheLaterStepsForRedo) {
+  UndoStack stack(WithSun(0), 512, Difference);
+  for (int i = 1; i <= 4; ++i) stack.Commit(WithSun(i));
+  EXPECT_EQ(stack.GoTo(1).sun.elevation_deg, 1);
+  EXPECT_EQ(stack.index(), 1u);
+  EXPECT_EQ(stack.size(), 5u);
+  EXPECT_EQ(stack.Redo().sun.elevation_deg, 2);
+  EXPECT_EQ(stack.GoTo(99).sun.elevation_deg, 4);  // past the end: the last step
+  stack.GoTo(2);
+  stack.Commit(WithSun(7));  // an edit drops the steps after the one gone to
+  EXPECT_EQ(stack.size(), 4u);
+  EXPECT_FALSE(stack.CanRedo());
+  EXPECT_EQ(stack.label(3), Difference(WithSun(2), WithSun(7)));
+}
+
+TEST(UndoStack, TheOldestStepDroppedLeavesAnUnlabelledStart) {
+  UndoStack stack(WithSun(0), 3, Difference);
+  for (int i = 1; i <= 5; ++i) stack.Commit(WithSun(i));
+  EXPECT_EQ(stack.size(), 3u);
+  EXPECT_EQ(stack.label(0), "");
+  EXPECT_EQ(stack.label(1), Difference(WithSun(3), WithSun(4)));
+}
+
+}  // namespace
+}  // namespace sky::ui

@@ -28,6 +28,8 @@ add_library(sky_fuzz_code STATIC
   ${SKY_ROOT}/renderer/core/sun_arc.cpp
   ${SKY_ROOT}/app/io/sweep.cpp
   ${SKY_ROOT}/ui/document.cpp
+  ${SKY_ROOT}/ui/field_names.cpp
+  ${SKY_ROOT}/ui/undo_label.cpp
   ${SKY_ROOT}/app/editor/editor_script.cpp
 )
 target_include_directories(sky_fuzz_code PUBLIC "${SKY_ROOT}")
