@@ -12,6 +12,7 @@ add_library(sky_ui
   frame_pacing.cpp
   inspector.cpp
   sequence_panel.cpp
+  snapshots.cpp
   undo_label.cpp
   viewport_layout.cpp
 )

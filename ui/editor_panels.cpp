@@ -130,6 +130,7 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     if (state.show_accuracy) ImGui::MenuItem("Accuracy", nullptr, state.show_accuracy);
     if (state.show_exposure) ImGui::MenuItem("Exposure", "F2", state.show_exposure);
     if (state.false_colour) ImGui::MenuItem("False colour", "F3", state.false_colour);
+    if (state.show_snapshots) ImGui::MenuItem("Snapshots (A/B)", nullptr, state.show_snapshots);
     if (ImGui::MenuItem("Preset camera", "Home")) intents.push_back({IntentType::kResetCamera, {}});
     if (state.render_scale) {
       ImGui::SetNextItemWidth(120.0f);

@@ -47,6 +47,7 @@ struct MenuState {
   std::string undo_label;  // what Undo / Redo would undo / redo ("Mie g 0.76 → 0.8"), empty for none
   std::string redo_label;
   bool* show_history = nullptr;  // Edit > History
+  bool* show_snapshots = nullptr;  // View > Snapshots (A/B)
   bool has_path = false;  // Save writes without asking
   std::vector<std::string> builtins;  // built-in preset names
   std::vector<std::string> recent;    // recently used files, newest first

@@ -56,6 +56,7 @@
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
 #include "ui/sequence_panel.h"
+#include "ui/snapshots.h"
 #include "ui/undo_label.h"
 #include "ui/viewport_layout.h"
 
@@ -178,6 +179,12 @@ class Editor final : public EditorActions {
   void ShowHistory(bool show) override { show_history_ = show; }
   std::string CopySection(const std::string& section) override;
   std::string PasteSection(const std::string& section) override;
+  std::string TakeSnapshot(const std::string& name) override;
+  std::string RemoveSnapshot(const std::string& name) override;
+  std::string RestoreSnapshot(const std::string& name) override;
+  std::string Compare(const std::string& mode, const std::string& name) override;
+  void ShowSnapshots(bool show) override { show_snapshots_ = show; }
+  std::size_t SnapshotCount() const override { return snapshots_.all().size(); }
   void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
   std::string Clipboard() const override {
     const char* text = imgui_ready_ ? ImGui::GetClipboardText() : nullptr;
@@ -199,6 +206,9 @@ class Editor final : public EditorActions {
   void RunGuarded(ui::GuardedAction action, const std::string& argument);
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
+  void BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const;
+  void DrawCompareLabels() const;
+  void HandleSnapshotAction(const ui::SnapshotAction& action);
   render::DisplayOptions ViewportDisplay() const;
   void WriteWindowShot(const std::string& path, int width, int height);
   render::SkyRenderer& CaptureRenderer();
@@ -227,6 +237,13 @@ class Editor final : public EditorActions {
   std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
   bool show_help_ = false;      // Help > Controls and shortcuts
   bool show_history_ = false;   // Edit > History
+  // View > Snapshots: A/B comparison; B renders on its own renderer (its LUTs and exposure its own).
+  ui::Snapshots snapshots_;
+  ui::SnapshotPanelState snapshot_panel_;
+  bool show_snapshots_ = false;
+  std::unique_ptr<render::SkyRenderer> renderer_b_;
+  std::optional<core::Scene> rendered_b_scene_;  // B as last rendered in the split view, none otherwise
+  bool rendered_b_full_size_ = false;            // ... and not as a preview
   bool show_hint_ =
       false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
@@ -356,6 +373,7 @@ void Editor::Shutdown() {
   if (imgui_ready_) {
     SaveLayout();
     renderer_.reset();
+    renderer_b_.reset();
     capture_renderer_.reset();
     accuracy_renderer_.reset();
     accuracy_plot_ = gl::Texture();
@@ -684,7 +702,7 @@ std::string Editor::Screenshot(const std::string& path) {
   const int width = viewport_.width;
   const int height = viewport_.height;
   if (width <= 0 || height <= 0) return "the window has no size";
-  core::Scene scene = document_.scene();
+  core::Scene scene = snapshots_.Viewed(document_.scene());  // B when the viewport shows a snapshot
   const double exposure_ev = ViewportExposureEv().value_or(scene.camera.exposure_ev);
   const bool auto_exposure = scene.camera.exposure_mode == core::ExposureMode::kAuto;
   if (auto_exposure && ViewportExposureEv()) {
@@ -969,20 +987,33 @@ render::DisplayOptions Editor::ViewportDisplay() const {
   return display;
 }
 
-// The scene into the visible viewport (viewport_, top-left origin), the rest of the window cleared.
+// The scene into the visible viewport (viewport_, top-left origin), the rest of the window cleared. With
+// View > Snapshots it is the snapshot instead (B), or both: A on the left half, B on the right, each
+// rendered at the viewport's full size with the same camera (so the halves join) and each exposed on
+// its own, as it would be alone.
 void Editor::RenderScene(int fb_width, int fb_height) {
-  const core::Scene& scene = document_.scene();
+  const core::Scene& scene = snapshots_.Viewed(document_.scene());
+  const bool split = snapshots_.mode() == ui::CompareMode::kSplit;
+  const core::Scene* scene_b = split ? &snapshots_.selected()->scene : nullptr;
+  if (split && !renderer_b_) renderer_b_ = std::make_unique<render::SkyRenderer>();
   render::DisplayOptions display = ViewportDisplay();
   const bool display_changed = !rendered_display_ || rendered_display_->view != display.view ||
                                rendered_display_->measure != display.measure;
+  const bool b_changed =
+      split ? !rendered_b_scene_ || *rendered_b_scene_ != *scene_b || !renderer_b_->exposure().Settled()
+            : rendered_b_scene_.has_value();
   // Auto exposure still adapting draws again, as a change does.
   const bool changed = !rendered_scene_ || *rendered_scene_ != scene || fb_width != rendered_width_ ||
                        fb_height != rendered_height_ || viewport_ != rendered_viewport_ || display_changed ||
-                       !renderer_->exposure().Settled();
+                       !renderer_->exposure().Settled() || b_changed;
+  // B renders again only when it, its size or the display changed, or it was a preview: an edit of A
+  // redraws A alone.
+  const bool b_due =
+      split && (b_changed || display_changed || fb_width != rendered_width_ ||
+                fb_height != rendered_height_ || viewport_ != rendered_viewport_ || !rendered_b_full_size_);
   const bool interactive = options_.frames == 0 && !script_;
   const ui::PixelRect rect = viewport_;
   rendered_viewport_ = rect;
-  const int blit_y = rect.bottom_up_y(fb_height);
   if (rect.width != fb_width || rect.height != fb_height) {
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -990,7 +1021,7 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   const ui::ViewportAction action = pacing_.Next(changed, Now(), interactive && render_scale_ < 1.0f);
   if (action == ui::ViewportAction::kShowLast) {
     idle_ = true;
-    renderer_->BlitDisplayToDefault(rect.x, blit_y, rect.width, rect.height);
+    BlitViewport(rect, fb_height, split);
     return;
   }
   idle_ = false;
@@ -1008,12 +1039,18 @@ void Editor::RenderScene(int fb_width, int fb_height) {
     last_render_s_ = Now();
     rendered_display_ = display;
     renderer_->Render(scene, width, height, render::Projection::kPerspective);
+    if (b_due) {
+      renderer_b_->set_display(display);
+      renderer_b_->Render(*scene_b, width, height, render::Projection::kPerspective);
+      rendered_b_full_size_ = scale == 1.0f;
+    }
   } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
     while (glGetError() != GL_NO_ERROR) {
     }
     gl::Framebuffer::BindDefault();
     frame_time_.End();
     rendered_scene_ = scene;
+    rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
     rendered_width_ = fb_width;
     rendered_height_ = fb_height;
     Status(std::string("rendering failed: ") + error.what(), true);
@@ -1021,9 +1058,124 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   }
   frame_time_.End();
   rendered_scene_ = scene;
+  rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
   rendered_width_ = fb_width;
   rendered_height_ = fb_height;
-  renderer_->BlitDisplayToDefault(rect.x, blit_y, rect.width, rect.height);
+  BlitViewport(rect, fb_height, split);
+}
+
+// The viewport's image into `rect`; split: A's left half and B's right half (the blits scissored to
+// each part, ui::SplitViewport) and the divider between them.
+void Editor::BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const {
+  const int y = rect.bottom_up_y(fb_height);
+  if (!split || !renderer_b_) {
+    renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+    return;
+  }
+  const ui::SplitRects parts = ui::SplitViewport(rect);
+  const auto scissor = [fb_height](const ui::PixelRect& part) {
+    glScissor(part.x, part.bottom_up_y(fb_height), part.width, part.height);
+  };
+  glEnable(GL_SCISSOR_TEST);
+  scissor(parts.left);
+  renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+  scissor(parts.right);
+  renderer_b_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+  scissor(parts.divider);
+  glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// "A: current" and "B: NAME" at the bottom of their halves (with the overlay, F1).
+void Editor::DrawCompareLabels() const {
+  const ui::CompareMode mode = snapshots_.mode();
+  if (mode == ui::CompareMode::kCurrent || !show_overlay_) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const auto label = [&](const ui::PixelRect& part, const std::string& text) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 at(static_cast<float>(part.x) / scale + 8.0f,
+                    static_cast<float>(part.y + part.height) / scale - size.y - 10.0f);
+    draw->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
+                        IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+  };
+  const std::string b = "B: " + snapshots_.selected()->name;
+  if (mode == ui::CompareMode::kSnapshot) {
+    label(viewport_, b + " (the inspector edits A)");
+  } else {
+    const ui::SplitRects parts = ui::SplitViewport(viewport_);
+    label(parts.left, "A: current");
+    label(parts.right, b);
+  }
+}
+
+std::string Editor::TakeSnapshot(const std::string& name) {
+  if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
+    Status("no snapshot: " + error, true);
+    return error;
+  }
+  Status("snapshot " + name + " taken (" + std::to_string(snapshots_.all().size()) + " of " +
+         std::to_string(ui::kMaxSnapshots) + ")");
+  return {};
+}
+
+std::string Editor::RemoveSnapshot(const std::string& name) {
+  if (!snapshots_.Remove(name)) return "no snapshot " + name;
+  Status("snapshot " + name + " deleted");
+  return {};
+}
+
+std::string Editor::RestoreSnapshot(const std::string& name) {
+  const ui::Snapshot* snapshot = snapshots_.Find(name);
+  if (snapshot == nullptr) return "no snapshot " + name;
+  Commit(snapshot->scene, {}, "Restore snapshot " + name);
+  Status("snapshot " + name + " restored (one undo step)");
+  return {};
+}
+
+std::string Editor::Compare(const std::string& mode, const std::string& name) {
+  if (!name.empty() && !snapshots_.Select(name)) return "no snapshot " + name;
+  if (mode == "a") {
+    snapshots_.set_mode(ui::CompareMode::kCurrent);
+  } else if (mode == "b" || mode == "split") {
+    if (snapshots_.selected() == nullptr) return "no snapshot to compare with: take one first";
+    snapshots_.set_mode(mode == "b" ? ui::CompareMode::kSnapshot : ui::CompareMode::kSplit);
+  } else {
+    return "compare: expected a, b or split, got " + mode;
+  }
+  Status(mode == "a" ? std::string("viewport: the current scene (A)")
+                     : "viewport: " + std::string(mode == "b" ? "snapshot " : "split, A | ") +
+                           snapshots_.selected()->name);
+  return {};
+}
+
+void Editor::HandleSnapshotAction(const ui::SnapshotAction& action) {
+  using Type = ui::SnapshotAction::Type;
+  switch (action.type) {
+    case Type::kNone:
+      break;
+    case Type::kTake:
+      TakeSnapshot(action.name);
+      break;
+    case Type::kRemove:
+      RemoveSnapshot(action.name);
+      break;
+    case Type::kSelect:
+      snapshots_.Select(action.name);
+      break;
+    case Type::kRestore:
+      RestoreSnapshot(action.name);
+      break;
+    case Type::kMode:
+      Compare(action.mode == ui::CompareMode::kCurrent    ? "a"
+              : action.mode == ui::CompareMode::kSnapshot ? "b"
+                                                          : "split",
+              {});
+      break;
+  }
 }
 
 // The sweep the panel measures: the raymarch at counts whose frames stay short at the panel's size (a
@@ -1189,6 +1341,7 @@ void Editor::Frame() {
   menu.undo_label = document_.UndoLabel();
   menu.redo_label = document_.RedoLabel();
   menu.show_history = &show_history_;
+  menu.show_snapshots = &show_snapshots_;
   menu.has_path = !document_.path().empty();
   menu.builtins = builtin_names_;
   if (recent_) menu.recent = recent_->paths();
@@ -1319,6 +1472,8 @@ void Editor::Frame() {
   const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
   ui::DrawHelpWindow(&show_help_);
+  HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
+  DrawCompareLabels();
   if (show_history_) {
     const std::vector<ui::Intent> history_intents =
         ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());

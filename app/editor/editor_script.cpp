@@ -36,7 +36,8 @@ enum class Form {
   kDialog,
   kExposure,
   kHistory,
-  kStep
+  kStep,
+  kCompare
 };
 
 struct CommandSpec {
@@ -89,6 +90,12 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"expect-history", {2, 2, Form::kHistory}},
       {"expect-undo-label", {0, 64, Form::kAny}},
       {"copy-section", {1, 1, Form::kAny}},
+      {"snapshot", {1, 1, Form::kAny}},
+      {"snapshot-delete", {1, 1, Form::kAny}},
+      {"snapshot-restore", {1, 1, Form::kAny}},
+      {"compare", {1, 2, Form::kCompare}},
+      {"snapshots", {1, 1, Form::kBoolean}},
+      {"expect-snapshots", {1, 1, Form::kStep}},
       {"paste-section", {1, 1, Form::kAny}},
       {"set-clipboard", {1, 256, Form::kAny}},
       {"expect-clipboard", {2, 64, Form::kAny}},
@@ -163,6 +170,10 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
     case Form::kStep:
       if (!DecimalInRange(w[1], 0, kMaxScriptFrames))
         return command + ": expected a step number, got " + Quoted(w[1]);
+      return {};
+    case Form::kCompare:  // compare a|b|split [NAME]
+      if (w[1] != "a" && w[1] != "b" && w[1] != "split")
+        return command + ": expected a, b or split, got " + Quoted(w[1]);
       return {};
     case Form::kHistory:  // expect-history COUNT CURRENT
       if (!DecimalInRange(w[1], 1, kMaxScriptFrames) || !DecimalInRange(w[2], 0, kMaxScriptFrames)) {
@@ -441,6 +452,21 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     if (!(std::abs(*ev - *NumberInRange(w[1], -100.0, 100.0)) <= *NumberInRange(w[2], 0.0, 100.0))) {
       return "expected the viewport's exposure " + w[1] + " +- " + w[2] + " EV, got " +
              core::FormatNumber(std::round(*ev * 1000.0) / 1000.0) + " EV";
+    }
+    return {};
+  }
+  if (command == "snapshot") return editor.TakeSnapshot(w[1]);
+  if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]);
+  if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]);
+  if (command == "compare") return editor.Compare(w[1], w.size() > 2 ? w[2] : std::string());
+  if (command == "snapshots") {
+    editor.ShowSnapshots(w[1] == "true");
+    return {};
+  }
+  if (command == "expect-snapshots") {
+    const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+    if (editor.SnapshotCount() != expected) {
+      return "expected " + w[1] + " snapshots, got " + std::to_string(editor.SnapshotCount());
     }
     return {};
   }

@@ -80,6 +80,14 @@ class EditorActions {
   virtual std::string PasteSection(const std::string& section) = 0;
   virtual void SetClipboard(const std::string& text) = 0;
   virtual std::string Clipboard() const = 0;
+  // View > Snapshots (ui/snapshots.h): take, delete, restore (one undo step) a named snapshot, and what
+  // the viewport shows: "a" (the current scene), "b" (the snapshot NAME, or the selected one) or "split".
+  virtual std::string TakeSnapshot(const std::string& name) = 0;
+  virtual std::string RemoveSnapshot(const std::string& name) = 0;
+  virtual std::string RestoreSnapshot(const std::string& name) = 0;
+  virtual std::string Compare(const std::string& mode, const std::string& name) = 0;
+  virtual void ShowSnapshots(bool show) = 0;
+  virtual std::size_t SnapshotCount() const = 0;
 };
 
 class EditorScript {

@@ -173,6 +173,20 @@ class FakeEditor : public EditorActions {
   }
   void SetClipboard(const std::string& text) override { clipboard = text; }
   std::string Clipboard() const override { return clipboard; }
+  std::string TakeSnapshot(const std::string& name) override {
+    snapshot = name;
+    return {};
+  }
+  std::string RemoveSnapshot(const std::string&) override { return {}; }
+  std::string RestoreSnapshot(const std::string&) override { return {}; }
+  std::string Compare(const std::string& mode, const std::string& name) override {
+    compare = mode + " " + name;
+    return {};
+  }
+  void ShowSnapshots(bool) override {}
+  std::size_t SnapshotCount() const override { return snapshot.empty() ? 0 : 1; }
+  std::string snapshot;
+  std::string compare;
   int history_step = -1;
   bool history = false;
   std::string clipboard;
@@ -382,6 +396,10 @@ TEST(EditorScript, HistoryAndClipboardCommandsAreChecked) {
   EXPECT_NE(CheckScriptCommand({"copy-section"}), "");
   EXPECT_NE(CheckScriptCommand({"expect-clipboard", "/mie/g"}), "");
   EXPECT_NE(CheckScriptCommand({"history", "maybe"}), "");
+  EXPECT_EQ(CheckScriptCommand({"compare", "split", "noon"}), "");
+  EXPECT_EQ(CheckScriptCommand({"compare", "a"}), "");
+  EXPECT_NE(CheckScriptCommand({"compare", "c"}), "");
+  EXPECT_NE(CheckScriptCommand({"expect-snapshots", "x"}), "");
 }
 
 TEST(EditorScript, HistoryAndClipboardCommandsReachTheEditor) {

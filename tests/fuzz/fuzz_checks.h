@@ -143,6 +143,15 @@ class NullEditor : public app::EditorActions {
   void SetClipboard(const std::string& text) override { clipboard_ = text; }
   std::string Clipboard() const override { return clipboard_; }
   std::string clipboard_;
+  std::string TakeSnapshot(const std::string&) override { return {}; }
+  std::string RemoveSnapshot(const std::string&) override { return {}; }
+  std::string RestoreSnapshot(const std::string&) override { return {}; }
+  std::string Compare(const std::string& mode, const std::string&) override {
+    if (mode != "a" && mode != "b" && mode != "split") problem = "compare mode not checked";
+    return {};
+  }
+  void ShowSnapshots(bool) override {}
+  std::size_t SnapshotCount() const override { return 0; }
   ui::FileDialogState dialog_;
   std::string problem;
 

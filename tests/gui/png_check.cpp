@@ -4,7 +4,9 @@
 // a quarter step, at most 0.1 % of the pixels more than 4 steps off in any channel, as the golden images,
 // through the same comparison); with --in, that matches REFERENCE's WIDTH x HEIGHT region whose top-left
 // pixel is (X, Y) the same way (a capture against the window it was framed in); with --colour, that the
-// fraction of its pixels exactly (R, G, B) lies in [MIN, MAX]; otherwise prints why and exits 1.
+// fraction of its pixels exactly (R, G, B) lies in [MIN, MAX]; with --part X0 X1 REFERENCE X Y, as --in
+// but only FILE's columns [X0, X1) against the same columns of the region (one half of a split view);
+// otherwise prints why and exits 1.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -30,15 +32,16 @@ int main(int argc, char** argv) {
   const bool like = argc == 6 && std::strcmp(argv[4], "--like") == 0;
   const bool in = argc == 8 && std::strcmp(argv[4], "--in") == 0;
   const bool colour = argc == 10 && std::strcmp(argv[4], "--colour") == 0;
-  if (argc != 4 && !like && !in && !colour) {
+  const bool part = argc == 10 && std::strcmp(argv[4], "--part") == 0;
+  if (argc != 4 && !like && !in && !colour && !part) {
     std::fprintf(stderr,
                  "usage: png_check FILE WIDTH HEIGHT [--like REFERENCE | --in REFERENCE X Y | --colour R G B "
-                 "MIN MAX]\n");
+                 "MIN MAX | --part X0 X1 REFERENCE X Y]\n");
     return 2;
   }
   sky::testing::Rgba8Image image;
   if (!Read(argv[1], &image)) return 1;
-  const int width = std::atoi(argv[2]);
+  int width = std::atoi(argv[2]);
   const int height = std::atoi(argv[3]);
   if (image.width != width || image.height != height) {
     std::printf("png_check: %s: %dx%d, expected %dx%d\n", argv[1], image.width, image.height, width, height);
@@ -74,14 +77,16 @@ int main(int argc, char** argv) {
     return fraction >= min && fraction <= max ? 0 : 1;
   }
 
+  // --part: the reference and its place follow the columns.
+  const char* reference_path = part ? argv[7] : argv[5];
   sky::testing::Rgba8Image reference;
-  if (!Read(argv[5], &reference)) return 1;
-  if (in) {  // REFERENCE's region at (X, Y), the size of FILE
-    const int x0 = std::atoi(argv[6]);
-    const int y0 = std::atoi(argv[7]);
+  if (!Read(reference_path, &reference)) return 1;
+  if (in || part) {  // REFERENCE's region at (X, Y), the size of FILE
+    const int x0 = std::atoi(argv[part ? 8 : 6]);
+    const int y0 = std::atoi(argv[part ? 9 : 7]);
     if (x0 < 0 || y0 < 0 || x0 + width > reference.width || y0 + height > reference.height) {
       std::printf("png_check: %s: a %dx%d region at (%d, %d) is outside %s (%dx%d)\n", argv[1], width, height,
-                  x0, y0, argv[5], reference.width, reference.height);
+                  x0, y0, reference_path, reference.width, reference.height);
       return 1;
     }
     std::vector<std::uint8_t> region(static_cast<std::size_t>(width) * height * 4);
@@ -95,8 +100,30 @@ int main(int argc, char** argv) {
     reference.width = width;
     reference.height = height;
   }
+  if (part) {  // the columns [X0, X1) of both
+    const int c0 = std::atoi(argv[5]);
+    const int c1 = std::atoi(argv[6]);
+    if (c0 < 0 || c1 <= c0 || c1 > width) {
+      std::printf("png_check: columns [%d, %d) are not inside %s\n", c0, c1, argv[1]);
+      return 1;
+    }
+    const auto columns = [&](const std::vector<std::uint8_t>& pixels) {
+      std::vector<std::uint8_t> out(static_cast<std::size_t>(c1 - c0) * height * 4);
+      for (int y = 0; y < height; ++y) {
+        std::copy_n(
+            pixels.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(y) * width + c0) * 4),
+            static_cast<std::size_t>(c1 - c0) * 4,
+            out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * (c1 - c0) * 4));
+      }
+      return out;
+    };
+    image.pixels = columns(image.pixels);
+    reference.pixels = columns(reference.pixels);
+    image.width = reference.width = c1 - c0;
+    width = c1 - c0;
+  }
   if (reference.width != width || reference.height != height) {
-    std::printf("png_check: %s: %dx%d, the reference %s is %dx%d\n", argv[1], width, height, argv[5],
+    std::printf("png_check: %s: %dx%d, the reference %s is %dx%d\n", argv[1], width, height, reference_path,
                 reference.width, reference.height);
     return 1;
   }
@@ -112,8 +139,8 @@ int main(int argc, char** argv) {
       sky::app::CompareImages(sky::app::ToFloat(image.pixels), sky::app::ToFloat(reference.pixels), width, height,
                               tolerance.floor, tolerance.pixel_threshold);
   const std::vector<std::string> exceeded = sky::app::ExceededLimits(stats, tolerance);
-  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n", argv[1],
-              argv[5], 255.0 * stats.mean, stats.failing_fraction);
+  std::printf("png_check: %s against %s: mean difference %.3f steps, %.4f of the pixels over 4 steps\n",
+              argv[1], reference_path, 255.0 * stats.mean, stats.failing_fraction);
   for (const std::string& limit : exceeded) std::printf("png_check: exceeded: %s\n", limit.c_str());
   return exceeded.empty() ? 0 : 1;
 }

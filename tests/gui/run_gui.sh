@@ -7,6 +7,7 @@
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
 # history (the labelled undo history, Edit > History, a section's copy and paste: tests/gui/history_session.txt).
+# compare (A/B snapshots, the split view's halves against each scene alone: tests/gui/compare_session.txt).
 # exposure (auto exposure, the viewport-framed capture, F12's sidecar, the histogram and false colour:
 # tests/gui/exposure_session.txt).
 # What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
@@ -84,6 +85,25 @@ case $case in
     grep -q "not pasted into mie: /mie/g: " out.txt || fail "a paste out of range does not name /mie/g"
     grep -q "not pasted into mie: /mie/gee: " out.txt || fail "an unknown key does not name /mie/gee"
     grep -q "undone: Paste Mie" out.txt || fail "undo does not name the step it undid"
+    ;;
+  compare)
+    cp "$data/compare_session.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" builtin:earth-clear --size 960x360 --script compare_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    read -r w h x y < <(sed -n 's/^screenshot before.png (\([0-9]*\)x\([0-9]*\) at \([0-9]*\),\([0-9]*\),.*/\1 \2 \3 \4/p' out.txt)
+    [ -n "${w:-}" ] || fail "no screenshot line in the editor's output"
+    # The split: A (the edited scene, after.png) left of the divider, B (the snapshot, before.png) right of
+    # it, pixel for pixel what each renders alone in the same frame; and not the other way round.
+    left=$(((w - 2) / 2)) right=$(((w - 2) / 2 + 2))
+    "$png_check" after.png "$w" "$h" --part 0 "$left" split.png "$x" "$y" || fail "the split's left half is not A"
+    "$png_check" before.png "$w" "$h" --part "$right" "$w" split.png "$x" "$y" || fail "the split's right half is not B"
+    "$png_check" after.png "$w" "$h" --part "$right" "$w" split.png "$x" "$y" >/dev/null &&
+      fail "the split's right half is A, not the snapshot"
+    "$png_check" b.png "$w" "$h" --like before.png || fail "with B shown the capture is not the snapshot"
+    "$png_check" split-capture.png "$w" "$h" --like after.png || fail "the split view's capture is not A"
+    "$png_check" panel.png 960 360 || fail "window screenshot"
+    grep -q "at most 4 snapshots" out.txt || fail "a fifth snapshot does not say why it is refused"
     ;;
   exposure)
     cp "$data/exposure_session.txt" .

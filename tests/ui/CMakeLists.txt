@@ -7,6 +7,7 @@ sky_add_gtest(ui_tests ui
   file_names_test.cpp
   frame_pacing_test.cpp
   inspector_test.cpp
+  snapshots_test.cpp
   undo_label_test.cpp
   undo_stack_test.cpp
   viewport_layout_test.cpp

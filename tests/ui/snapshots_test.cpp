@@ -1,0 +1,85 @@
+// A/B snapshots: taking, replacing, the limit, removing, what the viewport shows, the split's parts.
+#include "ui/snapshots.h"
+
+#include <gtest/gtest.h>
+
+namespace sky::ui {
+namespace {
+
+core::Scene WithSun(double elevation) {
+  core::Scene scene;
+  scene.sun.elevation_deg = elevation;
+  return scene;
+}
+
+TEST(Snapshots, TakeKeepsTheSceneUnderItsNameAndSelectsIt) {
+  Snapshots snapshots;
+  EXPECT_EQ(snapshots.selected(), nullptr);
+  EXPECT_NE(snapshots.Take("", WithSun(1)), "");
+  EXPECT_EQ(snapshots.Take("a", WithSun(10)), "");
+  EXPECT_EQ(snapshots.Take("b", WithSun(20)), "");
+  EXPECT_EQ(snapshots.selected()->name, "b");
+  EXPECT_EQ(snapshots.Take("a", WithSun(15)), "");  // the same name replaces
+  EXPECT_EQ(snapshots.all().size(), 2u);
+  EXPECT_EQ(snapshots.selected()->name, "a");
+  EXPECT_EQ(snapshots.Find("a")->scene.sun.elevation_deg, 15);
+}
+
+TEST(Snapshots, AtMostFourAndAFifthChangesNothing) {
+  Snapshots snapshots;
+  for (const char* name : {"1", "2", "3", "4"}) EXPECT_EQ(snapshots.Take(name, WithSun(1)), "");
+  EXPECT_NE(snapshots.Take("5", WithSun(5)), "");
+  EXPECT_EQ(snapshots.all().size(), kMaxSnapshots);
+  EXPECT_EQ(snapshots.Find("5"), nullptr);
+  EXPECT_EQ(snapshots.selected()->name, "4");
+}
+
+TEST(Snapshots, TheViewportShowsASnapshotOnlyWhileOneIsSelected) {
+  Snapshots snapshots;
+  const core::Scene current = WithSun(40);
+  snapshots.set_mode(CompareMode::kSnapshot);
+  EXPECT_EQ(snapshots.mode(), CompareMode::kCurrent);  // nothing to show
+  EXPECT_EQ(snapshots.Viewed(current).sun.elevation_deg, 40);
+  snapshots.Take("low", WithSun(2));
+  snapshots.set_mode(CompareMode::kSnapshot);
+  EXPECT_EQ(snapshots.Viewed(current).sun.elevation_deg, 2);
+  snapshots.set_mode(CompareMode::kSplit);
+  EXPECT_EQ(snapshots.Viewed(current).sun.elevation_deg, 40);  // the split's A
+  EXPECT_TRUE(snapshots.Remove("low"));
+  EXPECT_FALSE(snapshots.Remove("low"));
+  EXPECT_EQ(snapshots.mode(), CompareMode::kCurrent);
+}
+
+TEST(Snapshots, RemovingAnotherKeepsTheSelection) {
+  Snapshots snapshots;
+  snapshots.Take("a", WithSun(1));
+  snapshots.Take("b", WithSun(2));
+  snapshots.Take("c", WithSun(3));
+  EXPECT_TRUE(snapshots.Select("c"));
+  snapshots.set_mode(CompareMode::kSplit);
+  EXPECT_TRUE(snapshots.Remove("a"));
+  EXPECT_EQ(snapshots.selected()->name, "c");
+  EXPECT_EQ(snapshots.mode(), CompareMode::kSplit);
+  EXPECT_FALSE(snapshots.Select("a"));
+}
+
+TEST(Snapshots, TheSplitsPartsTileTheViewport) {
+  const PixelRect viewport{430, 19, 531, 300};
+  const SplitRects parts = SplitViewport(viewport);
+  EXPECT_EQ(parts.left.x, viewport.x);
+  EXPECT_EQ(parts.divider.x, parts.left.x + parts.left.width);
+  EXPECT_EQ(parts.divider.width, kSplitDividerPixels);
+  EXPECT_EQ(parts.right.x, parts.divider.x + kSplitDividerPixels);
+  EXPECT_EQ(parts.right.x + parts.right.width, viewport.x + viewport.width);
+  EXPECT_LE(std::abs(parts.left.width - parts.right.width), 1);
+  for (const PixelRect& part : {parts.left, parts.divider, parts.right}) {
+    EXPECT_EQ(part.y, viewport.y);
+    EXPECT_EQ(part.height, viewport.height);
+  }
+  const SplitRects narrow = SplitViewport({0, 0, 3, 10});
+  EXPECT_EQ(narrow.left.width, 3);
+  EXPECT_EQ(narrow.right.width, 0);
+}
+
+}  // namespace
+}  // namespace sky::ui
