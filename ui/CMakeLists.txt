@@ -11,6 +11,7 @@ add_library(sky_ui
   file_names.cpp
   frame_pacing.cpp
   inspector.cpp
+  preset_browser.cpp
   sequence_panel.cpp
   snapshots.cpp
   undo_label.cpp

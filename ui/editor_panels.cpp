@@ -77,6 +77,9 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) intents.push_back({IntentType::kNew, {}});
     if (ImGui::MenuItem("Open...", "Ctrl+O")) intents.push_back({IntentType::kOpen, {}});
+    if (state.show_browser && ImGui::MenuItem("Preset browser...", nullptr, *state.show_browser)) {
+      intents.push_back({IntentType::kShowBrowser, {}});
+    }
     if (ImGui::BeginMenu("Built-in presets")) {
       for (const std::string& name : state.builtins) {
         if (ImGui::MenuItem(name.c_str())) intents.push_back({IntentType::kOpenBuiltin, name});

@@ -32,6 +32,7 @@ enum class IntentType {
   kOverwriteReplace,  // the Save As target exists: the question's answers (path: the target)
   kOverwriteCancel,
   kGoToHistory,  // width: the step of the undo history to go to (Edit > History)
+  kShowBrowser,  // File > Preset browser: open it (the app lists the presets again)
 };
 
 struct Intent {
@@ -48,6 +49,7 @@ struct MenuState {
   std::string redo_label;
   bool* show_history = nullptr;  // Edit > History
   bool* show_snapshots = nullptr;  // View > Snapshots (A/B)
+  bool* show_browser = nullptr;    // File > Preset browser
   bool has_path = false;  // Save writes without asking
   std::vector<std::string> builtins;  // built-in preset names
   std::vector<std::string> recent;    // recently used files, newest first

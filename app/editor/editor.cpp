@@ -31,6 +31,7 @@
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
 #include "app/editor/section_clipboard.h"
+#include "app/editor/thumbnail_cache.h"
 #include "app/io/capture.h"
 #include "app/io/image_io.h"
 #include "app/io/sweep_render.h"
@@ -55,6 +56,7 @@
 #include "ui/file_names.h"
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
+#include "ui/preset_browser.h"
 #include "ui/sequence_panel.h"
 #include "ui/snapshots.h"
 #include "ui/undo_label.h"
@@ -184,6 +186,11 @@ class Editor final : public EditorActions {
   std::string RestoreSnapshot(const std::string& name) override;
   std::string Compare(const std::string& mode, const std::string& name) override;
   void ShowSnapshots(bool show) override { show_snapshots_ = show; }
+  void ShowBrowser(bool show) override;
+  void WaitForBrowser() override { browser_wait_ = show_browser_; }
+  std::string OpenBrowserCard(int index) override;
+  std::size_t BrowserCardCount() const override { return browser_.size(); }
+  std::string AnswerUnsaved(const std::string& answer) override;
   std::size_t SnapshotCount() const override { return snapshots_.all().size(); }
   void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
   std::string Clipboard() const override {
@@ -209,6 +216,7 @@ class Editor final : public EditorActions {
   void BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const;
   void DrawCompareLabels() const;
   void HandleSnapshotAction(const ui::SnapshotAction& action);
+  void BrowserFrame();
   render::DisplayOptions ViewportDisplay() const;
   void WriteWindowShot(const std::string& path, int width, int height);
   render::SkyRenderer& CaptureRenderer();
@@ -244,6 +252,20 @@ class Editor final : public EditorActions {
   std::unique_ptr<render::SkyRenderer> renderer_b_;
   std::optional<core::Scene> rendered_b_scene_;  // B as last rendered in the split view, none otherwise
   bool rendered_b_full_size_ = false;            // ... and not as a preview
+
+  // File > Preset browser: a card per built-in and recent file; one thumbnail rendered (or read from
+  // the cache) per editor frame.
+  struct BrowserEntry {
+    ui::BrowserCard card;
+    std::optional<core::Scene> scene;  // none when the preset does not load
+    gl::Texture texture;
+    bool done = false;  // the thumbnail is shown, or cannot be made
+  };
+  std::vector<BrowserEntry> browser_;
+  bool show_browser_ = false;
+  bool browser_wait_ = false;  // a script waits for the thumbnails
+  int thumbnails_rendered_ = 0;
+  int thumbnails_cached_ = 0;
   bool show_hint_ =
       false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
@@ -374,6 +396,7 @@ void Editor::Shutdown() {
     SaveLayout();
     renderer_.reset();
     renderer_b_.reset();
+    browser_.clear();
     capture_renderer_.reset();
     accuracy_renderer_.reset();
     accuracy_plot_ = gl::Texture();
@@ -870,6 +893,9 @@ void Editor::HandleOne(const ui::Intent& intent) {
       Status("camera of the preset restored");
       break;
     }
+    case ui::IntentType::kShowBrowser:
+      ShowBrowser(!show_browser_);
+      break;
     case ui::IntentType::kGoToHistory:
       GoToHistory(intent.width);
       break;
@@ -1112,6 +1138,130 @@ void Editor::DrawCompareLabels() const {
   }
 }
 
+// The browser's cards, listed again each time it opens: the built-ins, then the recent files (loaded to
+// show their name and description; one that does not load says why and cannot be clicked).
+void Editor::ShowBrowser(bool show) {
+  show_browser_ = show;
+  if (!show) return;
+  browser_.clear();
+  thumbnails_rendered_ = 0;
+  thumbnails_cached_ = 0;
+  std::vector<std::pair<std::string, bool>> sources;
+  for (const std::string& name : builtin_names_)
+    sources.emplace_back(std::string(presets::kBuiltinPrefix) + name, true);
+  if (recent_) {
+    for (const std::string& path : recent_->paths()) sources.emplace_back(path, false);
+  }
+  for (const auto& [source, builtin] : sources) {
+    BrowserEntry entry;
+    entry.card.source = source;
+    entry.card.builtin = builtin;
+    const presets::LoadResult loaded = presets::LoadPreset(source);
+    if (loaded.Ok()) {
+      entry.card.title = loaded.preset->name;
+      entry.card.description = loaded.preset->description;
+      entry.scene = loaded.preset->scene;
+    } else {
+      entry.card.title = std::filesystem::path(source).filename().string();
+      entry.card.description = JoinDiagnostics(loaded.diagnostics, presets::Severity::kError);
+      entry.card.loadable = false;
+      entry.done = true;
+    }
+    browser_.push_back(std::move(entry));
+  }
+}
+
+// One thumbnail per frame: from the cache when a file of its hash is there, else rendered small on the
+// capture renderer (the image the headless `render` draws) and written to the cache.
+void Editor::BrowserFrame() {
+  if (!show_browser_) {
+    browser_wait_ = false;
+    return;
+  }
+  const auto pending =
+      std::find_if(browser_.begin(), browser_.end(), [](const BrowserEntry& e) { return !e.done; });
+  if (pending == browser_.end()) {
+    if (browser_wait_) {
+      Status("preset browser: " + std::to_string(browser_.size()) + " presets, " +
+             std::to_string(thumbnails_rendered_) + " thumbnails rendered, " +
+             std::to_string(thumbnails_cached_) + " from the cache");
+    }
+    browser_wait_ = false;
+    return;
+  }
+  BrowserEntry& entry = *pending;
+  entry.done = true;
+  presets::Preset preset;
+  preset.scene = *entry.scene;
+  const std::filesystem::path directory = ThumbnailDirectory();
+  const std::filesystem::path file =
+      directory.empty() ? std::filesystem::path()
+                        : directory / ThumbnailFileName(preset, kThumbnailWidth, kThumbnailHeight);
+  Thumbnail thumbnail;
+  if (!file.empty()) thumbnail = ReadThumbnail(file);
+  if (!file.empty() && thumbnail.error.empty() && thumbnail.width == kThumbnailWidth &&
+      thumbnail.height == kThumbnailHeight) {
+    ++thumbnails_cached_;
+  } else {
+    try {
+      render::SkyRenderer& capture = CaptureRenderer();
+      capture.set_display(render::DisplayOptions{});
+      capture.Render(preset.scene, kThumbnailWidth, kThumbnailHeight, render::Projection::kPerspective);
+      thumbnail = {kThumbnailWidth, kThumbnailHeight, capture.ReadDisplayRgba8(), {}};
+    } catch (const std::exception& error) {
+      entry.card.description = std::string("no thumbnail: ") + error.what();
+      return;
+    }
+    ++thumbnails_rendered_;
+    if (!file.empty()) {  // best effort: a cache that cannot be written costs a render next time
+      std::error_code error;
+      std::filesystem::create_directories(directory, error);
+      const EncodedImage png = EncodePng(thumbnail.rgba, thumbnail.width, thumbnail.height);
+      if (png.Ok()) presets::WriteFileAtomically(file, png.bytes);
+    }
+  }
+  std::vector<float> texels(thumbnail.rgba.size());
+  for (std::size_t i = 0; i < thumbnail.rgba.size(); ++i)
+    texels[i] = static_cast<float>(thumbnail.rgba[i]) / 255.0f;
+  entry.texture =
+      gl::Texture::Create2D("thumbnail", thumbnail.width, thumbnail.height, gl::TextureFormat::kRGBA8);
+  entry.texture.Upload(texels);
+  entry.texture.SetFilter(GL_LINEAR);
+  entry.card.texture = entry.texture.id();
+  entry.card.texture_width = thumbnail.width;
+  entry.card.texture_height = thumbnail.height;
+}
+
+// A card's click: as File > Open (or a built-in from the menu), through the unsaved-changes question.
+std::string Editor::OpenBrowserCard(int index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= browser_.size()) {
+    return "the browser has no preset " + std::to_string(index) + " (" + std::to_string(browser_.size()) +
+           " listed)";
+  }
+  const BrowserEntry& entry = browser_[static_cast<std::size_t>(index)];
+  if (!entry.card.loadable) return entry.card.source + ": " + entry.card.description;
+  const std::string source = entry.card.source;
+  if (entry.card.builtin) {
+    HandleOne({ui::IntentType::kOpenBuiltin, source.substr(presets::kBuiltinPrefix.size())});
+  } else {
+    HandleOne({ui::IntentType::kOpen, source});
+  }
+  if (guard_.Waiting()) Status(source + ": the document has unsaved changes: save, discard or cancel?");
+  return {};
+}
+
+std::string Editor::AnswerUnsaved(const std::string& answer) {
+  if (!guard_.Waiting()) return "no unsaved-changes question waits";
+  if (answer == "save") {
+    HandleOne({ui::IntentType::kUnsavedSave, {}});
+  } else if (answer == "discard") {
+    HandleOne({ui::IntentType::kUnsavedDiscard, {}});
+  } else {
+    HandleOne({ui::IntentType::kUnsavedCancel, {}});
+  }
+  return {};
+}
+
 std::string Editor::TakeSnapshot(const std::string& name) {
   if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
     Status("no snapshot: " + error, true);
@@ -1342,6 +1492,7 @@ void Editor::Frame() {
   menu.redo_label = document_.RedoLabel();
   menu.show_history = &show_history_;
   menu.show_snapshots = &show_snapshots_;
+  menu.show_browser = &show_browser_;
   menu.has_path = !document_.path().empty();
   menu.builtins = builtin_names_;
   if (recent_) menu.recent = recent_->paths();
@@ -1473,6 +1624,14 @@ void Editor::Frame() {
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
   ui::DrawHelpWindow(&show_help_);
   HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
+  BrowserFrame();
+  if (show_browser_) {
+    std::vector<ui::BrowserCard> cards;
+    for (const BrowserEntry& entry : browser_) cards.push_back(entry.card);
+    if (const std::optional<std::size_t> clicked = ui::DrawPresetBrowser(&show_browser_, cards)) {
+      OpenBrowserCard(static_cast<int>(*clicked));
+    }
+  }
   DrawCompareLabels();
   if (show_history_) {
     const std::vector<ui::Intent> history_intents =
@@ -1574,7 +1733,7 @@ int Editor::Run() {
       exit_code_ = kExitFailure;
       break;
     }
-    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_) {
+    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_ && !browser_wait_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

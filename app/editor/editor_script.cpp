@@ -37,7 +37,8 @@ enum class Form {
   kExposure,
   kHistory,
   kStep,
-  kCompare
+  kCompare,
+  kUnsaved
 };
 
 struct CommandSpec {
@@ -91,6 +92,11 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"expect-undo-label", {0, 64, Form::kAny}},
       {"copy-section", {1, 1, Form::kAny}},
       {"snapshot", {1, 1, Form::kAny}},
+      {"browser", {1, 1, Form::kBoolean}},
+      {"browser-wait", {0, 0, Form::kAny}},
+      {"browser-open", {1, 1, Form::kStep}},
+      {"expect-browser", {1, 1, Form::kStep}},
+      {"answer-unsaved", {1, 1, Form::kUnsaved}},
       {"snapshot-delete", {1, 1, Form::kAny}},
       {"snapshot-restore", {1, 1, Form::kAny}},
       {"compare", {1, 2, Form::kCompare}},
@@ -170,6 +176,10 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
     case Form::kStep:
       if (!DecimalInRange(w[1], 0, kMaxScriptFrames))
         return command + ": expected a step number, got " + Quoted(w[1]);
+      return {};
+    case Form::kUnsaved:
+      if (w[1] != "save" && w[1] != "discard" && w[1] != "cancel")
+        return command + ": expected save, discard or cancel, got " + Quoted(w[1]);
       return {};
     case Form::kCompare:  // compare a|b|split [NAME]
       if (w[1] != "a" && w[1] != "b" && w[1] != "split")
@@ -455,6 +465,23 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
+  if (command == "browser") {
+    editor.ShowBrowser(w[1] == "true");
+    return {};
+  }
+  if (command == "browser-wait") {
+    editor.WaitForBrowser();
+    return {};
+  }
+  if (command == "browser-open") return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+  if (command == "expect-browser") {
+    const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+    if (editor.BrowserCardCount() != expected) {
+      return "expected " + w[1] + " presets in the browser, got " + std::to_string(editor.BrowserCardCount());
+    }
+    return {};
+  }
+  if (command == "answer-unsaved") return editor.AnswerUnsaved(w[1]);
   if (command == "snapshot") return editor.TakeSnapshot(w[1]);
   if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]);
   if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]);

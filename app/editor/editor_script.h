@@ -88,6 +88,15 @@ class EditorActions {
   virtual std::string Compare(const std::string& mode, const std::string& name) = 0;
   virtual void ShowSnapshots(bool show) = 0;
   virtual std::size_t SnapshotCount() const = 0;
+  // File > Preset browser (app/editor/thumbnail_cache.h): show it (listing the built-ins and recent
+  // files again); wait until every thumbnail is rendered or read from the cache; open card N (0: the
+  // first built-in) through the unsaved-changes question, as a click.
+  virtual void ShowBrowser(bool show) = 0;
+  virtual void WaitForBrowser() = 0;
+  virtual std::string OpenBrowserCard(int index) = 0;
+  virtual std::size_t BrowserCardCount() const = 0;
+  // The unsaved-changes question's answers ("save", "discard", "cancel"); an error when none waits.
+  virtual std::string AnswerUnsaved(const std::string& answer) = 0;
 };
 
 class EditorScript {

@@ -18,6 +18,7 @@ sky_add_gtest(app_tests app
   spherical_harmonics_test.cpp
   stability_suite_test.cpp
   sweep_test.cpp
+  thumbnail_cache_test.cpp
   stb_image_impl.cpp
   unreal_export_test.cpp
 )

@@ -184,6 +184,11 @@ class FakeEditor : public EditorActions {
     return {};
   }
   void ShowSnapshots(bool) override {}
+  void ShowBrowser(bool) override {}
+  void WaitForBrowser() override {}
+  std::string OpenBrowserCard(int) override { return {}; }
+  std::size_t BrowserCardCount() const override { return 0; }
+  std::string AnswerUnsaved(const std::string&) override { return {}; }
   std::size_t SnapshotCount() const override { return snapshot.empty() ? 0 : 1; }
   std::string snapshot;
   std::string compare;
@@ -400,6 +405,10 @@ TEST(EditorScript, HistoryAndClipboardCommandsAreChecked) {
   EXPECT_EQ(CheckScriptCommand({"compare", "a"}), "");
   EXPECT_NE(CheckScriptCommand({"compare", "c"}), "");
   EXPECT_NE(CheckScriptCommand({"expect-snapshots", "x"}), "");
+  EXPECT_EQ(CheckScriptCommand({"answer-unsaved", "discard"}), "");
+  EXPECT_NE(CheckScriptCommand({"answer-unsaved", "later"}), "");
+  EXPECT_NE(CheckScriptCommand({"browser-open", "-1"}), "");
+  EXPECT_EQ(CheckScriptCommand({"browser-wait"}), "");
 }
 
 TEST(EditorScript, HistoryAndClipboardCommandsReachTheEditor) {

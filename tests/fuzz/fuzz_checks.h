@@ -151,6 +151,17 @@ class NullEditor : public app::EditorActions {
     return {};
   }
   void ShowSnapshots(bool) override {}
+  void ShowBrowser(bool) override {}
+  void WaitForBrowser() override {}
+  std::string OpenBrowserCard(int index) override {
+    if (index < 0) problem = "browser-open index out of range";
+    return {};
+  }
+  std::size_t BrowserCardCount() const override { return 0; }
+  std::string AnswerUnsaved(const std::string& answer) override {
+    if (answer != "save" && answer != "discard" && answer != "cancel") problem = "answer-unsaved not checked";
+    return {};
+  }
   std::size_t SnapshotCount() const override { return 0; }
   ui::FileDialogState dialog_;
   std::string problem;

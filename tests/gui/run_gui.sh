@@ -7,6 +7,8 @@
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
 # history (the labelled undo history, Edit > History, a section's copy and paste: tests/gui/history_session.txt).
+# browser (the preset browser, its thumbnails and their cache, a card opened through the unsaved-changes
+# question: tests/gui/browser_session.txt).
 # compare (A/B snapshots, the split view's halves against each scene alone: tests/gui/compare_session.txt).
 # exposure (auto exposure, the viewport-framed capture, F12's sidecar, the histogram and false colour:
 # tests/gui/exposure_session.txt).
@@ -85,6 +87,31 @@ case $case in
     grep -q "not pasted into mie: /mie/g: " out.txt || fail "a paste out of range does not name /mie/g"
     grep -q "not pasted into mie: /mie/gee: " out.txt || fail "an unknown key does not name /mie/gee"
     grep -q "undone: Paste Mie" out.txt || fail "undo does not name the step it undid"
+    ;;
+  browser)
+    cp "$data/browser_session.txt" "$presets/earth-sunset.json" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 960x520 --script browser_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    "$png_check" browser.png 960 520 || fail "window screenshot"
+    thumbs=cache/skyeditor/thumbnails
+    # One file per scene: the recent earth-sunset.json is the built-in's scene, so it shares its thumbnail.
+    [ "$(ls "$thumbs"/*-160x90.png | wc -l)" -eq 6 ] || fail "expected 6 cached thumbnails in $thumbs"
+    grep -q "7 presets, 6 thumbnails rendered, 1 from the cache" out.txt || fail "the thumbnails were not made once each"
+    # Each built-in's thumbnail is what the headless renderer draws at 160 x 90.
+    for name in earth-clear earth-orbit mars red-dwarf; do
+      "$skyeditor" render "builtin:$name" -o "$name.png" --width 160 --height 90 >/dev/null 2>&1 || fail "render $name"
+      found=0
+      for thumb in "$thumbs"/*.png; do "$png_check" "$thumb" 160 90 --like "$name.png" >/dev/null && found=1; done
+      [ "$found" -eq 1 ] || fail "no cached thumbnail is builtin:$name as render draws it"
+    done
+    # A second start reads them all from the cache; without XDG_CACHE_HOME they go under ~/.cache.
+    printf 'browser true\nbrowser-wait\n' >again.txt
+    "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 640x360 --script again.txt >again.out 2>&1 || fail "second start"
+    grep -q "7 presets, 0 thumbnails rendered, 7 from the cache" again.out || { cat again.out; fail "the cache was not used"; }
+    (unset XDG_CACHE_HOME; HOME="$PWD/home" "${xvfb[@]}" "$skyeditor" --size 640x360 --script again.txt >/dev/null 2>&1) ||
+      fail "start without XDG_CACHE_HOME"
+    [ "$(ls home/.cache/skyeditor/thumbnails/*.png | wc -l)" -eq 6 ] || fail "no thumbnails under ~/.cache without XDG_CACHE_HOME"
     ;;
   compare)
     cp "$data/compare_session.txt" .
