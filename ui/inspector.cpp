@@ -381,8 +381,21 @@ InspectorResult DrawInspector(core::Scene& scene, const core::Scene& opened, con
   for (const std::string_view section : core::SceneSections()) {
     const std::string title = SectionTitle(section);
     const ImGuiTreeNodeFlags flags = section == "sun" || section == "camera" ? ImGuiTreeNodeFlags_DefaultOpen : 0;
-    if (state.expand_all || collapse_all) ImGui::SetNextItemOpen(state.expand_all, ImGuiCond_Always);
-    if (!ImGui::CollapsingHeader(title.c_str(), flags)) continue;
+    if (state.expand_all || collapse_all) {
+      ImGui::SetNextItemOpen(state.expand_all, ImGuiCond_Always);
+    } else if (state.apply_sections) {
+      ImGui::SetNextItemOpen(state.open_sections.contains(std::string(section)), ImGuiCond_Always);
+    }
+    const bool open = ImGui::CollapsingHeader(title.c_str(), flags);
+    if (open != state.open_sections.contains(std::string(section))) {
+      if (open) {
+        state.open_sections.insert(std::string(section));
+      } else {
+        state.open_sections.erase(std::string(section));
+      }
+      state.sections_changed = true;
+    }
+    if (!open) continue;
     ImGui::PushID(title.c_str());
     if (ImGui::SmallButton("Copy")) result.copy_section = std::string(section);
     if (ImGui::IsItemHovered())
@@ -406,6 +419,7 @@ InspectorResult DrawInspector(core::Scene& scene, const core::Scene& opened, con
     ImGui::PopID();
   }
   state.expand_all = false;
+  state.apply_sections = false;
   return result;
 }
 

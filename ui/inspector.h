@@ -4,6 +4,7 @@
 // time-of-day arc. It edits a copy of the scene and returns what happened; the app commits it.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,12 @@ struct InspectorState {
   bool playing = false;              // the time of day plays (the app advances it each frame)
   double hours_per_second = 1.0;     // its speed, in [kMinHoursPerSecond, kMaxHoursPerSecond]
   bool expand_all = false;           // open every section this frame ("Expand all", and tests)
+  // The open sections ("sun"): the inspector records them each frame and sets `sections_changed` when
+  // one opens or closes (the app remembers them across runs); `apply_sections` opens and closes the
+  // headers to match them on the next frame (the remembered state at start, a script's `section`).
+  std::set<std::string> open_sections = {"sun", "camera"};
+  bool apply_sections = false;
+  bool sections_changed = false;
 };
 
 struct InspectorResult {

@@ -9,6 +9,7 @@
 
 #include "presets/atomic_file.h"
 #include "presets/file_reader.h"
+#include "renderer/core/scene_fields.h"
 
 namespace sky::app {
 namespace {
@@ -61,6 +62,34 @@ std::string RecentFiles::Add(const std::string& path) {
     if (IsUtf8(item)) list.push_back(item);
   }
   const presets::WriteResult written = presets::WriteFileAtomically(file_, list.dump(2) + "\n");
+  return written.Ok() ? std::string() : written.error;
+}
+
+std::optional<std::set<std::string>> ReadOpenSections(const std::filesystem::path& file) {
+  if (file.empty()) return std::nullopt;
+  const presets::ReadResult read =
+      presets::ReadRegularFile(file, kMaxRecentFilesBytes, "the inspector's settings");
+  if (!read.Ok()) return std::nullopt;
+  const nlohmann::json json = nlohmann::json::parse(read.text, nullptr, false);
+  if (!json.is_object() || !json.contains("open_sections") || !json["open_sections"].is_array())
+    return std::nullopt;
+  const auto sections = core::SceneSections();
+  std::set<std::string> open;
+  for (const nlohmann::json& entry : json["open_sections"]) {
+    if (!entry.is_string()) continue;
+    const std::string name = entry.get<std::string>();
+    if (std::find(sections.begin(), sections.end(), name) != sections.end()) open.insert(name);
+  }
+  return open;
+}
+
+std::string WriteOpenSections(const std::filesystem::path& file, const std::set<std::string>& sections) {
+  if (file.empty()) return {};
+  std::error_code error;
+  std::filesystem::create_directories(file.parent_path(), error);
+  nlohmann::json json = {{"open_sections", nlohmann::json::array()}};
+  for (const std::string& section : sections) json["open_sections"].push_back(section);
+  const presets::WriteResult written = presets::WriteFileAtomically(file, json.dump(2) + "\n");
   return written.Ok() ? std::string() : written.error;
 }
 

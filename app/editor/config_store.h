@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,5 +34,11 @@ class RecentFiles {
   std::filesystem::path file_;
   std::vector<std::string> paths_;
 };
+
+// The inspector's open sections ("sun", "camera"), remembered across runs in inspector.json in the
+// settings folder: a JSON object {"open_sections": [...]} read with the guarded reader (a missing or
+// malformed file gives nullopt: the defaults) and written atomically. Unknown names are dropped.
+std::optional<std::set<std::string>> ReadOpenSections(const std::filesystem::path& file);
+std::string WriteOpenSections(const std::filesystem::path& file, const std::set<std::string>& sections);
 
 }  // namespace sky::app

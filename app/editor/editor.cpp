@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -20,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -191,6 +193,14 @@ class Editor final : public EditorActions {
   std::string OpenBrowserCard(int index) override;
   std::size_t BrowserCardCount() const override { return browser_.size(); }
   std::string AnswerUnsaved(const std::string& answer) override;
+  std::string SetSectionOpen(const std::string& section, bool open) override;
+  bool SectionOpen(const std::string& section) const override {
+    return inspector_state_.open_sections.contains(section);
+  }
+  void MoveInspector(int x, int y, int width, int height) override {
+    move_inspector_ = {x, y, width, height};
+  }
+  std::array<int, 4> InspectorRect() const override { return inspector_rect_; }
   std::size_t SnapshotCount() const override { return snapshots_.all().size(); }
   void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
   std::string Clipboard() const override {
@@ -263,6 +273,10 @@ class Editor final : public EditorActions {
   };
   std::vector<BrowserEntry> browser_;
   bool show_browser_ = false;
+  std::filesystem::path sections_path_;               // inspector.json: the open sections across runs
+  std::optional<std::array<int, 4>> move_inspector_;  // a script's move-inspector, for the next frame
+  std::array<int, 4> inspector_rect_{};               // the inspector's window last frame, in points
+  bool inspector_docked_ = true;                      // ... against the window's left edge
   bool browser_wait_ = false;  // a script waits for the thumbnails
   int thumbnails_rendered_ = 0;
   int thumbnails_cached_ = 0;
@@ -373,6 +387,11 @@ void Editor::Start() {
     show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
+  sections_path_ = config.empty() ? std::filesystem::path() : config / "inspector.json";
+  if (const std::optional<std::set<std::string>> open = ReadOpenSections(sections_path_)) {
+    inspector_state_.open_sections = *open;
+    inspector_state_.apply_sections = true;
+  }
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -1262,6 +1281,21 @@ std::string Editor::AnswerUnsaved(const std::string& answer) {
   return {};
 }
 
+std::string Editor::SetSectionOpen(const std::string& section, bool open) {
+  const auto sections = core::SceneSections();
+  if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    return section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)";
+  }
+  if (open) {
+    inspector_state_.open_sections.insert(section);
+  } else {
+    inspector_state_.open_sections.erase(section);
+  }
+  inspector_state_.apply_sections = true;
+  inspector_state_.sections_changed = true;
+  return {};
+}
+
 std::string Editor::TakeSnapshot(const std::string& name) {
   if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
     Status("no snapshot: " + error, true);
@@ -1508,25 +1542,29 @@ void Editor::Frame() {
   menu.name = document_.name();
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
-  {
-    const ImGuiIO& io = ImGui::GetIO();
-    const ImGuiViewport* main = ImGui::GetMainViewport();
-    ui::ViewportLayout layout;
-    layout.framebuffer_width = fb_width;
-    layout.framebuffer_height = fb_height;
-    layout.pixels_per_point = io.DisplayFramebufferScale.x;
-    layout.top_points = main->WorkPos.y - main->Pos.y;
-    layout.left_points = show_inspector_ ? kInspectorWidth : 0.0f;
-    layout.bottom_points = kStatusHeight;
-    viewport_ = ui::VisibleViewport(layout);
-  }
-
   if (show_inspector_) {
+    // Movable and resizable; imgui.ini keeps where it was. At the window's left edge it is a column the
+    // viewport starts right of; moved away from it, it floats over the scene.
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(viewport->WorkPos);
-    ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight));
-    if (ImGui::Begin("Inspector", nullptr,
-                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (move_inspector_) {
+      const std::array<int, 4>& r = *move_inspector_;
+      ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r[0]), static_cast<float>(r[1])));
+      ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r[2]), static_cast<float>(r[3])));
+      move_inspector_.reset();
+    } else {
+      ImGui::SetNextWindowPos(viewport->WorkPos, ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight),
+                               ImGuiCond_FirstUseEver);
+    }
+    ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f, 120.0f), ImVec2(FLT_MAX, FLT_MAX));
+    const bool inspector_open = ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse);
+    const ImVec2 inspector_pos = ImGui::GetWindowPos();
+    const ImVec2 inspector_size = ImGui::GetWindowSize();
+    inspector_rect_ = {
+        static_cast<int>(std::lround(inspector_pos.x)), static_cast<int>(std::lround(inspector_pos.y)),
+        static_cast<int>(std::lround(inspector_size.x)), static_cast<int>(std::lround(inspector_size.y))};
+    inspector_docked_ = inspector_pos.x <= viewport->WorkPos.x + 1.0f;
+    if (inspector_open) {
       ImGui::PushItemWidth(-150.0f);
       // Name and description: validated and undone like a script's `set /name ...` (one step per field).
       const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
@@ -1548,8 +1586,24 @@ void Editor::Frame() {
       if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
       if (!result.copy_section.empty()) CopySection(result.copy_section);
       if (!result.paste_section.empty()) PasteSection(result.paste_section);
+      if (inspector_state_.sections_changed) {  // remembered across runs (best effort)
+        inspector_state_.sections_changed = false;
+        WriteOpenSections(sections_path_, inspector_state_.open_sections);
+      }
     }
     ImGui::End();
+  }
+  {
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    ui::ViewportLayout layout;
+    layout.framebuffer_width = fb_width;
+    layout.framebuffer_height = fb_height;
+    layout.pixels_per_point = io.DisplayFramebufferScale.x;
+    layout.top_points = main->WorkPos.y - main->Pos.y;
+    layout.left_points = show_inspector_ && inspector_docked_ ? static_cast<float>(inspector_rect_[2]) : 0.0f;
+    layout.bottom_points = kStatusHeight;
+    viewport_ = ui::VisibleViewport(layout);
   }
 
   if (show_exposure_) {

@@ -38,7 +38,9 @@ enum class Form {
   kHistory,
   kStep,
   kCompare,
-  kUnsaved
+  kUnsaved,
+  kSection,
+  kRect
 };
 
 struct CommandSpec {
@@ -93,6 +95,10 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"copy-section", {1, 1, Form::kAny}},
       {"snapshot", {1, 1, Form::kAny}},
       {"browser", {1, 1, Form::kBoolean}},
+      {"section", {2, 2, Form::kSection}},
+      {"expect-section-open", {2, 2, Form::kSection}},
+      {"move-inspector", {4, 4, Form::kRect}},
+      {"expect-inspector", {4, 4, Form::kRect}},
       {"browser-wait", {0, 0, Form::kAny}},
       {"browser-open", {1, 1, Form::kStep}},
       {"expect-browser", {1, 1, Form::kStep}},
@@ -176,6 +182,17 @@ std::string CheckForm(const std::string& command, Form form, const std::vector<s
     case Form::kStep:
       if (!DecimalInRange(w[1], 0, kMaxScriptFrames))
         return command + ": expected a step number, got " + Quoted(w[1]);
+      return {};
+    case Form::kSection:  // section NAME true|false
+      if (w[2] != "true" && w[2] != "false") return command + ": expected true or false, got " + Quoted(w[2]);
+      return {};
+    case Form::kRect:  // X Y WIDTH HEIGHT in points
+      for (std::size_t i = 1; i <= 4; ++i) {
+        if (!DecimalInRange(w[i], 0, render::kMaxImageDimension)) {
+          return command + ": expected X Y WIDTH HEIGHT as whole numbers from 0 to " +
+                 std::to_string(render::kMaxImageDimension) + ", got " + Quoted(w[i]);
+        }
+      }
       return {};
     case Form::kUnsaved:
       if (w[1] != "save" && w[1] != "discard" && w[1] != "cancel")
@@ -478,6 +495,27 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
     if (editor.BrowserCardCount() != expected) {
       return "expected " + w[1] + " presets in the browser, got " + std::to_string(editor.BrowserCardCount());
+    }
+    return {};
+  }
+  if (command == "section") return editor.SetSectionOpen(w[1], w[2] == "true");
+  if (command == "expect-section-open") {
+    if (editor.SectionOpen(w[1]) != (w[2] == "true")) {
+      return "expected the " + w[1] + " section " + (w[2] == "true" ? "open" : "closed");
+    }
+    return {};
+  }
+  if (command == "move-inspector" || command == "expect-inspector") {
+    std::array<int, 4> rect{};
+    for (std::size_t i = 0; i < 4; ++i) rect[i] = *DecimalInRange(w[i + 1], 0, render::kMaxImageDimension);
+    if (command == "move-inspector") {
+      editor.MoveInspector(rect[0], rect[1], rect[2], rect[3]);
+      return {};
+    }
+    const std::array<int, 4> actual = editor.InspectorRect();
+    if (actual != rect) {
+      return "expected the inspector at " + Join(w, 1) + ", got " + std::to_string(actual[0]) + " " +
+             std::to_string(actual[1]) + " " + std::to_string(actual[2]) + " " + std::to_string(actual[3]);
     }
     return {};
   }

@@ -3,6 +3,7 @@
 // reopen, compare — and the editor exits by itself. Commands: docs/cli.md.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +98,12 @@ class EditorActions {
   virtual std::size_t BrowserCardCount() const = 0;
   // The unsaved-changes question's answers ("save", "discard", "cancel"); an error when none waits.
   virtual std::string AnswerUnsaved(const std::string& answer) = 0;
+  // The inspector: open or close a section as a click on its header; whether one is open; move and
+  // size its window (in points) as a drag of its title bar and corner would; its rectangle last frame.
+  virtual std::string SetSectionOpen(const std::string& section, bool open) = 0;
+  virtual bool SectionOpen(const std::string& section) const = 0;
+  virtual void MoveInspector(int x, int y, int width, int height) = 0;
+  virtual std::array<int, 4> InspectorRect() const = 0;
 };
 
 class EditorScript {

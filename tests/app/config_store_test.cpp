@@ -78,3 +78,25 @@ TEST(RecentFiles, ReadsBackWhatItWrote) {
 
 }  // namespace
 }  // namespace sky::app
+
+namespace sky::app {
+namespace {
+
+TEST(OpenSections, RoundTripAndBadFilesGiveTheDefaults) {
+  ScratchFolder folder;
+  const std::filesystem::path file = folder.Path() / "sub" / "inspector.json";
+  EXPECT_FALSE(ReadOpenSections(file));  // missing
+  EXPECT_EQ(WriteOpenSections(file, {"mie", "sun"}), "");
+  EXPECT_EQ(ReadOpenSections(file), (std::set<std::string>{"mie", "sun"}));
+  std::ofstream(file) << R"({"open_sections": ["mie", "nonsense", 3]})";
+  EXPECT_EQ(ReadOpenSections(file), (std::set<std::string>{"mie"}));  // unknown names dropped
+  std::ofstream(file) << R"({"open_sections": 5})";
+  EXPECT_FALSE(ReadOpenSections(file));
+  std::ofstream(file) << "[";
+  EXPECT_FALSE(ReadOpenSections(file));
+  EXPECT_FALSE(ReadOpenSections(folder.Path()));  // a directory
+  EXPECT_EQ(ReadOpenSections({}), std::nullopt);
+}
+
+}  // namespace
+}  // namespace sky::app

@@ -188,6 +188,10 @@ class FakeEditor : public EditorActions {
   void WaitForBrowser() override {}
   std::string OpenBrowserCard(int) override { return {}; }
   std::size_t BrowserCardCount() const override { return 0; }
+  std::string SetSectionOpen(const std::string&, bool) override { return {}; }
+  bool SectionOpen(const std::string&) const override { return false; }
+  void MoveInspector(int, int, int, int) override {}
+  std::array<int, 4> InspectorRect() const override { return {}; }
   std::string AnswerUnsaved(const std::string&) override { return {}; }
   std::size_t SnapshotCount() const override { return snapshot.empty() ? 0 : 1; }
   std::string snapshot;

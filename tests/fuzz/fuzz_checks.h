@@ -158,6 +158,10 @@ class NullEditor : public app::EditorActions {
     return {};
   }
   std::size_t BrowserCardCount() const override { return 0; }
+  std::string SetSectionOpen(const std::string&, bool) override { return {}; }
+  bool SectionOpen(const std::string&) const override { return false; }
+  void MoveInspector(int, int, int, int) override {}
+  std::array<int, 4> InspectorRect() const override { return {}; }
   std::string AnswerUnsaved(const std::string& answer) override {
     if (answer != "save" && answer != "discard" && answer != "cancel") problem = "answer-unsaved not checked";
     return {};

@@ -6,7 +6,7 @@
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE sky_test_support)
 
-foreach(case screenshot session pipeline time_of_day presets exposure history compare browser)
+foreach(case screenshot session pipeline time_of_day presets exposure history compare browser layout)
   add_test(NAME gui.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui.sh" $<TARGET_FILE:skyeditor> $<TARGET_FILE:png_check>
                    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/presets" ${case})

@@ -9,6 +9,8 @@
 # history (the labelled undo history, Edit > History, a section's copy and paste: tests/gui/history_session.txt).
 # browser (the preset browser, its thumbnails and their cache, a card opened through the unsaved-changes
 # question: tests/gui/browser_session.txt).
+# layout (the inspector moved, resized, floating or at the left edge, its open sections, across two runs:
+# tests/gui/layout_session.txt, layout_again.txt).
 # compare (A/B snapshots, the split view's halves against each scene alone: tests/gui/compare_session.txt).
 # exposure (auto exposure, the viewport-framed capture, F12's sidecar, the histogram and false colour:
 # tests/gui/exposure_session.txt).
@@ -112,6 +114,22 @@ case $case in
     (unset XDG_CACHE_HOME; HOME="$PWD/home" "${xvfb[@]}" "$skyeditor" --size 640x360 --script again.txt >/dev/null 2>&1) ||
       fail "start without XDG_CACHE_HOME"
     [ "$(ls home/.cache/skyeditor/thumbnails/*.png | wc -l)" -eq 6 ] || fail "no thumbnails under ~/.cache without XDG_CACHE_HOME"
+    ;;
+  layout)
+    cp "$data/layout_session.txt" "$data/layout_again.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" --size 960x400 --script layout_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    grep -q '^screenshot floating.png (960x353 at 0,19,' out.txt || { cat out.txt; fail "a floating inspector still narrows the viewport"; }
+    grep -q '"mie"' config/skyeditor/inspector.json || fail "the open sections are not in inspector.json"
+    grep -q '^\[Window\]\[Inspector\]' config/skyeditor/imgui.ini || fail "imgui.ini does not hold the inspector"
+    "${xvfb[@]}" "$skyeditor" --size 960x400 --script layout_again.txt >again.txt 2>&1 ||
+      { cat again.txt; fail "the second run: exit code $?"; }
+    grep -q '^screenshot docked.png (580x353 at 380,19,' again.txt || { cat again.txt; fail "the docked inspector's width is not the viewport's left"; }
+    # A malformed inspector.json is ignored (the defaults), not fatal.
+    printf '{"open_sections": 5' >config/skyeditor/inspector.json
+    printf 'expect-section-open sun true\n' >defaults.txt
+    "${xvfb[@]}" "$skyeditor" --size 320x180 --script defaults.txt >/dev/null 2>&1 || fail "a malformed inspector.json"
     ;;
   compare)
     cp "$data/compare_session.txt" .

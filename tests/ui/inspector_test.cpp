@@ -174,3 +174,28 @@ TEST_F(HeadlessImGui, ExtremeValuesDrawWithoutChangingEither) {
 
 }  // namespace
 }  // namespace sky::ui
+
+namespace sky::ui {
+namespace {
+
+TEST_F(HeadlessImGui, RememberedSectionsOpenAndTheHeadersReportChanges) {
+  core::Scene scene;
+  InspectorState state;
+  DrawFrame(scene, state);  // the defaults: Sun and Camera open
+  EXPECT_EQ(state.open_sections, (std::set<std::string>{"sun", "camera"}));
+  EXPECT_FALSE(state.sections_changed);
+  state.open_sections = {"mie", "render"};  // as read from inspector.json
+  state.apply_sections = true;
+  DrawFrame(scene, state);
+  EXPECT_FALSE(state.apply_sections);  // a one-frame request
+  EXPECT_FALSE(state.sections_changed);
+  for (int frame = 0; frame < 2; ++frame) DrawFrame(scene, state);
+  EXPECT_EQ(state.open_sections, (std::set<std::string>{"mie", "render"}));  // the headers stay as applied
+  state.expand_all = true;
+  DrawFrame(scene, state);
+  EXPECT_TRUE(state.sections_changed);  // the app writes them
+  EXPECT_EQ(state.open_sections.size(), core::SceneSections().size());
+}
+
+}  // namespace
+}  // namespace sky::ui
