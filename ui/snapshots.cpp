@@ -57,8 +57,21 @@ const Snapshot* Snapshots::selected() const {
   return selected_ < snapshots_.size() ? &snapshots_[selected_] : nullptr;
 }
 
-const core::Scene& Snapshots::Viewed(const core::Scene& current) const {
-  return mode() == CompareMode::kSnapshot ? selected()->scene : current;
+core::Scene Snapshots::Viewed(const core::Scene& current) const {
+  return mode() == CompareMode::kSnapshot ? B(current) : current;
+}
+
+core::Scene Snapshots::B(const core::Scene& current) const {
+  return selected() ? WithView(selected()->scene, current) : current;
+}
+
+core::Scene WithView(const core::Scene& snapshot, const core::Scene& current) {
+  core::Scene scene = snapshot;
+  scene.camera.position_km = current.camera.position_km;
+  scene.camera.yaw_deg = current.camera.yaw_deg;
+  scene.camera.pitch_deg = current.camera.pitch_deg;
+  scene.camera.fov_y_deg = current.camera.fov_y_deg;
+  return scene;
 }
 
 SplitRects SplitViewport(const PixelRect& viewport) {

@@ -44,14 +44,22 @@ class Snapshots {
   // What the viewport shows; kSnapshot and kSplit need a selected snapshot (else kCurrent).
   CompareMode mode() const { return selected() ? mode_ : CompareMode::kCurrent; }
   void set_mode(CompareMode mode) { mode_ = mode; }
-  // The scene the viewport shows whole (kCurrent: `current`; kSnapshot: B). In kSplit, A.
-  const core::Scene& Viewed(const core::Scene& current) const;
+  // The scene the viewport shows whole (kCurrent: `current`; kSnapshot: B as WithView gives it). In
+  // kSplit, A.
+  core::Scene Viewed(const core::Scene& current) const;
+  // B as the viewport draws it (WithView of the selected snapshot); `current` when there is none.
+  core::Scene B(const core::Scene& current) const;
 
  private:
   std::vector<Snapshot> snapshots_;
   std::size_t selected_ = 0;
   CompareMode mode_ = CompareMode::kCurrent;
 };
+
+// `snapshot` seen from `current`'s view: its camera's position, yaw, pitch and field of view are
+// `current`'s, so A and B frame the same view while the camera flies (the split's halves join); the
+// rest, the exposure settings included, is the snapshot's.
+core::Scene WithView(const core::Scene& snapshot, const core::Scene& current);
 
 // The split view's parts of `viewport` (top-left origin): A's left half, B's right half and the divider
 // centred between them (they do not overlap; together they are the viewport). A viewport narrower than

@@ -1037,9 +1037,10 @@ render::DisplayOptions Editor::ViewportDisplay() const {
 // rendered at the viewport's full size with the same camera (so the halves join) and each exposed on
 // its own, as it would be alone.
 void Editor::RenderScene(int fb_width, int fb_height) {
-  const core::Scene& scene = snapshots_.Viewed(document_.scene());
+  const core::Scene scene = snapshots_.Viewed(document_.scene());
   const bool split = snapshots_.mode() == ui::CompareMode::kSplit;
-  const core::Scene* scene_b = split ? &snapshots_.selected()->scene : nullptr;
+  const core::Scene b = snapshots_.B(document_.scene());
+  const core::Scene* scene_b = split ? &b : nullptr;
   if (split && !renderer_b_) renderer_b_ = std::make_unique<render::SkyRenderer>();
   render::DisplayOptions display = ViewportDisplay();
   const bool display_changed = !rendered_display_ || rendered_display_->view != display.view ||

@@ -30,15 +30,16 @@ std::string SectionJson(const presets::Preset& preset, std::string_view section)
   if (!IsSection(section)) return {};
   presets::Preset known = preset;
   known.unknown_json.clear();  // the field table's keys only
-  const json file = json::parse(presets::ToJson(known));
+  // ordered_json: the keys in the order the preset file has them.
+  const nlohmann::ordered_json file = nlohmann::ordered_json::parse(presets::ToJson(known));
   const std::string name(section);
-  json body = json::object();
+  nlohmann::ordered_json body = nlohmann::ordered_json::object();
   if (file.contains(name)) {
     for (const auto& [key, value] : file[name].items()) {
       if (IsFieldOf(section, key)) body[key] = value;
     }
   }
-  json out = json::object();
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
   out[name] = body;
   return out.dump(2) + "\n";
 }
@@ -46,6 +47,8 @@ std::string SectionJson(const presets::Preset& preset, std::string_view section)
 SectionPaste PasteSection(const presets::Preset& preset, std::string_view section, std::string_view text) {
   const std::string name(section);
   if (!IsSection(section)) return {std::nullopt, name + ": not a preset section"};
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return {std::nullopt, "the clipboard is empty"};
   json pasted;
   try {
     pasted = json::parse(text);

@@ -25,6 +25,9 @@ TEST(SectionClipboard, CopyHoldsTheSectionsFieldsOnly) {
   EXPECT_EQ(copied["mie"]["g"], 0.7);
   EXPECT_FALSE(copied["mie"].contains("colour"));  // an unknown key stays behind
   EXPECT_EQ(SectionJson(preset, "nonsense"), "");
+  // The keys in the preset file's order (the field table's), not sorted.
+  const std::string text = SectionJson(preset, "mie");
+  EXPECT_LT(text.find("\"scattering_per_km\""), text.find("\"g\""));
 }
 
 TEST(SectionClipboard, ACopyPastedIntoAnotherPresetCarriesTheSection) {
@@ -64,6 +67,7 @@ TEST(SectionClipboard, ErrorsNameTheJsonPointerAndGiveNoScene) {
   EXPECT_NE(other.error.find("/rayleigh, not /mie"), std::string::npos) << other.error;
   EXPECT_FALSE(PasteSection(preset, "mie", "{\"g\": ").scene);
   EXPECT_FALSE(PasteSection(preset, "mie", "[1, 2]").scene);
+  EXPECT_EQ(PasteSection(preset, "mie", " \n").error, "the clipboard is empty");
   EXPECT_FALSE(PasteSection(preset, "mie", R"({"mie": 3})").scene);
   EXPECT_FALSE(PasteSection(preset, "mie", R"({"mie": {}, "sun": {}})").scene);
 }

@@ -50,6 +50,29 @@ TEST(Snapshots, TheViewportShowsASnapshotOnlyWhileOneIsSelected) {
   EXPECT_EQ(snapshots.mode(), CompareMode::kCurrent);
 }
 
+TEST(Snapshots, BIsSeenFromTheCurrentView) {
+  core::Scene snapshot = WithSun(5);
+  snapshot.camera.exposure_ev = 7.0;
+  snapshot.camera.yaw_deg = 10.0;
+  core::Scene current = WithSun(40);
+  current.camera.position_km = {0.0, 3.0, 0.0};
+  current.camera.yaw_deg = 120.0;
+  current.camera.pitch_deg = -4.0;
+  current.camera.fov_y_deg = 45.0;
+  const core::Scene b = WithView(snapshot, current);
+  EXPECT_EQ(b.camera.position_km, current.camera.position_km);
+  EXPECT_EQ(b.camera.yaw_deg, 120.0);
+  EXPECT_EQ(b.camera.pitch_deg, -4.0);
+  EXPECT_EQ(b.camera.fov_y_deg, 45.0);
+  EXPECT_EQ(b.camera.exposure_ev, 7.0);  // the snapshot's exposure
+  EXPECT_EQ(b.sun, snapshot.sun);
+  Snapshots snapshots;
+  snapshots.Take("s", snapshot);
+  snapshots.set_mode(CompareMode::kSnapshot);
+  EXPECT_EQ(snapshots.Viewed(current), b);
+  EXPECT_EQ(snapshots.B(current), b);
+}
+
 TEST(Snapshots, RemovingAnotherKeepsTheSelection) {
   Snapshots snapshots;
   snapshots.Take("a", WithSun(1));
