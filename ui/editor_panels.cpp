@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "ui/file_names.h"
+#include "ui/undo_label.h"
 
 namespace sky::ui {
 namespace {
@@ -76,6 +77,9 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) intents.push_back({IntentType::kNew, {}});
     if (ImGui::MenuItem("Open...", "Ctrl+O")) intents.push_back({IntentType::kOpen, {}});
+    if (state.show_browser && ImGui::MenuItem("Preset browser...", nullptr, *state.show_browser)) {
+      intents.push_back({IntentType::kShowBrowser, {}});
+    }
     if (ImGui::BeginMenu("Built-in presets")) {
       for (const std::string& name : state.builtins) {
         if (ImGui::MenuItem(name.c_str())) intents.push_back({IntentType::kOpenBuiltin, name});
@@ -111,8 +115,16 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.can_undo)) intents.push_back({IntentType::kUndo, {}});
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.can_redo)) intents.push_back({IntentType::kRedo, {}});
+    const std::string undo = state.can_undo ? "Undo " + ForDisplay(state.undo_label) : std::string("Undo");
+    const std::string redo = state.can_redo ? "Redo " + ForDisplay(state.redo_label) : std::string("Redo");
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, state.can_undo))
+      intents.push_back({IntentType::kUndo, {}});
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, state.can_redo))
+      intents.push_back({IntentType::kRedo, {}});
+    if (state.show_history) {
+      ImGui::Separator();
+      ImGui::MenuItem("History", nullptr, state.show_history);
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -121,6 +133,7 @@ std::vector<Intent> DrawMainMenu(const MenuState& state, FileDialogState& dialog
     if (state.show_accuracy) ImGui::MenuItem("Accuracy", nullptr, state.show_accuracy);
     if (state.show_exposure) ImGui::MenuItem("Exposure", "F2", state.show_exposure);
     if (state.false_colour) ImGui::MenuItem("False colour", "F3", state.false_colour);
+    if (state.show_snapshots) ImGui::MenuItem("Snapshots (A/B)", nullptr, state.show_snapshots);
     if (ImGui::MenuItem("Preset camera", "Home")) intents.push_back({IntentType::kResetCamera, {}});
     if (state.render_scale) {
       ImGui::SetNextItemWidth(120.0f);
@@ -242,6 +255,35 @@ std::vector<Intent> DrawOverwriteDialog(const std::string& path) {
   return intents;
 }
 
+std::vector<Intent> DrawHistoryWindow(bool* open, const std::vector<std::string>& steps,
+                                      std::size_t current) {
+  std::vector<Intent> intents;
+  if (!*open) return intents;
+  ImGui::SetNextWindowSize(ImVec2(420.0f, 320.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("History", open)) {
+    ImGui::TextDisabled("Click a step to go back (or forward) to it;");
+    ImGui::TextDisabled("the next edit drops the steps after it.");
+    if (ImGui::BeginChild("steps")) {
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        const std::string text = std::to_string(i) + "  " + ForDisplay(steps[i]);
+        if (i > current)
+          ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        if (ImGui::Selectable(text.c_str(), i == current) && i != current) {
+          Intent intent{IntentType::kGoToHistory, {}};
+          intent.width = static_cast<int>(i);
+          intents.push_back(intent);
+        }
+        if (i > current) ImGui::PopStyleColor();
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndChild();
+  }
+  ImGui::End();
+  return intents;
+}
+
 std::span<const ControlHelp> ViewportControls() {
   static const ControlHelp kControls[] = {
       {"Right-drag", "Look around"},
@@ -345,10 +387,11 @@ void DrawStatusLine(const std::string& message, bool error, float height) {
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                                  ImGuiWindowFlags_NoMove;
   if (ImGui::Begin("status", nullptr, flags)) {
+    const std::string text = ForDisplay(message);  // undo labels' arrows
     if (error) {
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.c_str());
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", text.c_str());
     } else {
-      ImGui::TextUnformatted(message.c_str());
+      ImGui::TextUnformatted(text.c_str());
     }
   }
   ImGui::End();

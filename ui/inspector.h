@@ -4,12 +4,14 @@
 // time-of-day arc. It edits a copy of the scene and returns what happened; the app commits it.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "renderer/core/scene.h"
 #include "renderer/core/scene_fields.h"
+#include "ui/field_names.h"
 
 namespace sky::ui {
 
@@ -23,6 +25,12 @@ struct InspectorState {
   bool playing = false;              // the time of day plays (the app advances it each frame)
   double hours_per_second = 1.0;     // its speed, in [kMinHoursPerSecond, kMaxHoursPerSecond]
   bool expand_all = false;           // open every section this frame ("Expand all", and tests)
+  // The open sections ("sun"): the inspector records them each frame and sets `sections_changed` when
+  // one opens or closes (the app remembers them across runs); `apply_sections` opens and closes the
+  // headers to match them on the next frame (the remembered state at start, a script's `section`).
+  std::set<std::string> open_sections = {"sun", "camera"};
+  bool apply_sections = false;
+  bool sections_changed = false;
 };
 
 struct InspectorResult {
@@ -31,6 +39,8 @@ struct InspectorResult {
   bool edit_finished = false;  // a control was released after an edit: the undo step is complete
   std::vector<std::string> messages;  // clamped values, for the status line
   bool reset_camera = false;          // "Preset camera" was pressed: the app restores the opened camera
+  std::string copy_section;   // a section's Copy was pressed ("mie"): the app puts its JSON on the clipboard
+  std::string paste_section;  // a section's Paste was pressed: the app pastes the clipboard into it
 };
 
 // Draws the inspector into the current ImGui window. A field's R goes back to its value in `opened`
@@ -50,10 +60,6 @@ struct PresetTextEdit {
   bool finished = false;  // a field lost focus after an edit: the undo step is complete
 };
 PresetTextEdit DrawPresetText(const std::string& name, const std::string& description);
-
-// "scale height" for "scale_height_km", "scattering" for "scattering_per_km": the key without its unit
-// suffix, underscores as spaces.
-std::string FieldLabel(const core::FieldDescriptor& field);
 
 // Why a field's control is disabled by another one in `scene` ("no Mie scattering or absorption"), or
 // empty when it is enabled.

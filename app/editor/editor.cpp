@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -20,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,6 +32,8 @@
 #include "app/editor/config_store.h"
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
+#include "app/editor/section_clipboard.h"
+#include "app/editor/thumbnail_cache.h"
 #include "app/io/capture.h"
 #include "app/io/image_io.h"
 #include "app/io/sweep_render.h"
@@ -54,7 +58,10 @@
 #include "ui/file_names.h"
 #include "ui/frame_pacing.h"
 #include "ui/inspector.h"
+#include "ui/preset_browser.h"
 #include "ui/sequence_panel.h"
+#include "ui/snapshots.h"
+#include "ui/undo_label.h"
 #include "ui/viewport_layout.h"
 
 namespace sky::app {
@@ -172,6 +179,34 @@ class Editor final : public EditorActions {
   void ShowExposure(bool show) override { show_exposure_ = show; }
   std::optional<double> ViewportExposureEv() const override;
   bool HintShown() const override { return show_hint_; }
+  std::string GoToHistory(int step) override;
+  void ShowHistory(bool show) override { show_history_ = show; }
+  std::string CopySection(const std::string& section) override;
+  std::string PasteSection(const std::string& section) override;
+  std::string TakeSnapshot(const std::string& name) override;
+  std::string RemoveSnapshot(const std::string& name) override;
+  std::string RestoreSnapshot(const std::string& name) override;
+  std::string Compare(const std::string& mode, const std::string& name) override;
+  void ShowSnapshots(bool show) override { show_snapshots_ = show; }
+  void ShowBrowser(bool show) override;
+  void WaitForBrowser() override { browser_wait_ = show_browser_; }
+  std::string OpenBrowserCard(int index) override;
+  std::size_t BrowserCardCount() const override { return browser_.size(); }
+  std::string AnswerUnsaved(const std::string& answer) override;
+  std::string SetSectionOpen(const std::string& section, bool open) override;
+  bool SectionOpen(const std::string& section) const override {
+    return inspector_state_.open_sections.contains(section);
+  }
+  void MoveInspector(int x, int y, int width, int height) override {
+    move_inspector_ = {x, y, width, height};
+  }
+  std::array<int, 4> InspectorRect() const override { return inspector_rect_; }
+  std::size_t SnapshotCount() const override { return snapshots_.all().size(); }
+  void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
+  std::string Clipboard() const override {
+    const char* text = imgui_ready_ ? ImGui::GetClipboardText() : nullptr;
+    return text != nullptr ? text : "";
+  }
 
  private:
   std::string SaveAndContinue(const std::string& path);
@@ -188,12 +223,16 @@ class Editor final : public EditorActions {
   void RunGuarded(ui::GuardedAction action, const std::string& argument);
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
+  void BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const;
+  void DrawCompareLabels() const;
+  void HandleSnapshotAction(const ui::SnapshotAction& action);
+  void BrowserFrame();
   render::DisplayOptions ViewportDisplay() const;
   void WriteWindowShot(const std::string& path, int width, int height);
   render::SkyRenderer& CaptureRenderer();
   void AccuracyFrame();
   void FinishAccuracy();
-  void Commit(const core::Scene& scene, const std::string& merge_key);
+  void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {});
   presets::Preset CurrentPreset() const;
   std::string DefaultSaveDirectory() const;
 
@@ -215,6 +254,32 @@ class Editor final : public EditorActions {
   core::Scene opened_scene_;    // the document as opened: the inspector's R goes back to it
   std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
   bool show_help_ = false;      // Help > Controls and shortcuts
+  bool show_history_ = false;   // Edit > History
+  // View > Snapshots: A/B comparison; B renders on its own renderer (its LUTs and exposure its own).
+  ui::Snapshots snapshots_;
+  ui::SnapshotPanelState snapshot_panel_;
+  bool show_snapshots_ = false;
+  std::unique_ptr<render::SkyRenderer> renderer_b_;
+  std::optional<core::Scene> rendered_b_scene_;  // B as last rendered in the split view, none otherwise
+  bool rendered_b_full_size_ = false;            // ... and not as a preview
+
+  // File > Preset browser: a card per built-in and recent file; one thumbnail rendered (or read from
+  // the cache) per editor frame.
+  struct BrowserEntry {
+    ui::BrowserCard card;
+    std::optional<core::Scene> scene;  // none when the preset does not load
+    gl::Texture texture;
+    bool done = false;  // the thumbnail is shown, or cannot be made
+  };
+  std::vector<BrowserEntry> browser_;
+  bool show_browser_ = false;
+  std::filesystem::path sections_path_;               // inspector.json: the open sections across runs
+  std::optional<std::array<int, 4>> move_inspector_;  // a script's move-inspector, for the next frame
+  std::array<int, 4> inspector_rect_{};               // the inspector's window last frame, in points
+  bool inspector_docked_ = true;                      // ... against the window's left edge
+  bool browser_wait_ = false;  // a script waits for the thumbnails
+  int thumbnails_rendered_ = 0;
+  int thumbnails_cached_ = 0;
   bool show_hint_ =
       false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
@@ -322,6 +387,11 @@ void Editor::Start() {
     show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
   }
   recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
+  sections_path_ = config.empty() ? std::filesystem::path() : config / "inspector.json";
+  if (const std::optional<std::set<std::string>> open = ReadOpenSections(sections_path_)) {
+    inspector_state_.open_sections = *open;
+    inspector_state_.apply_sections = true;
+  }
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -344,6 +414,8 @@ void Editor::Shutdown() {
   if (imgui_ready_) {
     SaveLayout();
     renderer_.reset();
+    renderer_b_.reset();
+    browser_.clear();
     capture_renderer_.reset();
     accuracy_renderer_.reset();
     accuracy_plot_ = gl::Texture();
@@ -384,10 +456,11 @@ std::string Editor::DefaultSaveDirectory() const {
 
 // Every edit keeps the sun on its time-of-day arc (renderer/core/sun_arc.h): a moved sun turns the
 // arc, a changed arc moves the sun to the same time on it.
-void Editor::Commit(const core::Scene& scene, const std::string& merge_key) {
+// The step is labelled `label`, or by what changed (ui/undo_label.h).
+void Editor::Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label) {
   core::Scene kept = scene;
   core::KeepSunOnArc(document_.scene().sun, kept.sun);
-  document_.Edit(kept, merge_key);
+  document_.Edit(kept, merge_key, label);
 }
 
 std::string Editor::SetTimeOfDay(double hours) {
@@ -471,7 +544,8 @@ std::string Editor::ResetField(const std::string& pointer, bool to_default) {
   if (field == nullptr) return pointer + ": no such preset field";
   core::Scene scene = document_.scene();
   ui::ResetField(*field, scene, to_default ? core::Scene{} : opened_scene_);
-  Commit(scene, {});
+  const std::string change = ui::DescribeSceneEdit(document_.scene(), scene);
+  if (!change.empty()) Commit(scene, {}, (to_default ? "Reset to the default: " : "Reset: ") + change);
   Status(pointer + " = " + core::FormatValue(*field, document_.scene()) +
          (to_default ? " (the default)" : " (as opened)"));
   return {};
@@ -599,14 +673,55 @@ std::string Editor::Set(const std::string& pointer, const std::string& value, co
 
 void Editor::Undo() {
   if (!document_.CanUndo()) return Status("nothing to undo");
+  const std::string label = document_.UndoLabel();
   document_.Undo();
-  Status("undone");
+  Status("undone: " + label);
 }
 
 void Editor::Redo() {
   if (!document_.CanRedo()) return Status("nothing to redo");
   document_.Redo();
-  Status("redone");
+  Status("redone: " + document_.UndoLabel());
+}
+
+// A section's Copy: its fields as preset JSON on the clipboard (app/editor/section_clipboard.h).
+std::string Editor::CopySection(const std::string& section) {
+  const std::string text = SectionJson(CurrentPreset(), section);
+  if (text.empty()) return section + ": not a preset section";
+  SetClipboard(text);
+  Status("copied the " + ui::SectionTitle(section) + " section as JSON (" + std::to_string(text.size()) +
+         " bytes)");
+  return {};
+}
+
+// A section's Paste: validated as a preset file is; one undo step, or an error and no change.
+std::string Editor::PasteSection(const std::string& section) {
+  const SectionPaste paste = app::PasteSection(CurrentPreset(), section, Clipboard());
+  if (!paste.scene) {
+    const std::string message = "not pasted into " + section + ": " + paste.error;
+    Status(message, true);
+    return message;
+  }
+  if (*paste.scene == document_.scene()) {
+    Status("pasted into " + ui::SectionTitle(section) + ": nothing changed");
+    return {};
+  }
+  const std::string change = ui::DescribeSceneEdit(document_.scene(), *paste.scene);
+  Commit(*paste.scene, {}, "Paste " + ui::SectionTitle(section) + ": " + change);
+  Status("pasted into " + ui::SectionTitle(section) + ": " + change);
+  return {};
+}
+
+// Edit > History: a click on a step goes there; the steps after it stay for redo until the next edit.
+std::string Editor::GoToHistory(int step) {
+  const std::vector<std::string> history = document_.History();
+  if (step < 0 || static_cast<std::size_t>(step) >= history.size()) {
+    return "history: no step " + std::to_string(step) + " (the history has steps 0 to " +
+           std::to_string(history.size() - 1) + ")";
+  }
+  document_.GoTo(static_cast<std::size_t>(step));
+  Status("history: step " + std::to_string(step) + ", " + history[static_cast<std::size_t>(step)]);
+  return {};
 }
 
 void Editor::New() {
@@ -629,7 +744,7 @@ std::string Editor::Screenshot(const std::string& path) {
   const int width = viewport_.width;
   const int height = viewport_.height;
   if (width <= 0 || height <= 0) return "the window has no size";
-  core::Scene scene = document_.scene();
+  core::Scene scene = snapshots_.Viewed(document_.scene());  // B when the viewport shows a snapshot
   const double exposure_ev = ViewportExposureEv().value_or(scene.camera.exposure_ev);
   const bool auto_exposure = scene.camera.exposure_mode == core::ExposureMode::kAuto;
   if (auto_exposure && ViewportExposureEv()) {
@@ -793,10 +908,16 @@ void Editor::HandleOne(const ui::Intent& intent) {
     case ui::IntentType::kResetCamera: {
       core::Scene scene = document_.scene();
       scene.camera = preset_camera_;
-      Commit(scene, {});
+      Commit(scene, {}, "Preset camera");
       Status("camera of the preset restored");
       break;
     }
+    case ui::IntentType::kShowBrowser:
+      ShowBrowser(!show_browser_);
+      break;
+    case ui::IntentType::kGoToHistory:
+      GoToHistory(intent.width);
+      break;
     case ui::IntentType::kQuit:
       RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
       break;
@@ -892,7 +1013,7 @@ void Editor::HandleViewportInput() {
                       (looking_ && (fly.look_dx_px != 0.0 || fly.look_dy_px != 0.0));
   if (moving) {
     scene.camera = ui::FlyCamera(scene.camera, fly, scene.atmosphere.planet.radius_km);
-    Commit(scene, "/camera/fly");
+    Commit(scene, "/camera/fly", "Camera moved");
     flying_ = true;
   } else if (flying_ && !looking_) {
     document_.EndEdit();
@@ -911,20 +1032,34 @@ render::DisplayOptions Editor::ViewportDisplay() const {
   return display;
 }
 
-// The scene into the visible viewport (viewport_, top-left origin), the rest of the window cleared.
+// The scene into the visible viewport (viewport_, top-left origin), the rest of the window cleared. With
+// View > Snapshots it is the snapshot instead (B), or both: A on the left half, B on the right, each
+// rendered at the viewport's full size with the same camera (so the halves join) and each exposed on
+// its own, as it would be alone.
 void Editor::RenderScene(int fb_width, int fb_height) {
-  const core::Scene& scene = document_.scene();
+  const core::Scene scene = snapshots_.Viewed(document_.scene());
+  const bool split = snapshots_.mode() == ui::CompareMode::kSplit;
+  const core::Scene b = snapshots_.B(document_.scene());
+  const core::Scene* scene_b = split ? &b : nullptr;
+  if (split && !renderer_b_) renderer_b_ = std::make_unique<render::SkyRenderer>();
   render::DisplayOptions display = ViewportDisplay();
   const bool display_changed = !rendered_display_ || rendered_display_->view != display.view ||
                                rendered_display_->measure != display.measure;
+  const bool b_changed =
+      split ? !rendered_b_scene_ || *rendered_b_scene_ != *scene_b || !renderer_b_->exposure().Settled()
+            : rendered_b_scene_.has_value();
   // Auto exposure still adapting draws again, as a change does.
   const bool changed = !rendered_scene_ || *rendered_scene_ != scene || fb_width != rendered_width_ ||
                        fb_height != rendered_height_ || viewport_ != rendered_viewport_ || display_changed ||
-                       !renderer_->exposure().Settled();
+                       !renderer_->exposure().Settled() || b_changed;
+  // B renders again only when it, its size or the display changed, or it was a preview: an edit of A
+  // redraws A alone.
+  const bool b_due =
+      split && (b_changed || display_changed || fb_width != rendered_width_ ||
+                fb_height != rendered_height_ || viewport_ != rendered_viewport_ || !rendered_b_full_size_);
   const bool interactive = options_.frames == 0 && !script_;
   const ui::PixelRect rect = viewport_;
   rendered_viewport_ = rect;
-  const int blit_y = rect.bottom_up_y(fb_height);
   if (rect.width != fb_width || rect.height != fb_height) {
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -932,7 +1067,7 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   const ui::ViewportAction action = pacing_.Next(changed, Now(), interactive && render_scale_ < 1.0f);
   if (action == ui::ViewportAction::kShowLast) {
     idle_ = true;
-    renderer_->BlitDisplayToDefault(rect.x, blit_y, rect.width, rect.height);
+    BlitViewport(rect, fb_height, split);
     return;
   }
   idle_ = false;
@@ -950,12 +1085,18 @@ void Editor::RenderScene(int fb_width, int fb_height) {
     last_render_s_ = Now();
     rendered_display_ = display;
     renderer_->Render(scene, width, height, render::Projection::kPerspective);
+    if (b_due) {
+      renderer_b_->set_display(display);
+      renderer_b_->Render(*scene_b, width, height, render::Projection::kPerspective);
+      rendered_b_full_size_ = scale == 1.0f;
+    }
   } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
     while (glGetError() != GL_NO_ERROR) {
     }
     gl::Framebuffer::BindDefault();
     frame_time_.End();
     rendered_scene_ = scene;
+    rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
     rendered_width_ = fb_width;
     rendered_height_ = fb_height;
     Status(std::string("rendering failed: ") + error.what(), true);
@@ -963,9 +1104,263 @@ void Editor::RenderScene(int fb_width, int fb_height) {
   }
   frame_time_.End();
   rendered_scene_ = scene;
+  rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
   rendered_width_ = fb_width;
   rendered_height_ = fb_height;
-  renderer_->BlitDisplayToDefault(rect.x, blit_y, rect.width, rect.height);
+  BlitViewport(rect, fb_height, split);
+}
+
+// The viewport's image into `rect`; split: A's left half and B's right half (the blits scissored to
+// each part, ui::SplitViewport) and the divider between them.
+void Editor::BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const {
+  const int y = rect.bottom_up_y(fb_height);
+  if (!split || !renderer_b_) {
+    renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+    return;
+  }
+  const ui::SplitRects parts = ui::SplitViewport(rect);
+  const auto scissor = [fb_height](const ui::PixelRect& part) {
+    glScissor(part.x, part.bottom_up_y(fb_height), part.width, part.height);
+  };
+  glEnable(GL_SCISSOR_TEST);
+  scissor(parts.left);
+  renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+  scissor(parts.right);
+  renderer_b_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
+  scissor(parts.divider);
+  glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+// "A: current" and "B: NAME" at the bottom of their halves (with the overlay, F1).
+void Editor::DrawCompareLabels() const {
+  const ui::CompareMode mode = snapshots_.mode();
+  if (mode == ui::CompareMode::kCurrent || !show_overlay_) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  const float scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const auto label = [&](const ui::PixelRect& part, const std::string& text) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 at(static_cast<float>(part.x) / scale + 8.0f,
+                    static_cast<float>(part.y + part.height) / scale - size.y - 10.0f);
+    draw->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f), ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
+                        IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), text.c_str());
+  };
+  const std::string b = "B: " + snapshots_.selected()->name;
+  if (mode == ui::CompareMode::kSnapshot) {
+    label(viewport_, b + " (the inspector edits A)");
+  } else {
+    const ui::SplitRects parts = ui::SplitViewport(viewport_);
+    label(parts.left, "A: current");
+    label(parts.right, b);
+  }
+}
+
+// The browser's cards, listed again each time it opens: the built-ins, then the recent files (loaded to
+// show their name and description; one that does not load says why and cannot be clicked).
+void Editor::ShowBrowser(bool show) {
+  show_browser_ = show;
+  if (!show) return;
+  browser_.clear();
+  thumbnails_rendered_ = 0;
+  thumbnails_cached_ = 0;
+  std::vector<std::pair<std::string, bool>> sources;
+  for (const std::string& name : builtin_names_)
+    sources.emplace_back(std::string(presets::kBuiltinPrefix) + name, true);
+  if (recent_) {
+    for (const std::string& path : recent_->paths()) sources.emplace_back(path, false);
+  }
+  for (const auto& [source, builtin] : sources) {
+    BrowserEntry entry;
+    entry.card.source = source;
+    entry.card.builtin = builtin;
+    const presets::LoadResult loaded = presets::LoadPreset(source);
+    if (loaded.Ok()) {
+      entry.card.title = loaded.preset->name;
+      entry.card.description = loaded.preset->description;
+      entry.scene = loaded.preset->scene;
+    } else {
+      entry.card.title = std::filesystem::path(source).filename().string();
+      entry.card.description = JoinDiagnostics(loaded.diagnostics, presets::Severity::kError);
+      entry.card.loadable = false;
+      entry.done = true;
+    }
+    browser_.push_back(std::move(entry));
+  }
+}
+
+// One thumbnail per frame: from the cache when a file of its hash is there, else rendered small on the
+// capture renderer (the image the headless `render` draws) and written to the cache.
+void Editor::BrowserFrame() {
+  if (!show_browser_) {
+    browser_wait_ = false;
+    return;
+  }
+  const auto pending =
+      std::find_if(browser_.begin(), browser_.end(), [](const BrowserEntry& e) { return !e.done; });
+  if (pending == browser_.end()) {
+    if (browser_wait_) {
+      Status("preset browser: " + std::to_string(browser_.size()) + " presets, " +
+             std::to_string(thumbnails_rendered_) + " thumbnails rendered, " +
+             std::to_string(thumbnails_cached_) + " from the cache");
+    }
+    browser_wait_ = false;
+    return;
+  }
+  BrowserEntry& entry = *pending;
+  entry.done = true;
+  presets::Preset preset;
+  preset.scene = *entry.scene;
+  const std::filesystem::path directory = ThumbnailDirectory();
+  const std::filesystem::path file =
+      directory.empty() ? std::filesystem::path()
+                        : directory / ThumbnailFileName(preset, kThumbnailWidth, kThumbnailHeight);
+  Thumbnail thumbnail;
+  if (!file.empty()) thumbnail = ReadThumbnail(file);
+  if (!file.empty() && thumbnail.error.empty() && thumbnail.width == kThumbnailWidth &&
+      thumbnail.height == kThumbnailHeight) {
+    ++thumbnails_cached_;
+  } else {
+    try {
+      render::SkyRenderer& capture = CaptureRenderer();
+      capture.set_display(render::DisplayOptions{});
+      capture.Render(preset.scene, kThumbnailWidth, kThumbnailHeight, render::Projection::kPerspective);
+      thumbnail = {kThumbnailWidth, kThumbnailHeight, capture.ReadDisplayRgba8(), {}};
+    } catch (const std::exception& error) {
+      entry.card.description = std::string("no thumbnail: ") + error.what();
+      return;
+    }
+    ++thumbnails_rendered_;
+    if (!file.empty()) {  // best effort: a cache that cannot be written costs a render next time
+      std::error_code error;
+      std::filesystem::create_directories(directory, error);
+      const EncodedImage png = EncodePng(thumbnail.rgba, thumbnail.width, thumbnail.height);
+      if (png.Ok()) presets::WriteFileAtomically(file, png.bytes);
+    }
+  }
+  std::vector<float> texels(thumbnail.rgba.size());
+  for (std::size_t i = 0; i < thumbnail.rgba.size(); ++i)
+    texels[i] = static_cast<float>(thumbnail.rgba[i]) / 255.0f;
+  entry.texture =
+      gl::Texture::Create2D("thumbnail", thumbnail.width, thumbnail.height, gl::TextureFormat::kRGBA8);
+  entry.texture.Upload(texels);
+  entry.texture.SetFilter(GL_LINEAR);
+  entry.card.texture = entry.texture.id();
+  entry.card.texture_width = thumbnail.width;
+  entry.card.texture_height = thumbnail.height;
+}
+
+// A card's click: as File > Open (or a built-in from the menu), through the unsaved-changes question.
+std::string Editor::OpenBrowserCard(int index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= browser_.size()) {
+    return "the browser has no preset " + std::to_string(index) + " (" + std::to_string(browser_.size()) +
+           " listed)";
+  }
+  const BrowserEntry& entry = browser_[static_cast<std::size_t>(index)];
+  if (!entry.card.loadable) return entry.card.source + ": " + entry.card.description;
+  const std::string source = entry.card.source;
+  if (entry.card.builtin) {
+    HandleOne({ui::IntentType::kOpenBuiltin, source.substr(presets::kBuiltinPrefix.size())});
+  } else {
+    HandleOne({ui::IntentType::kOpen, source});
+  }
+  if (guard_.Waiting()) Status(source + ": the document has unsaved changes: save, discard or cancel?");
+  return {};
+}
+
+std::string Editor::AnswerUnsaved(const std::string& answer) {
+  if (!guard_.Waiting()) return "no unsaved-changes question waits";
+  if (answer == "save") {
+    HandleOne({ui::IntentType::kUnsavedSave, {}});
+  } else if (answer == "discard") {
+    HandleOne({ui::IntentType::kUnsavedDiscard, {}});
+  } else {
+    HandleOne({ui::IntentType::kUnsavedCancel, {}});
+  }
+  return {};
+}
+
+std::string Editor::SetSectionOpen(const std::string& section, bool open) {
+  const auto sections = core::SceneSections();
+  if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    return section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)";
+  }
+  if (open) {
+    inspector_state_.open_sections.insert(section);
+  } else {
+    inspector_state_.open_sections.erase(section);
+  }
+  inspector_state_.apply_sections = true;
+  inspector_state_.sections_changed = true;
+  return {};
+}
+
+std::string Editor::TakeSnapshot(const std::string& name) {
+  if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
+    Status("no snapshot: " + error, true);
+    return error;
+  }
+  Status("snapshot " + name + " taken (" + std::to_string(snapshots_.all().size()) + " of " +
+         std::to_string(ui::kMaxSnapshots) + ")");
+  return {};
+}
+
+std::string Editor::RemoveSnapshot(const std::string& name) {
+  if (!snapshots_.Remove(name)) return "no snapshot " + name;
+  Status("snapshot " + name + " deleted");
+  return {};
+}
+
+std::string Editor::RestoreSnapshot(const std::string& name) {
+  const ui::Snapshot* snapshot = snapshots_.Find(name);
+  if (snapshot == nullptr) return "no snapshot " + name;
+  Commit(snapshot->scene, {}, "Restore snapshot " + name);
+  Status("snapshot " + name + " restored (one undo step)");
+  return {};
+}
+
+std::string Editor::Compare(const std::string& mode, const std::string& name) {
+  if (!name.empty() && !snapshots_.Select(name)) return "no snapshot " + name;
+  if (mode == "a") {
+    snapshots_.set_mode(ui::CompareMode::kCurrent);
+  } else if (mode == "b" || mode == "split") {
+    if (snapshots_.selected() == nullptr) return "no snapshot to compare with: take one first";
+    snapshots_.set_mode(mode == "b" ? ui::CompareMode::kSnapshot : ui::CompareMode::kSplit);
+  } else {
+    return "compare: expected a, b or split, got " + mode;
+  }
+  Status(mode == "a" ? std::string("viewport: the current scene (A)")
+                     : "viewport: " + std::string(mode == "b" ? "snapshot " : "split, A | ") +
+                           snapshots_.selected()->name);
+  return {};
+}
+
+void Editor::HandleSnapshotAction(const ui::SnapshotAction& action) {
+  using Type = ui::SnapshotAction::Type;
+  switch (action.type) {
+    case Type::kNone:
+      break;
+    case Type::kTake:
+      TakeSnapshot(action.name);
+      break;
+    case Type::kRemove:
+      RemoveSnapshot(action.name);
+      break;
+    case Type::kSelect:
+      snapshots_.Select(action.name);
+      break;
+    case Type::kRestore:
+      RestoreSnapshot(action.name);
+      break;
+    case Type::kMode:
+      Compare(action.mode == ui::CompareMode::kCurrent    ? "a"
+              : action.mode == ui::CompareMode::kSnapshot ? "b"
+                                                          : "split",
+              {});
+      break;
+  }
 }
 
 // The sweep the panel measures: the raymarch at counts whose frames stay short at the panel's size (a
@@ -1056,7 +1451,7 @@ std::string Editor::ApplyCheapest(double budget) {
   const ui::AccuracyRow& row = accuracy_view_.rows[static_cast<std::size_t>(*best)];
   core::Scene scene = document_.scene();
   ui::ApplyRow(row, scene);
-  Commit(scene, {});
+  Commit(scene, {}, "Accuracy: apply " + row.label);
   Status("applied " + row.label);
   return {};
 }
@@ -1128,6 +1523,11 @@ void Editor::Frame() {
   ui::MenuState menu;
   menu.can_undo = document_.CanUndo();
   menu.can_redo = document_.CanRedo();
+  menu.undo_label = document_.UndoLabel();
+  menu.redo_label = document_.RedoLabel();
+  menu.show_history = &show_history_;
+  menu.show_snapshots = &show_snapshots_;
+  menu.show_browser = &show_browser_;
   menu.has_path = !document_.path().empty();
   menu.builtins = builtin_names_;
   if (recent_) menu.recent = recent_->paths();
@@ -1143,25 +1543,29 @@ void Editor::Frame() {
   menu.name = document_.name();
   const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
-  {
-    const ImGuiIO& io = ImGui::GetIO();
-    const ImGuiViewport* main = ImGui::GetMainViewport();
-    ui::ViewportLayout layout;
-    layout.framebuffer_width = fb_width;
-    layout.framebuffer_height = fb_height;
-    layout.pixels_per_point = io.DisplayFramebufferScale.x;
-    layout.top_points = main->WorkPos.y - main->Pos.y;
-    layout.left_points = show_inspector_ ? kInspectorWidth : 0.0f;
-    layout.bottom_points = kStatusHeight;
-    viewport_ = ui::VisibleViewport(layout);
-  }
-
   if (show_inspector_) {
+    // Movable and resizable; imgui.ini keeps where it was. At the window's left edge it is a column the
+    // viewport starts right of; moved away from it, it floats over the scene.
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(viewport->WorkPos);
-    ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight));
-    if (ImGui::Begin("Inspector", nullptr,
-                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (move_inspector_) {
+      const std::array<int, 4>& r = *move_inspector_;
+      ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r[0]), static_cast<float>(r[1])));
+      ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r[2]), static_cast<float>(r[3])));
+      move_inspector_.reset();
+    } else {
+      ImGui::SetNextWindowPos(viewport->WorkPos, ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight),
+                               ImGuiCond_FirstUseEver);
+    }
+    ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f, 120.0f), ImVec2(FLT_MAX, FLT_MAX));
+    const bool inspector_open = ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse);
+    const ImVec2 inspector_pos = ImGui::GetWindowPos();
+    const ImVec2 inspector_size = ImGui::GetWindowSize();
+    inspector_rect_ = {
+        static_cast<int>(std::lround(inspector_pos.x)), static_cast<int>(std::lround(inspector_pos.y)),
+        static_cast<int>(std::lround(inspector_size.x)), static_cast<int>(std::lround(inspector_size.y))};
+    inspector_docked_ = inspector_pos.x <= viewport->WorkPos.x + 1.0f;
+    if (inspector_open) {
       ImGui::PushItemWidth(-150.0f);
       // Name and description: validated and undone like a script's `set /name ...` (one step per field).
       const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
@@ -1181,8 +1585,26 @@ void Editor::Frame() {
       if (result.edit_finished) document_.EndEdit();
       if (!result.messages.empty()) Status(result.messages.back());
       if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
+      if (!result.copy_section.empty()) CopySection(result.copy_section);
+      if (!result.paste_section.empty()) PasteSection(result.paste_section);
+      if (inspector_state_.sections_changed) {  // remembered across runs (best effort)
+        inspector_state_.sections_changed = false;
+        WriteOpenSections(sections_path_, inspector_state_.open_sections);
+      }
     }
     ImGui::End();
+  }
+  {
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImGuiViewport* main = ImGui::GetMainViewport();
+    ui::ViewportLayout layout;
+    layout.framebuffer_width = fb_width;
+    layout.framebuffer_height = fb_height;
+    layout.pixels_per_point = io.DisplayFramebufferScale.x;
+    layout.top_points = main->WorkPos.y - main->Pos.y;
+    layout.left_points = show_inspector_ && inspector_docked_ ? static_cast<float>(inspector_rect_[2]) : 0.0f;
+    layout.bottom_points = kStatusHeight;
+    viewport_ = ui::VisibleViewport(layout);
   }
 
   if (show_exposure_) {
@@ -1256,6 +1678,21 @@ void Editor::Frame() {
   const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
   ui::DrawHelpWindow(&show_help_);
+  HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
+  BrowserFrame();
+  if (show_browser_) {
+    std::vector<ui::BrowserCard> cards;
+    for (const BrowserEntry& entry : browser_) cards.push_back(entry.card);
+    if (const std::optional<std::size_t> clicked = ui::DrawPresetBrowser(&show_browser_, cards)) {
+      OpenBrowserCard(static_cast<int>(*clicked));
+    }
+  }
+  DrawCompareLabels();
+  if (show_history_) {
+    const std::vector<ui::Intent> history_intents =
+        ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());
+    intents.insert(intents.end(), history_intents.begin(), history_intents.end());
+  }
   if (show_hint_ && (ui::DrawFirstStartHint() || looking_ || flying_ || dragging_sun_)) show_hint_ = false;
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 
@@ -1351,7 +1788,7 @@ int Editor::Run() {
       exit_code_ = kExitFailure;
       break;
     }
-    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_) {
+    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_ && !browser_wait_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

@@ -3,6 +3,7 @@
 // reopen, compare — and the editor exits by itself. Commands: docs/cli.md.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,6 +72,38 @@ class EditorActions {
   virtual void ShowExposure(bool show) = 0;
   // The EV the viewport's last frame used (auto exposure as measured there); nullopt before one.
   virtual std::optional<double> ViewportExposureEv() const = 0;
+  // Edit > History: go to step `step` (0: as opened), as a click in the list; show the list.
+  virtual std::string GoToHistory(int step) = 0;
+  virtual void ShowHistory(bool show) = 0;
+  // A section's Copy and Paste in the inspector (app/editor/section_clipboard.h): the clipboard is the
+  // system's (ImGui's, through GLFW); scripts can set and read it.
+  virtual std::string CopySection(const std::string& section) = 0;
+  virtual std::string PasteSection(const std::string& section) = 0;
+  virtual void SetClipboard(const std::string& text) = 0;
+  virtual std::string Clipboard() const = 0;
+  // View > Snapshots (ui/snapshots.h): take, delete, restore (one undo step) a named snapshot, and what
+  // the viewport shows: "a" (the current scene), "b" (the snapshot NAME, or the selected one) or "split".
+  virtual std::string TakeSnapshot(const std::string& name) = 0;
+  virtual std::string RemoveSnapshot(const std::string& name) = 0;
+  virtual std::string RestoreSnapshot(const std::string& name) = 0;
+  virtual std::string Compare(const std::string& mode, const std::string& name) = 0;
+  virtual void ShowSnapshots(bool show) = 0;
+  virtual std::size_t SnapshotCount() const = 0;
+  // File > Preset browser (app/editor/thumbnail_cache.h): show it (listing the built-ins and recent
+  // files again); wait until every thumbnail is rendered or read from the cache; open card N (0: the
+  // first built-in) through the unsaved-changes question, as a click.
+  virtual void ShowBrowser(bool show) = 0;
+  virtual void WaitForBrowser() = 0;
+  virtual std::string OpenBrowserCard(int index) = 0;
+  virtual std::size_t BrowserCardCount() const = 0;
+  // The unsaved-changes question's answers ("save", "discard", "cancel"); an error when none waits.
+  virtual std::string AnswerUnsaved(const std::string& answer) = 0;
+  // The inspector: open or close a section as a click on its header; whether one is open; move and
+  // size its window (in points) as a drag of its title bar and corner would; its rectangle last frame.
+  virtual std::string SetSectionOpen(const std::string& section, bool open) = 0;
+  virtual bool SectionOpen(const std::string& section) const = 0;
+  virtual void MoveInspector(int x, int y, int width, int height) = 0;
+  virtual std::array<int, 4> InspectorRect() const = 0;
 };
 
 class EditorScript {

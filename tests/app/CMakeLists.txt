@@ -14,9 +14,11 @@ sky_add_gtest(app_tests app
   plot_test.cpp
   report_test.cpp
   scene_options_test.cpp
+  section_clipboard_test.cpp
   spherical_harmonics_test.cpp
   stability_suite_test.cpp
   sweep_test.cpp
+  thumbnail_cache_test.cpp
   stb_image_impl.cpp
   unreal_export_test.cpp
 )

@@ -133,6 +133,40 @@ class NullEditor : public app::EditorActions {
   void ShowOverlay(bool) override {}
   void ShowExposure(bool) override {}
   std::optional<double> ViewportExposureEv() const override { return 1.0; }
+  std::string GoToHistory(int step) override {
+    if (step < 0) problem = "history-go step out of range";
+    return {};
+  }
+  void ShowHistory(bool) override {}
+  std::string CopySection(const std::string&) override { return {}; }
+  std::string PasteSection(const std::string&) override { return {}; }
+  void SetClipboard(const std::string& text) override { clipboard_ = text; }
+  std::string Clipboard() const override { return clipboard_; }
+  std::string clipboard_;
+  std::string TakeSnapshot(const std::string&) override { return {}; }
+  std::string RemoveSnapshot(const std::string&) override { return {}; }
+  std::string RestoreSnapshot(const std::string&) override { return {}; }
+  std::string Compare(const std::string& mode, const std::string&) override {
+    if (mode != "a" && mode != "b" && mode != "split") problem = "compare mode not checked";
+    return {};
+  }
+  void ShowSnapshots(bool) override {}
+  void ShowBrowser(bool) override {}
+  void WaitForBrowser() override {}
+  std::string OpenBrowserCard(int index) override {
+    if (index < 0) problem = "browser-open index out of range";
+    return {};
+  }
+  std::size_t BrowserCardCount() const override { return 0; }
+  std::string SetSectionOpen(const std::string&, bool) override { return {}; }
+  bool SectionOpen(const std::string&) const override { return false; }
+  void MoveInspector(int, int, int, int) override {}
+  std::array<int, 4> InspectorRect() const override { return {}; }
+  std::string AnswerUnsaved(const std::string& answer) override {
+    if (answer != "save" && answer != "discard" && answer != "cancel") problem = "answer-unsaved not checked";
+    return {};
+  }
+  std::size_t SnapshotCount() const override { return 0; }
   ui::FileDialogState dialog_;
   std::string problem;
 

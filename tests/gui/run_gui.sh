@@ -6,6 +6,12 @@
 # time_of_day (the time-of-day slider, play and arc, File > Render sequence: tests/gui/time_of_day_session.txt),
 # pipeline (File > Export's cube map, SH and Unreal entries, tests/gui/pipeline_session.txt: byte for byte
 # what the command line writes).
+# history (the labelled undo history, Edit > History, a section's copy and paste: tests/gui/history_session.txt).
+# browser (the preset browser, its thumbnails and their cache, a card opened through the unsaved-changes
+# question: tests/gui/browser_session.txt).
+# layout (the inspector moved, resized, floating or at the left edge, its open sections, across two runs:
+# tests/gui/layout_session.txt, layout_again.txt).
+# compare (A/B snapshots, the split view's halves against each scene alone: tests/gui/compare_session.txt).
 # exposure (auto exposure, the viewport-framed capture, F12's sidecar, the histogram and false colour:
 # tests/gui/exposure_session.txt).
 # What the editor captures is compared with `skyeditor render` of the same preset at the same size: the
@@ -72,6 +78,77 @@ case $case in
     # The hint shows on the first start only (imgui.ini exists now).
     printf 'expect-hint false\n' >second.txt
     "${xvfb[@]}" "$skyeditor" --size 320x180 --script second.txt || fail "the hint showed again"
+    ;;
+  history)
+    cp "$data/history_session.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" --size 800x400 --script history_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    "$png_check" history.png 800 400 || fail "window screenshot"
+    # The bad pastes said why, naming the JSON pointer.
+    grep -q "not pasted into mie: /mie/g: " out.txt || fail "a paste out of range does not name /mie/g"
+    grep -q "not pasted into mie: /mie/gee: " out.txt || fail "an unknown key does not name /mie/gee"
+    grep -q "undone: Paste Mie" out.txt || fail "undo does not name the step it undid"
+    ;;
+  browser)
+    cp "$data/browser_session.txt" "$presets/earth-sunset.json" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 960x520 --script browser_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    "$png_check" browser.png 960 520 || fail "window screenshot"
+    thumbs=cache/skyeditor/thumbnails
+    # One file per scene: the recent earth-sunset.json is the built-in's scene, so it shares its thumbnail.
+    [ "$(ls "$thumbs"/*-160x90.png | wc -l)" -eq 6 ] || fail "expected 6 cached thumbnails in $thumbs"
+    grep -q "7 presets, 6 thumbnails rendered, 1 from the cache" out.txt || fail "the thumbnails were not made once each"
+    # Each built-in's thumbnail is what the headless renderer draws at 160 x 90.
+    for name in earth-clear earth-orbit mars red-dwarf; do
+      "$skyeditor" render "builtin:$name" -o "$name.png" --width 160 --height 90 >/dev/null 2>&1 || fail "render $name"
+      found=0
+      for thumb in "$thumbs"/*.png; do "$png_check" "$thumb" 160 90 --like "$name.png" >/dev/null && found=1; done
+      [ "$found" -eq 1 ] || fail "no cached thumbnail is builtin:$name as render draws it"
+    done
+    # A second start reads them all from the cache; without XDG_CACHE_HOME they go under ~/.cache.
+    printf 'browser true\nbrowser-wait\n' >again.txt
+    "${xvfb[@]}" "$skyeditor" earth-sunset.json --size 640x360 --script again.txt >again.out 2>&1 || fail "second start"
+    grep -q "7 presets, 0 thumbnails rendered, 7 from the cache" again.out || { cat again.out; fail "the cache was not used"; }
+    (unset XDG_CACHE_HOME; HOME="$PWD/home" "${xvfb[@]}" "$skyeditor" --size 640x360 --script again.txt >/dev/null 2>&1) ||
+      fail "start without XDG_CACHE_HOME"
+    [ "$(ls home/.cache/skyeditor/thumbnails/*.png | wc -l)" -eq 6 ] || fail "no thumbnails under ~/.cache without XDG_CACHE_HOME"
+    ;;
+  layout)
+    cp "$data/layout_session.txt" "$data/layout_again.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" --size 960x400 --script layout_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    grep -q '^screenshot floating.png (960x353 at 0,19,' out.txt || { cat out.txt; fail "a floating inspector still narrows the viewport"; }
+    grep -q '"mie"' config/skyeditor/inspector.json || fail "the open sections are not in inspector.json"
+    grep -q '^\[Window\]\[Inspector\]' config/skyeditor/imgui.ini || fail "imgui.ini does not hold the inspector"
+    "${xvfb[@]}" "$skyeditor" --size 960x400 --script layout_again.txt >again.txt 2>&1 ||
+      { cat again.txt; fail "the second run: exit code $?"; }
+    grep -q '^screenshot docked.png (580x353 at 380,19,' again.txt || { cat again.txt; fail "the docked inspector's width is not the viewport's left"; }
+    # A malformed inspector.json is ignored (the defaults), not fatal.
+    printf '{"open_sections": 5' >config/skyeditor/inspector.json
+    printf 'expect-section-open sun true\n' >defaults.txt
+    "${xvfb[@]}" "$skyeditor" --size 320x180 --script defaults.txt >/dev/null 2>&1 || fail "a malformed inspector.json"
+    ;;
+  compare)
+    cp "$data/compare_session.txt" .
+    mkdir -p config/skyeditor && : >config/skyeditor/imgui.ini  # not the first start: no hint
+    "${xvfb[@]}" "$skyeditor" builtin:earth-clear --size 960x360 --script compare_session.txt >out.txt 2>&1 ||
+      { cat out.txt; fail "editor exit code $?"; }
+    read -r w h x y < <(sed -n 's/^screenshot before.png (\([0-9]*\)x\([0-9]*\) at \([0-9]*\),\([0-9]*\),.*/\1 \2 \3 \4/p' out.txt)
+    [ -n "${w:-}" ] || fail "no screenshot line in the editor's output"
+    # The split: A (the edited scene, after.png) left of the divider, B (the snapshot, before.png) right of
+    # it, pixel for pixel what each renders alone in the same frame; and not the other way round.
+    left=$(((w - 2) / 2)) right=$(((w - 2) / 2 + 2))
+    "$png_check" after.png "$w" "$h" --part 0 "$left" split.png "$x" "$y" || fail "the split's left half is not A"
+    "$png_check" before.png "$w" "$h" --part "$right" "$w" split.png "$x" "$y" || fail "the split's right half is not B"
+    "$png_check" after.png "$w" "$h" --part "$right" "$w" split.png "$x" "$y" >/dev/null &&
+      fail "the split's right half is A, not the snapshot"
+    "$png_check" b.png "$w" "$h" --like before.png || fail "with B shown the capture is not the snapshot"
+    "$png_check" split-capture.png "$w" "$h" --like after.png || fail "the split view's capture is not A"
+    "$png_check" panel.png 960 360 || fail "window screenshot"
+    grep -q "at most 4 snapshots" out.txt || fail "a fifth snapshot does not say why it is refused"
     ;;
   exposure)
     cp "$data/exposure_session.txt" .
