@@ -76,6 +76,9 @@ const std::vector<PassSpec>& PassTable() {
       {kSkyPass, "sky_lut.frag.glsl", "sky_raymarch.frag.glsl",
        {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut", "sky_irradiance_lut"}, {},
        RunsWhen::kEveryFrame, {}},
+      // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
+      {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl", {"hdr_unfiltered", "terrain_distance"}, {},
+       RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
       {kTonemapPass, "tonemap.frag.glsl", "tonemap.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -85,10 +88,11 @@ const std::vector<PassSpec>& PassTable() {
 }
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
-// distance.
-constexpr std::array<const char*, 8> kSamplerUnits = {
+// distance, then the antialias pass's copy of the HDR image.
+constexpr std::array<const char*, 9> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
-    "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut"};
+    "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
+    "hdr_unfiltered"};
 
 const PassSpec& Pass(std::string_view name) {
   for (const PassSpec& pass : PassTable()) {
@@ -229,6 +233,8 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap, ViewMode view) {
   return key;
 }
 
+gl::ProgramKey AntialiasProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}}; }
+
 gl::ProgramKey ExposureProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kExposurePass).fragment}, {}}; }
 
 }  // namespace
@@ -263,6 +269,11 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   terrain_target_.AttachColor(1, terrain_distance_);
   terrain_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   terrain_target_.CheckComplete();
+  hdr_unfiltered_ = gl::Texture::Create2D("sky hdr unfiltered", width, height, gl::TextureFormat::kRGBA32F);
+  hdr_unfiltered_.SetFilter(GL_NEAREST);
+  hdr_unfiltered_target_ = gl::Framebuffer::Create("sky hdr unfiltered target");
+  hdr_unfiltered_target_.AttachColor(0, hdr_unfiltered_);
+  hdr_unfiltered_target_.CheckComplete();
   display_ = gl::Texture::Create2D("sky display", width, height, gl::TextureFormat::kRGBA8);
   display_target_ = gl::Framebuffer::Create("sky display target");
   display_target_.AttachColor(0, display_);
@@ -380,6 +391,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
       [this](std::string_view sampler) -> const gl::Texture* {
         if (sampler == "hdr_image") return &hdr_;
         if (sampler == "terrain_distance") return &terrain_distance_;
+        if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = PassTable()[k].writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
@@ -540,6 +552,8 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   const gl::Program* exposure_program =
       auto_exposure || display_options_.measure ? &programs_.Get(ExposureProgramKey()) : nullptr;
   const gl::Program* terrain_program = nullptr;
+  // The silhouette filter: only where terrain is drawn.
+  const gl::Program* antialias = terrain && scene.render.antialias ? &programs_.Get(AntialiasProgramKey()) : nullptr;
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
   // the volume), and with the LUT method the volume and the mask that separates the two.
   const gl::Program* composite_march = nullptr;
@@ -665,6 +679,22 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     report_.ran.emplace_back(kSkyPass);
   }
   glDisable(GL_STENCIL_TEST);
+  if (antialias != nullptr) {
+    // The silhouette pixels mixed with their neighbour across the edge (antialias.frag.glsl), read from a
+    // copy of the image; the pass discards every other pixel, which keeps its value.
+    const auto scope = timer_.Measure(kAntialiasPass);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_target_.id());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, hdr_unfiltered_target_.id());
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    hdr_target_.Bind();
+    antialias->Use();
+    BindSamplers(*antialias, kAntialiasPass);
+    gl::DrawFullscreenTriangle(empty_);
+    report_.ran.emplace_back(kAntialiasPass);
+  } else {
+    report_.skipped.emplace_back(kAntialiasPass);
+  }
   exposure_ = {};
   exposure_.mode = scene.camera.exposure_mode;
   if (exposure_program != nullptr) {

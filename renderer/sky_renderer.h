@@ -52,6 +52,7 @@ inline constexpr const char* kAerialPerspectivePass = "aerial_perspective";
 inline constexpr const char* kTerrainPass = "terrain";
 inline constexpr const char* kAerialCompositePass = "aerial_composite";  // the air in front of the terrain
 inline constexpr const char* kSkyPass = "sky";
+inline constexpr const char* kAntialiasPass = "antialias";  // the terrain's silhouette against the sky
 inline constexpr const char* kExposurePass = "exposure";  // auto exposure: the HDR image's log2 luminance
 inline constexpr const char* kTonemapPass = "tonemap";
 
@@ -254,6 +255,8 @@ class SkyRenderer {
   gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none
   gl::Renderbuffer depth_stencil_;  // terrain depth test (32-bit float); stencil 1 where terrain covers
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
+  gl::Texture hdr_unfiltered_;       // antialias: a copy of hdr_ before the filter
+  gl::Framebuffer hdr_unfiltered_target_;
   gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
   gl::Texture display_;

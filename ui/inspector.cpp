@@ -352,6 +352,7 @@ std::string DisabledReason(const FieldDescriptor& field, const core::Scene& scen
   if (pointer == "/render/lut_scale" && scene.render.method == core::Method::kRaymarch) {
     return "the raymarch uses no LUTs (method lut does)";
   }
+  if (pointer == "/render/antialias" && !scene.terrain.enabled) return "no terrain: no silhouette to smooth";
   if (pointer == "/render/multiple_scattering" && scene.render.method == core::Method::kRaymarch) {
     return "the raymarch computes single scattering only (method lut adds multiple scattering)";
   }

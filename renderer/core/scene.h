@@ -99,6 +99,7 @@ struct RenderSettings {
   bool multiple_scattering = true;
   Tonemap tonemap = Tonemap::kAces;
   double lut_scale = 1.0;  // lut: every LUT's resolution times this (1: Hillaire 2020's sizes)
+  bool antialias = true;   // smooth the terrain's silhouette against the sky (an edge filter)
   bool operator==(const RenderSettings&) const = default;
 };
 

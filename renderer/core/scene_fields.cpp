@@ -221,6 +221,9 @@ constexpr std::array kFields{
            "LUT method: every LUT's resolution times this (1: Hillaire 2020's; the Accuracy panel's Apply "
            "sets it)",
            [](Scene& s) { return &s.render.lut_scale; }),
+    Boolean("/render/antialias",
+            "Smooth the terrain's silhouette against the sky (an edge filter on the silhouette's pixels)",
+            [](Scene& s) { return &s.render.antialias; }),
 };
 
 constexpr bool TableIsConsistent() {

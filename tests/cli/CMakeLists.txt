@@ -105,12 +105,12 @@ sky_cli_test(render_unwritable 1 "/nonexistent-skyeditor-dir/x\\.png: .*No such 
   -- ${SKY_BIN} render builtin:earth-clear -o /nonexistent-skyeditor-dir/x.png --width 16 --height 8)
 set_tests_properties(cli.render_unwritable PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_what_it_rendered 0 "^rendered builtin:earth-clear: 8x4 perspective, method raymarch"
-  "^GPU: terrain .*, sky .*, tonemap.*, aerial_composite" "^passes: ran transmittance_lut sky_irradiance_lut terrain aerial_composite sky tonemap. skipped multiple_scattering_lut" "^GL_RENDERER: "
+  "^GPU: terrain .*, sky .*, tonemap.*, aerial_composite" "^passes: ran transmittance_lut sky_irradiance_lut terrain aerial_composite sky antialias tonemap. skipped multiple_scattering_lut" "^GL_RENDERER: "
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=raymarch)
 set_tests_properties(cli.render_reports_what_it_rendered PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(render_reports_the_lut_passes 0 "^rendered builtin:earth-clear: 8x4 perspective, method lut"
   "^GPU: terrain .*, sky .*, tonemap .*, transmittance_lut "
-  "^passes: ran transmittance_lut (multiple_scattering_lut sky_irradiance_lut ){3}sky_view_lut aerial_perspective terrain aerial_composite sky tonemap. skipped exposure. variant lut sky.*SKY_VIEW_LUT"
+  "^passes: ran transmittance_lut (multiple_scattering_lut sky_irradiance_lut ){3}sky_view_lut aerial_perspective terrain aerial_composite sky antialias tonemap. skipped exposure. variant lut sky.*SKY_VIEW_LUT"
   -- bash ${SKY_RENDER_CHECK} ${SKY_BIN} png 8 4 0 builtin:earth-clear --set /render/method=lut)
 set_tests_properties(cli.render_reports_the_lut_passes PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 # Equirect images draw no terrain, and say so; with terrain off there is no terrain timing.
@@ -163,7 +163,7 @@ sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --fr
   --set /render/method=lut)
 # A lut frame with nothing changed runs no LUT pass (bench_check.sh checks --cold frames run them).
 sky_cli_test(bench_text_reports_the_last_frame 0 "^bench builtin:earth-clear: 16x8 perspective, method lut"
-  "^last frame: ran terrain aerial_composite sky tonemap. skipped transmittance_lut multiple_scattering_lut sky_irradiance_lut sky_view_lut aerial_perspective exposure. variant lut "
+  "^last frame: ran terrain aerial_composite sky antialias tonemap. skipped transmittance_lut multiple_scattering_lut sky_irradiance_lut sky_view_lut aerial_perspective exposure. variant lut "
   -- ${SKY_BIN} bench builtin:earth-clear --width 16 --height 8 --frames 1 --warmup 1 --set /render/method=lut)
 set_tests_properties(cli.bench_text_reports_the_last_frame PROPERTIES LABELS "cli;gl" SKIP_REGULAR_EXPRESSION "${SKY_GL_SKIP_OUTPUT}")
 sky_cli_test(bench_json_passes 0 "\"sky\": " "\"tonemap\": " "\"light_samples\": 4" "\"view_samples\": 16"

@@ -87,6 +87,7 @@ const std::map<std::string, FieldType> kSpecifiedTypes = {
     {"/sun/show_disk", FieldType::kBoolean},
     {"/terrain/enabled", FieldType::kBoolean},
     {"/render/multiple_scattering", FieldType::kBoolean},
+    {"/render/antialias", FieldType::kBoolean},
     {"/mie/phase", FieldType::kEnum},
     {"/render/method", FieldType::kEnum},
     {"/render/tonemap", FieldType::kEnum},
@@ -127,7 +128,7 @@ std::string ChannelPointer(const FieldDescriptor& field, int channel) {
 }
 
 TEST(SceneFields, CoverEveryFieldOfTheSceneOnce) {
-  EXPECT_EQ(SceneFields().size(), 44u);  // scene.h: 3 + 2 + 5 + 3 + 7 + 8 + 10 + 6 leaf fields
+  EXPECT_EQ(SceneFields().size(), 45u);  // scene.h: 3 + 2 + 5 + 3 + 7 + 8 + 10 + 7 leaf fields
   std::map<std::string_view, int> seen;
   for (const FieldDescriptor& field : SceneFields()) ++seen[field.pointer];
   for (const auto& [pointer, count] : seen) EXPECT_EQ(count, 1) << pointer;

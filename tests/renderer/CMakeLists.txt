@@ -1,6 +1,6 @@
 # Renderer tests (label gl): the GPU raymarch and the LUT method against the CPU reference, convergence,
 # robustness, image properties, LUT caching and variants, the terrain pass and the shaded ground, golden
-# images of the built-ins, on the headless context of tests/gl (exit 77, skipped, when none can be made).
+# images of the built-ins, the terrain silhouette filter, on the headless context of tests/gl (exit 77, skipped, when none can be made).
 add_executable(sky_renderer_tests
   exposure_test.cpp
   lut_test.cpp
@@ -10,6 +10,7 @@ add_executable(sky_renderer_tests
   sky_renderer_test.cpp
   terrain_test.cpp
   golden_test.cpp
+  antialias_test.cpp
   stiff_media_test.cpp
   sky_irradiance_lut_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/gl/gl_test_main.cpp

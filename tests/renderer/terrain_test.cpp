@@ -401,7 +401,9 @@ TEST_F(GlTest, PlanetFromOrbitIsNotBlack) {
 // misplaced or missing terrain fails; ExpectedRadiance integrates the in-scattering up to that point in
 // double and adds the surface's shading through the air, with the normal interpolated across the mesh.
 // The distance the terrain pass wrote (depth buffer, log encoded) is compared with the CPU's too, and
-// every probe must agree on whether it sees terrain at all (a silhouette pixel may flip: at most 2).
+// every probe must agree on whether it sees terrain at all (a silhouette pixel may flip: at most 2). Probes
+// on the silhouette (a 4-neighbour on the other side of the coverage) are skipped: the silhouette filter
+// (render.antialias) mixes them with their neighbour by design (tests/renderer/antialias_test.cpp).
 // The terrain's albedo is the GPU's TerrainAlbedo (terrain_albedo.glsl) against core::TerrainAlbedo at the
 // same altitude and interpolated normal; the oracle scene puts every layer in view (lowland, rock, snow,
 // blends: each counted). Measured on the level-of-detail mesh (raymarch 128 x 32 samples, 147 terrain
@@ -430,6 +432,19 @@ struct TerrainOracleProbes {
   int blends = 0;
 };
 
+// True when a 4-neighbour of pixel (i, j) lies on the other side of the terrain's coverage (finite
+// distance): the pixels the silhouette filter (render.antialias) may mix with their neighbour.
+bool OnSilhouette(const std::vector<float>& distance, int width, int height, int i, int j) {
+  const auto covered = [&](int x, int y) {
+    x = std::clamp(x, 0, width - 1);
+    y = std::clamp(y, 0, height - 1);
+    return std::isfinite(distance[static_cast<std::size_t>(y) * width + x]);
+  };
+  const bool own = covered(i, j);
+  return covered(i + 1, j) != own || covered(i - 1, j) != own || covered(i, j + 1) != own ||
+         covered(i, j - 1) != own;
+}
+
 void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOracleFigures& measured,
                                           const core::Scene& base, TerrainOracleProbes* counted = nullptr) {
   constexpr int kW = 64;
@@ -452,10 +467,15 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
   std::vector<double> distance_errors;
   int sky = 0;
   int disagreements = 0;
+  int on_silhouette = 0;
   TerrainOracleProbes probes;
   for (int j = 1; j < kH; j += 3) {
     for (int i = 1; i < kW; i += 3) {
       const std::size_t p = static_cast<std::size_t>(j) * kW + static_cast<std::size_t>(i);
+      if (scene.render.antialias && OnSilhouette(gpu_distance, kW, kH, i, j)) {
+        ++on_silhouette;  // mixed with the sky by the silhouette filter (antialias_test.cpp tests those)
+        continue;
+      }
       const glm::dvec3 direction = PerspectiveDirection(scene.camera, i, j, kW, kH);
       const std::optional<core::TerrainHit> hit = core::IntersectTerrainMesh(mesh, camera, direction);
       if (hit.has_value() != std::isfinite(gpu_distance[p])) {
@@ -496,10 +516,11 @@ void ExpectTerrainPixelsMatchTheCpuOracle(core::Method method, const TerrainOrac
   const double distance_median = test::Percentile(distance_errors, 0.5);
   const double distance_max = test::Percentile(distance_errors, 1.0);
   std::printf(
-      "%s terrain probes %zu (%d beyond the volume's depth; sky %d, disagreeing %d): median %.4f%%, "
+      "%s terrain probes %zu (%d beyond the volume's depth; sky %d, disagreeing %d, on the silhouette %d): "
+      "median %.4f%%, "
       "p95 %.4f%%, max %.4f%% (smooth-surface normals: median %.3f%%, p95 %.3f%%); distance to the CPU "
       "mesh: median %.2g, max %.2g relative\n",
-      MethodName(method), errors.size(), probes.far, sky, disagreements, 100.0 * stats.median,
+      MethodName(method), errors.size(), probes.far, sky, disagreements, on_silhouette, 100.0 * stats.median,
       100.0 * stats.p95, 100.0 * test::Percentile(errors, 1.0), 100.0 * test::Percentile(smooth_errors, 0.5),
       100.0 * test::Percentile(smooth_errors, 0.95), distance_median, distance_max);
   test::ExpectWithinMeasured(stats, measured.radiance, MethodName(method));

@@ -56,8 +56,10 @@ TEST(Inspector, DisabledByAnotherField) {
   EXPECT_EQ(DisabledReason(Field("/mie/scale_height_km"), scene), "");  // absorption still uses it
   scene.atmosphere.mie.absorption_per_km = core::Rgb(0.0);
   EXPECT_NE(DisabledReason(Field("/mie/scale_height_km"), scene), "");
+  EXPECT_EQ(DisabledReason(Field("/render/antialias"), scene), "");
   scene.terrain.enabled = false;
   EXPECT_NE(DisabledReason(Field("/terrain/seed"), scene), "");
+  EXPECT_NE(DisabledReason(Field("/render/antialias"), scene), "");  // no silhouette without terrain
   EXPECT_EQ(DisabledReason(Field("/terrain/enabled"), scene), "");
   scene.sun.show_disk = false;
   EXPECT_NE(DisabledReason(Field("/sun/angular_radius_deg"), scene), "");

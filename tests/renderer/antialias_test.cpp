@@ -1,0 +1,191 @@
+// The terrain silhouette filter (render.antialias, resources/shaders/antialias.frag.glsl): it changes only
+// pixels on the silhouette (a 4-neighbour on the other side of the terrain's coverage), so a sky without a
+// silhouette and every pixel away from it are bit-identical to the unfiltered image; on the silhouette it
+// moves the pixels toward a 4x4 supersampled render of the same view (box-filtered in linear radiance);
+// and it keeps every pixel finite, with the sun's disk (radiance ~1e4) on the skyline.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "renderer/core/scene.h"
+#include "renderer/sky_renderer.h"
+#include "tests/gl/gl_test_context.h"
+
+namespace sky::render {
+namespace {
+
+using gl::test::GlTest;
+
+struct Render {
+  std::vector<float> rgba;      // linear, row 0 at the top
+  std::vector<bool> covered;    // terrain coverage
+  std::vector<std::string> ran;
+};
+
+Render RenderScene(core::Scene scene, bool antialias, int width, int height) {
+  scene.render.antialias = antialias;
+  SkyRenderer renderer;
+  renderer.Render(scene, width, height, Projection::kPerspective);
+  Render out;
+  out.rgba = renderer.ReadLinearRgba();
+  const std::vector<float> distance = renderer.ReadTerrainDistanceKm();
+  out.covered.resize(distance.size());
+  for (std::size_t i = 0; i < distance.size(); ++i) out.covered[i] = std::isfinite(distance[i]);
+  out.ran = renderer.report().ran;
+  return out;
+}
+
+bool Ran(const Render& render, const char* pass) {
+  return std::find(render.ran.begin(), render.ran.end(), pass) != render.ran.end();
+}
+
+// True when a 4-neighbour of (i, j) inside the image lies on the other side of the coverage.
+bool OnSilhouette(const std::vector<bool>& covered, int width, int height, int i, int j) {
+  const bool own = covered[static_cast<std::size_t>(j) * width + i];
+  const int di[4] = {1, -1, 0, 0};
+  const int dj[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
+    const int x = i + di[k];
+    const int y = j + dj[k];
+    if (x < 0 || y < 0 || x >= width || y >= height) continue;
+    if (covered[static_cast<std::size_t>(y) * width + x] != own) return true;
+  }
+  return false;
+}
+
+double Luminance(const std::vector<float>& rgba, std::size_t pixel) {
+  return 0.2126 * rgba[4 * pixel] + 0.7152 * rgba[4 * pixel + 1] + 0.0722 * rgba[4 * pixel + 2];
+}
+
+bool SamePixel(const std::vector<float>& a, const std::vector<float>& b, std::size_t pixel) {
+  for (int c = 0; c < 4; ++c) {
+    if (a[4 * pixel + c] != b[4 * pixel + c]) return false;
+  }
+  return true;
+}
+
+// A low camera (0.2 km) among 2.5 km hills, the sun behind it (no disk in view): snowy ridges against the
+// sky, a bright skyline over a bright sky and darker near slopes.
+core::Scene RidgeScene() {
+  core::Scene scene;
+  scene.camera.position_km = {3.0, 0.2, 2.0};
+  scene.camera.yaw_deg = 40.0;
+  scene.camera.pitch_deg = 3.0;
+  scene.camera.fov_y_deg = 30.0;
+  scene.sun.azimuth_deg = 220.0;
+  scene.sun.elevation_deg = 20.0;
+  scene.terrain.max_height_km = 2.5;
+  return scene;
+}
+
+// With the terrain enabled but wholly out of view (the camera looks up, the sun disk in view) the pass
+// runs and finds no silhouette: the smooth sky, its gradient and the disk's anti-aliased edge come out
+// bit-identical to the unfiltered image. Without terrain the pass does not run at all.
+TEST_F(GlTest, AntialiasLeavesASkyWithoutASilhouetteUnchanged) {
+  core::Scene scene;
+  scene.camera.pitch_deg = 45.0;
+  scene.sun.elevation_deg = 40.0;
+  scene.sun.azimuth_deg = scene.camera.yaw_deg;
+  const Render on = RenderScene(scene, true, 96, 54);
+  const Render off = RenderScene(scene, false, 96, 54);
+  EXPECT_TRUE(Ran(on, kAntialiasPass));
+  EXPECT_FALSE(Ran(off, kAntialiasPass));
+  EXPECT_EQ(std::count(on.covered.begin(), on.covered.end(), true), 0);
+  EXPECT_EQ(on.rgba, off.rgba);
+  scene.terrain.enabled = false;
+  EXPECT_FALSE(Ran(RenderScene(scene, true, 16, 8), kAntialiasPass));
+}
+
+// Quality against a 4x4 supersampled render of the same view (box-downsampled in linear radiance; the
+// terrain's mesh does not depend on the image size). On the silhouette pixels of the 1x image each pixel's
+// error is |L - L_ref| over the reference's luminance range in its 3 x 3 neighbourhood (the edge's
+// contrast, 0: exact, 1: off by the whole step). Away from the silhouette the filtered image equals the
+// unfiltered one bit for bit. Measured (160 x 90, llvmpipe): see the printout; held below.
+TEST_F(GlTest, AntialiasMovesTheSilhouetteTowardASupersampledRender) {
+  constexpr int kW = 160;
+  constexpr int kH = 90;
+  constexpr int kS = 4;
+  const core::Scene scene = RidgeScene();
+  const Render off = RenderScene(scene, false, kW, kH);
+  const Render on = RenderScene(scene, true, kW, kH);
+  const Render fine = RenderScene(scene, false, kW * kS, kH * kS);
+  ASSERT_TRUE(Ran(on, kAntialiasPass));
+  ASSERT_EQ(on.covered, off.covered);
+  std::vector<float> reference(static_cast<std::size_t>(kW) * kH * 4, 0.0f);
+  for (int j = 0; j < kH * kS; ++j) {
+    for (int i = 0; i < kW * kS; ++i) {
+      const std::size_t from = (static_cast<std::size_t>(j) * kW * kS + i) * 4;
+      const std::size_t to = (static_cast<std::size_t>(j / kS) * kW + i / kS) * 4;
+      for (int c = 0; c < 4; ++c) reference[to + c] += fine.rgba[from + c] / (kS * kS);
+    }
+  }
+  int silhouette = 0;
+  int changed = 0;
+  int changed_away = 0;
+  int reference_blended = 0;
+  double error_off = 0.0;
+  double error_on = 0.0;
+  std::vector<double> errors_off;
+  std::vector<double> errors_on;
+  for (int j = 0; j < kH; ++j) {
+    for (int i = 0; i < kW; ++i) {
+      const std::size_t p = static_cast<std::size_t>(j) * kW + i;
+      const bool edge = OnSilhouette(off.covered, kW, kH, i, j);
+      const bool same = SamePixel(on.rgba, off.rgba, p);
+      if (!edge) {
+        changed_away += same ? 0 : 1;
+        continue;
+      }
+      ++silhouette;
+      changed += same ? 0 : 1;
+      double low = 1e30;
+      double high = 0.0;
+      for (int y = std::max(0, j - 1); y <= std::min(kH - 1, j + 1); ++y) {
+        for (int x = std::max(0, i - 1); x <= std::min(kW - 1, i + 1); ++x) {
+          const double l = Luminance(reference, static_cast<std::size_t>(y) * kW + x);
+          low = std::min(low, l);
+          high = std::max(high, l);
+        }
+      }
+      const double contrast = std::max(high - low, 1e-30);
+      const double l_ref = Luminance(reference, p);
+      reference_blended += (l_ref - low > 0.05 * contrast && high - l_ref > 0.05 * contrast) ? 1 : 0;
+      errors_off.push_back(std::abs(Luminance(off.rgba, p) - l_ref) / contrast);
+      errors_on.push_back(std::abs(Luminance(on.rgba, p) - l_ref) / contrast);
+      error_off += errors_off.back();
+      error_on += errors_on.back();
+    }
+  }
+  ASSERT_GT(silhouette, 100);
+  error_off /= silhouette;
+  error_on /= silhouette;
+  std::sort(errors_off.begin(), errors_off.end());
+  std::sort(errors_on.begin(), errors_on.end());
+  const auto p90 = [](const std::vector<double>& v) { return v[static_cast<std::size_t>(0.9 * (v.size() - 1))]; };
+  std::printf(
+      "silhouette pixels %d: blended by the filter %d (%.0f%%), intermediate in the 4x4 reference %d (%.0f%%); "
+      "error / edge contrast: mean %.3f -> %.3f, p90 %.3f -> %.3f; changed away from the silhouette %d\n",
+      silhouette, changed, 100.0 * changed / silhouette, reference_blended, 100.0 * reference_blended / silhouette,
+      error_off, error_on, p90(errors_off), p90(errors_on), changed_away);
+  EXPECT_EQ(changed_away, 0);
+  EXPECT_GT(changed, silhouette / 3);
+  EXPECT_LT(error_on, 0.7 * error_off);
+}
+
+// The sun's disk (radiance ~1e4 of the sky's ~0.1) half behind the skyline: the filter mixes it into its
+// terrain neighbours, and every pixel stays finite and non-negative.
+TEST_F(GlTest, AntialiasKeepsEveryPixelFiniteWithTheSunOnTheSkyline) {
+  core::Scene scene = RidgeScene();
+  scene.sun.azimuth_deg = scene.camera.yaw_deg;
+  scene.sun.elevation_deg = 1.0;
+  scene.sun.angular_radius_deg = 2.0;
+  const Render on = RenderScene(scene, true, 160, 90);
+  ASSERT_TRUE(Ran(on, kAntialiasPass));
+  EXPECT_TRUE(std::all_of(on.rgba.begin(), on.rgba.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; }));
+}
+
+}  // namespace
+}  // namespace sky::render
