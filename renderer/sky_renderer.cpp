@@ -77,7 +77,8 @@ const std::vector<PassSpec>& PassTable() {
        {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut", "sky_irradiance_lut"}, {},
        RunsWhen::kEveryFrame, {}},
       // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
-      {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl", {"hdr_unfiltered", "terrain_distance"}, {},
+      {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl",
+       {"hdr_unfiltered", "terrain_distance", "terrain_coverage"}, {},
        RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -89,10 +90,10 @@ const std::vector<PassSpec>& PassTable() {
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
 // distance, then the antialias pass's copy of the HDR image.
-constexpr std::array<const char*, 9> kSamplerUnits = {
+constexpr std::array<const char*, 10> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
-    "hdr_unfiltered"};
+    "hdr_unfiltered",   "terrain_coverage"};
 
 const PassSpec& Pass(std::string_view name) {
   for (const PassSpec& pass : PassTable()) {
@@ -233,7 +234,17 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap, ViewMode view) {
   return key;
 }
 
-gl::ProgramKey AntialiasProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}}; }
+gl::ProgramKey AntialiasProgramKey(bool coverage) {
+  gl::ProgramKey key{{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}};
+  if (coverage) key.defines["COVERAGE"] = "";
+  return key;
+}
+
+// The multisampled variant's coverage draw: the terrain's vertex stage, a constant fragment.
+gl::ProgramKey TerrainCoverageProgramKey(gl::ProgramKey terrain) {
+  terrain.fragment = {"terrain_coverage.frag.glsl"};
+  return terrain;
+}
 
 gl::ProgramKey ExposureProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kExposurePass).fragment}, {}}; }
 
@@ -392,6 +403,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
         if (sampler == "hdr_image") return &hdr_;
         if (sampler == "terrain_distance") return &terrain_distance_;
         if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
+        if (sampler == "terrain_coverage") return &coverage_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = PassTable()[k].writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
@@ -553,7 +565,10 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       auto_exposure || display_options_.measure ? &programs_.Get(ExposureProgramKey()) : nullptr;
   const gl::Program* terrain_program = nullptr;
   // The silhouette filter: only where terrain is drawn.
-  const gl::Program* antialias = terrain && scene.render.antialias ? &programs_.Get(AntialiasProgramKey()) : nullptr;
+  const int coverage_samples = overrides_.antialias_coverage_samples;
+  const gl::Program* antialias =
+      terrain && scene.render.antialias ? &programs_.Get(AntialiasProgramKey(coverage_samples > 0)) : nullptr;
+  const gl::Program* terrain_coverage = nullptr;
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
   // the volume), and with the LUT method the volume and the mask that separates the two.
   const gl::Program* composite_march = nullptr;
@@ -567,6 +582,9 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     if (lut) {
       composite_volume = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume));
       composite_far_mask = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask));
+    }
+    if (antialias != nullptr && coverage_samples > 0) {
+      terrain_coverage = &programs_.Get(TerrainCoverageProgramKey(*terrain_key));
     }
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km,
                          TerrainViewOf(scene, params, !overrides_.no_terrain_culling));
@@ -683,6 +701,31 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     // The silhouette pixels mixed with their neighbour across the edge (antialias.frag.glsl), read from a
     // copy of the image; the pass discards every other pixel, which keeps its value.
     const auto scope = timer_.Measure(kAntialiasPass);
+    if (terrain_coverage != nullptr) {
+      if (!coverage_ || coverage_.width() != width || coverage_.height() != height ||
+          coverage_samples_.internal_format() == 0) {
+        coverage_samples_ =
+            gl::Renderbuffer::Create("terrain coverage samples", GL_R32F, width, height, coverage_samples);
+        coverage_samples_target_ = gl::Framebuffer::Create("terrain coverage samples target");
+        coverage_samples_target_.AttachRenderbuffer(GL_COLOR_ATTACHMENT0, coverage_samples_);
+        coverage_samples_target_.CheckComplete();
+        coverage_ = gl::Texture::Create2D("terrain coverage", width, height, gl::TextureFormat::kR32F);
+        coverage_.SetFilter(GL_NEAREST);
+        coverage_target_ = gl::Framebuffer::Create("terrain coverage target");
+        coverage_target_.AttachColor(0, coverage_);
+        coverage_target_.CheckComplete();
+      }
+      coverage_samples_target_.Bind();
+      const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+      glClearBufferfv(GL_COLOR, 0, zero);
+      terrain_coverage->Use();
+      gl::BindUniformBlock(*terrain_coverage, "SkyParams", kSkyParamsBinding, params_);
+      terrain_mesh_.Draw();
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, coverage_samples_target_.id());
+      glReadBuffer(GL_COLOR_ATTACHMENT0);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, coverage_target_.id());
+      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_target_.id());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, hdr_unfiltered_target_.id());

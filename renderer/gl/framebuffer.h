@@ -14,7 +14,9 @@ class Renderbuffer {
  public:
   Renderbuffer() noexcept = default;
   // internal_format: GL_DEPTH_COMPONENT24, GL_DEPTH24_STENCIL8, GL_RGBA16F, ...
-  static Renderbuffer Create(std::string_view label, GLenum internal_format, int width, int height);
+  // samples > 0: a multisampled renderbuffer of that many samples.
+  static Renderbuffer Create(std::string_view label, GLenum internal_format, int width, int height,
+                             int samples = 0);
 
   GLuint id() const noexcept { return handle_.id(); }
   explicit operator bool() const noexcept { return static_cast<bool>(handle_); }

@@ -18,6 +18,9 @@
 // image's values are at most 1e30).
 uniform sampler2D hdr_unfiltered;    // the HDR image before the filter (a copy)
 uniform sampler2D terrain_distance;  // > 0 where the terrain covers the pixel
+#if defined(COVERAGE)
+uniform sampler2D terrain_coverage;  // the fraction of the pixel's samples the terrain covers
+#endif
 
 out vec4 frag_color;
 
@@ -43,6 +46,28 @@ void main() {
   float e = Covered(p + ivec2(1, 0));
   float w = Covered(p + ivec2(-1, 0));
   if (n == m && s == m && e == m && w == m) discard;
+#if defined(COVERAGE)
+  // The multisampled variant: the pixel is the mix of the terrain's and the sky's radiance by the covered
+  // fraction of its samples, each side's radiance its own where the pixel's centre is on that side, else the
+  // mean of its 4-neighbours on that side (there is one: the pixel is on the silhouette).
+  float coverage = texelFetch(terrain_coverage, p, 0).r;
+  vec3 other = vec3(0.0);
+  float count = 0.0;
+  ivec2 offsets[4] = ivec2[4](ivec2(0, 1), ivec2(0, -1), ivec2(1, 0), ivec2(-1, 0));
+  float sides[4] = float[4](n, s, e, w);
+  for (int k = 0; k < 4; ++k) {
+    if (sides[k] != m) {
+      other += texelFetch(hdr_unfiltered, clamp(p + offsets[k], ivec2(0), image_max), 0).rgb;
+      count += 1.0;
+    }
+  }
+  other /= count;
+  vec3 own_radiance = texelFetch(hdr_unfiltered, p, 0).rgb;
+  vec3 terrain = m > 0.5 ? own_radiance : other;
+  vec3 sky = m > 0.5 ? other : own_radiance;
+  frag_color = vec4(mix(sky, terrain, clamp(coverage, 0.0, 1.0)), 1.0);
+  return;
+#endif
   float ne = Covered(p + ivec2(1, 1));
   float nw = Covered(p + ivec2(-1, 1));
   float se = Covered(p + ivec2(1, -1));
