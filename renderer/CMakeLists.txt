@@ -4,6 +4,7 @@ add_library(sky_renderer
   expected_radiance.cpp
   render_size.cpp
   sampler_binding.cpp
+  silhouette_band.cpp
   sky_params.cpp
   sky_renderer.cpp
   terrain_mesh_buffers.cpp

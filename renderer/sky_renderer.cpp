@@ -17,6 +17,7 @@
 #include "renderer/gl/readback.h"
 #include "renderer/render_size.h"
 #include "renderer/sampler_binding.h"
+#include "renderer/silhouette_band.h"
 
 namespace sky::render {
 namespace {
@@ -78,7 +79,7 @@ const std::vector<PassSpec>& PassTable() {
        RunsWhen::kEveryFrame, {}},
       // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
       {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl",
-       {"hdr_unfiltered", "terrain_distance", "terrain_coverage"}, {},
+       {"hdr_unfiltered", "terrain_distance"}, {},
        RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -90,10 +91,10 @@ const std::vector<PassSpec>& PassTable() {
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
 // distance, then the antialias pass's copy of the HDR image.
-constexpr std::array<const char*, 10> kSamplerUnits = {
+constexpr std::array<const char*, 9> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
-    "hdr_unfiltered",   "terrain_coverage"};
+    "hdr_unfiltered"};
 
 const PassSpec& Pass(std::string_view name) {
   for (const PassSpec& pass : PassTable()) {
@@ -234,17 +235,7 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap, ViewMode view) {
   return key;
 }
 
-gl::ProgramKey AntialiasProgramKey(bool coverage) {
-  gl::ProgramKey key{{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}};
-  if (coverage) key.defines["COVERAGE"] = "";
-  return key;
-}
-
-// The multisampled variant's coverage draw: the terrain's vertex stage, a constant fragment.
-gl::ProgramKey TerrainCoverageProgramKey(gl::ProgramKey terrain) {
-  terrain.fragment = {"terrain_coverage.frag.glsl"};
-  return terrain;
-}
+gl::ProgramKey AntialiasProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}}; }
 
 gl::ProgramKey ExposureProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kExposurePass).fragment}, {}}; }
 
@@ -403,7 +394,6 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
         if (sampler == "hdr_image") return &hdr_;
         if (sampler == "terrain_distance") return &terrain_distance_;
         if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
-        if (sampler == "terrain_coverage") return &coverage_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = PassTable()[k].writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
@@ -565,10 +555,11 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       auto_exposure || display_options_.measure ? &programs_.Get(ExposureProgramKey()) : nullptr;
   const gl::Program* terrain_program = nullptr;
   // The silhouette filter: only where terrain is drawn.
-  const int coverage_samples = overrides_.antialias_coverage_samples;
-  const gl::Program* antialias =
-      terrain && scene.render.antialias ? &programs_.Get(AntialiasProgramKey(coverage_samples > 0)) : nullptr;
-  const gl::Program* terrain_coverage = nullptr;
+  // The silhouette filter: only where terrain is drawn, on the rows where its silhouette can meet the sky.
+  const RowBand silhouette_rows = !terrain || !scene.render.antialias ? RowBand{}
+                                  : overrides_.antialias_every_row  ? RowBand{0, height - 1}
+                                                                    : SilhouetteRows(scene, params, height);
+  const gl::Program* antialias = silhouette_rows.empty() ? nullptr : &programs_.Get(AntialiasProgramKey());
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
   // the volume), and with the LUT method the volume and the mask that separates the two.
   const gl::Program* composite_march = nullptr;
@@ -582,9 +573,6 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     if (lut) {
       composite_volume = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume));
       composite_far_mask = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask));
-    }
-    if (antialias != nullptr && coverage_samples > 0) {
-      terrain_coverage = &programs_.Get(TerrainCoverageProgramKey(*terrain_key));
     }
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km,
                          TerrainViewOf(scene, params, !overrides_.no_terrain_culling));
@@ -699,41 +687,22 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   glDisable(GL_STENCIL_TEST);
   if (antialias != nullptr) {
     // The silhouette pixels mixed with their neighbour across the edge (antialias.frag.glsl), read from a
-    // copy of the image; the pass discards every other pixel, which keeps its value.
+    // copy of the image; the pass discards every other pixel, which keeps its value. Both the copy and the
+    // draw cover only the rows where the silhouette can lie (its neighbours across the edge included).
     const auto scope = timer_.Measure(kAntialiasPass);
-    if (terrain_coverage != nullptr) {
-      if (!coverage_ || coverage_.width() != width || coverage_.height() != height ||
-          coverage_samples_.internal_format() == 0) {
-        coverage_samples_ =
-            gl::Renderbuffer::Create("terrain coverage samples", GL_R32F, width, height, coverage_samples);
-        coverage_samples_target_ = gl::Framebuffer::Create("terrain coverage samples target");
-        coverage_samples_target_.AttachRenderbuffer(GL_COLOR_ATTACHMENT0, coverage_samples_);
-        coverage_samples_target_.CheckComplete();
-        coverage_ = gl::Texture::Create2D("terrain coverage", width, height, gl::TextureFormat::kR32F);
-        coverage_.SetFilter(GL_NEAREST);
-        coverage_target_ = gl::Framebuffer::Create("terrain coverage target");
-        coverage_target_.AttachColor(0, coverage_);
-        coverage_target_.CheckComplete();
-      }
-      coverage_samples_target_.Bind();
-      const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-      glClearBufferfv(GL_COLOR, 0, zero);
-      terrain_coverage->Use();
-      gl::BindUniformBlock(*terrain_coverage, "SkyParams", kSkyParamsBinding, params_);
-      terrain_mesh_.Draw();
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, coverage_samples_target_.id());
-      glReadBuffer(GL_COLOR_ATTACHMENT0);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, coverage_target_.id());
-      glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+    const int rows = silhouette_rows.hi - silhouette_rows.lo + 1;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_target_.id());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, hdr_unfiltered_target_.id());
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, silhouette_rows.lo, width, silhouette_rows.hi + 1, 0, silhouette_rows.lo, width,
+                      silhouette_rows.hi + 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     hdr_target_.Bind();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, silhouette_rows.lo, width, rows);
     antialias->Use();
     BindSamplers(*antialias, kAntialiasPass);
     gl::DrawFullscreenTriangle(empty_);
+    glDisable(GL_SCISSOR_TEST);
     report_.ran.emplace_back(kAntialiasPass);
   } else {
     report_.skipped.emplace_back(kAntialiasPass);

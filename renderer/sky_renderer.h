@@ -144,8 +144,7 @@ struct RendererOverrides {
   bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
   bool no_terrain_culling = false;  // select terrain nodes by distance alone, in view or not
   int ground_bounce_rounds = kGroundBounceRounds;  // interreflection rounds (measurements of 0, 1, 2, ...)
-  // render.antialias: 0 the morphological filter; N > 0 the terrain's coverage from an N-sample draw instead
-  int antialias_coverage_samples = 0;
+  bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
 };
 
 class SkyRenderer {
@@ -259,10 +258,6 @@ class SkyRenderer {
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
   gl::Texture hdr_unfiltered_;       // antialias: a copy of hdr_ before the filter
   gl::Framebuffer hdr_unfiltered_target_;
-  gl::Renderbuffer coverage_samples_;  // antialias with coverage samples: the multisampled coverage
-  gl::Framebuffer coverage_samples_target_;
-  gl::Texture coverage_;  // ... resolved: the fraction of each pixel the terrain covers
-  gl::Framebuffer coverage_target_;
   gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
   gl::Texture display_;

@@ -16,8 +16,7 @@ auto BindDrawScoped(GLuint id) {
 
 }  // namespace
 
-Renderbuffer Renderbuffer::Create(std::string_view label, GLenum internal_format, int width, int height,
-                                  int samples) {
+Renderbuffer Renderbuffer::Create(std::string_view label, GLenum internal_format, int width, int height) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("renderbuffer '" + std::string(label) + "': size " + std::to_string(width) +
                                 "x" + std::to_string(height) + " is not positive");
@@ -32,11 +31,7 @@ Renderbuffer Renderbuffer::Create(std::string_view label, GLenum internal_format
   {
     const ScopedBinding bound(GL_RENDERBUFFER_BINDING, id,
                               [](GLuint name) { glBindRenderbuffer(GL_RENDERBUFFER, name); });
-    if (samples > 0) {
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, internal_format, width, height);
-    } else {
-      glRenderbufferStorage(GL_RENDERBUFFER, internal_format, width, height);
-    }
+    glRenderbufferStorage(GL_RENDERBUFFER, internal_format, width, height);
   }
   LabelObject(GL_RENDERBUFFER, id, label);
   return renderbuffer;

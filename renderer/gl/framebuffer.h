@@ -14,9 +14,7 @@ class Renderbuffer {
  public:
   Renderbuffer() noexcept = default;
   // internal_format: GL_DEPTH_COMPONENT24, GL_DEPTH24_STENCIL8, GL_RGBA16F, ...
-  // samples > 0: a multisampled renderbuffer of that many samples.
-  static Renderbuffer Create(std::string_view label, GLenum internal_format, int width, int height,
-                             int samples = 0);
+  static Renderbuffer Create(std::string_view label, GLenum internal_format, int width, int height);
 
   GLuint id() const noexcept { return handle_.id(); }
   explicit operator bool() const noexcept { return static_cast<bool>(handle_); }

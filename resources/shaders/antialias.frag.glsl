@@ -9,18 +9,17 @@
 //   2. Search along the edge, both ways, up to kSearch pixels, for where the run of the edge ends: our side
 //      flips (the edge steps toward our pixel: half a pixel into our row) or the far side flips (it steps
 //      away: half a pixel into the neighbour's row).
-//   3. The edge line (MLAA's shapes): through the steps' midpoints and, with both ends found, height 0 at
-//      the run's centre (a Z or a U); with one end found, height 0 at the search's limit (an L); with none
-//      a straight edge, no change.
+//   3. The edge line (MLAA's shapes): through the steps' midpoints and height 0 at the run's centre (a Z or
+//      a U); with one end found, the centre between it and the search's limit, flat beyond (an L: running
+//      the line on to the limit instead smeared the pixels next to an isolated one-pixel bump over 16 pixels,
+//      and measured worse against the supersampled renders, antialias_test.cpp); with none, a straight
+//      edge: no change.
 //   4. The neighbour's share of our pixel: the mean over 4 points across the pixel's width of the line's
 //      depth into our pixel, in [0, 1/2].
 // Mixing finite, non-negative radiances with a weight in [0, 1/2] keeps every pixel finite and >= 0 (the
 // image's values are at most 1e30).
 uniform sampler2D hdr_unfiltered;    // the HDR image before the filter (a copy)
 uniform sampler2D terrain_distance;  // > 0 where the terrain covers the pixel
-#if defined(COVERAGE)
-uniform sampler2D terrain_coverage;  // the fraction of the pixel's samples the terrain covers
-#endif
 
 out vec4 frag_color;
 
@@ -46,28 +45,6 @@ void main() {
   float e = Covered(p + ivec2(1, 0));
   float w = Covered(p + ivec2(-1, 0));
   if (n == m && s == m && e == m && w == m) discard;
-#if defined(COVERAGE)
-  // The multisampled variant: the pixel is the mix of the terrain's and the sky's radiance by the covered
-  // fraction of its samples, each side's radiance its own where the pixel's centre is on that side, else the
-  // mean of its 4-neighbours on that side (there is one: the pixel is on the silhouette).
-  float coverage = texelFetch(terrain_coverage, p, 0).r;
-  vec3 other = vec3(0.0);
-  float count = 0.0;
-  ivec2 offsets[4] = ivec2[4](ivec2(0, 1), ivec2(0, -1), ivec2(1, 0), ivec2(-1, 0));
-  float sides[4] = float[4](n, s, e, w);
-  for (int k = 0; k < 4; ++k) {
-    if (sides[k] != m) {
-      other += texelFetch(hdr_unfiltered, clamp(p + offsets[k], ivec2(0), image_max), 0).rgb;
-      count += 1.0;
-    }
-  }
-  other /= count;
-  vec3 own_radiance = texelFetch(hdr_unfiltered, p, 0).rgb;
-  vec3 terrain = m > 0.5 ? own_radiance : other;
-  vec3 sky = m > 0.5 ? other : own_radiance;
-  frag_color = vec4(mix(sky, terrain, clamp(coverage, 0.0, 1.0)), 1.0);
-  return;
-#endif
   float ne = Covered(p + ivec2(1, 1));
   float nw = Covered(p + ivec2(-1, 1));
   float se = Covered(p + ivec2(1, -1));
@@ -106,10 +83,11 @@ void main() {
   bool found_right = end_height[0] != 0.0;
   bool found_left = end_height[1] != 0.0;
   if (!found_right && !found_left) discard;  // a straight edge: the pixel is wholly on its side
-  // 3. The line: the run's boundaries at x_right = d+ - 1/2, x_left = -(d- - 1/2).
+  // 3. The line: the run's boundaries at x_right = d+ - 1/2, x_left = -(d- - 1/2) (an end not found: at the
+  // search's limit, height 0).
   float x_right = end_distance[0] - 0.5;
   float x_left = -(end_distance[1] - 0.5);
-  float x_center = found_right && found_left ? 0.5 * (x_left + x_right) : (found_right ? x_left : x_right);
+  float x_center = 0.5 * (x_left + x_right);
   // 4. The neighbour's share: the line's depth into our pixel (negative heights), at 4 points across it.
   float share = 0.0;
   for (int i = 0; i < 4; ++i) {

@@ -10,7 +10,13 @@
 #include <cstdio>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
+#include "presets/builtin_presets.h"
+#include "renderer/core/geometry.h"
 #include "renderer/core/scene.h"
+#include "renderer/silhouette_band.h"
+#include "renderer/sky_params.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 
@@ -25,11 +31,11 @@ struct Render {
   std::vector<std::string> ran;
 };
 
-Render RenderScene(core::Scene scene, bool antialias, int width, int height, int coverage_samples = 0) {
+Render RenderScene(core::Scene scene, bool antialias, int width, int height, bool every_row = false) {
   scene.render.antialias = antialias;
   SkyRenderer renderer;
   RendererOverrides overrides;
-  overrides.antialias_coverage_samples = coverage_samples;
+  overrides.antialias_every_row = every_row;
   renderer.set_overrides(overrides);
   renderer.Render(scene, width, height, Projection::kPerspective);
   Render out;
@@ -70,6 +76,13 @@ bool SamePixel(const std::vector<float>& a, const std::vector<float>& b, std::si
   return true;
 }
 
+// A built-in preset as shipped (its terrain on).
+core::Scene Preset(const char* name) {
+  const presets::LoadResult loaded = presets::LoadBuiltinPreset(name);
+  EXPECT_TRUE(loaded.Ok()) << name;
+  return loaded.Ok() ? loaded.preset->scene : core::Scene{};
+}
+
 // A low camera (0.3 km) looking across the default hills, the sun behind it: a gentle skyline.
 core::Scene HillsScene() {
   core::Scene scene;
@@ -96,17 +109,19 @@ core::Scene RidgeScene() {
   return scene;
 }
 
-// With the terrain enabled but wholly out of view (the camera looks up, the sun disk in view) the pass
-// runs and finds no silhouette: the smooth sky, its gradient and the disk's anti-aliased edge come out
-// bit-identical to the unfiltered image. Without terrain the pass does not run at all.
+// With the terrain enabled but wholly out of view (the camera looks up, the sun disk in view) and the
+// filter forced over every row, it finds no silhouette: the smooth sky, its gradient and the disk's
+// anti-aliased edge come out bit-identical to the unfiltered image. Without the override the pass does not
+// run there (no row can hold the silhouette), nor without terrain.
 TEST_F(GlTest, AntialiasLeavesASkyWithoutASilhouetteUnchanged) {
   core::Scene scene;
   scene.camera.pitch_deg = 45.0;
   scene.sun.elevation_deg = 40.0;
   scene.sun.azimuth_deg = scene.camera.yaw_deg;
-  const Render on = RenderScene(scene, true, 96, 54);
+  const Render on = RenderScene(scene, true, 96, 54, true);
   const Render off = RenderScene(scene, false, 96, 54);
   EXPECT_TRUE(Ran(on, kAntialiasPass));
+  EXPECT_FALSE(Ran(RenderScene(scene, true, 96, 54), kAntialiasPass));
   EXPECT_FALSE(Ran(off, kAntialiasPass));
   EXPECT_EQ(std::count(on.covered.begin(), on.covered.end(), true), 0);
   EXPECT_EQ(on.rgba, off.rgba);
@@ -118,14 +133,19 @@ TEST_F(GlTest, AntialiasLeavesASkyWithoutASilhouetteUnchanged) {
 // terrain's mesh does not depend on the image size). On the silhouette pixels of the 1x image each pixel's
 // error is |L - L_ref| over the reference's luminance range in its 3 x 3 neighbourhood (the edge's
 // contrast, 0: exact, 1: off by the whole step). Away from the silhouette the filtered image equals the
-// unfiltered one bit for bit. Measured (160 x 90, llvmpipe): see the printout; held below.
+// unfiltered one bit for bit. Measured (160 x 90, llvmpipe), mean error unfiltered -> filtered: hills 0.133
+// -> 0.073, 2.5 km ridges 0.184 -> 0.165, red-dwarf 0.109 -> 0.060, mars 0.075 -> 0.076 (a level horizon
+// with one-pixel bumps: 97 % of its silhouette pixels are partly covered in the reference, which the
+// coverage at pixel centres cannot tell), earth-orbit 0.045 -> 0.087 (worse: the limb's glow changes
+// steeply within the sky pixel next to the planet, so its centre is not the sky that the edge pixel holds).
+// Each held at its ratio plus a margin.
 void ExpectTheSilhouetteMovesTowardASupersampledRender(const char* name, const core::Scene& scene,
-                                                        int coverage_samples, double max_ratio) {
+                                                        double max_ratio) {
   constexpr int kW = 160;
   constexpr int kH = 90;
   constexpr int kS = 4;
   const Render off = RenderScene(scene, false, kW, kH);
-  const Render on = RenderScene(scene, true, kW, kH, coverage_samples);
+  const Render on = RenderScene(scene, true, kW, kH);
   const Render fine = RenderScene(scene, false, kW * kS, kH * kS);
   ASSERT_TRUE(Ran(on, kAntialiasPass));
   ASSERT_EQ(on.covered, off.covered);
@@ -181,9 +201,9 @@ void ExpectTheSilhouetteMovesTowardASupersampledRender(const char* name, const c
   std::sort(errors_on.begin(), errors_on.end());
   const auto p90 = [](const std::vector<double>& v) { return v[static_cast<std::size_t>(0.9 * (v.size() - 1))]; };
   std::printf(
-      "%s, coverage samples %d: silhouette pixels %d: blended by the filter %d (%.0f%%), intermediate in the 4x4 reference %d (%.0f%%); "
+      "%s: silhouette pixels %d: blended by the filter %d (%.0f%%), intermediate in the 4x4 reference %d (%.0f%%); "
       "error / edge contrast: mean %.3f -> %.3f, p90 %.3f -> %.3f; changed away from the silhouette %d\n",
-      name, coverage_samples, silhouette, changed, 100.0 * changed / silhouette, reference_blended, 100.0 * reference_blended / silhouette,
+      name, silhouette, changed, 100.0 * changed / silhouette, reference_blended, 100.0 * reference_blended / silhouette,
       error_off, error_on, p90(errors_off), p90(errors_on), changed_away);
   EXPECT_EQ(changed_away, 0);
   EXPECT_GT(changed, silhouette / 3);
@@ -191,10 +211,82 @@ void ExpectTheSilhouetteMovesTowardASupersampledRender(const char* name, const c
 }
 
 TEST_F(GlTest, AntialiasMovesTheSilhouetteTowardASupersampledRender) {
-  ExpectTheSilhouetteMovesTowardASupersampledRender("hills", HillsScene(), 0, 0.7);
-  ExpectTheSilhouetteMovesTowardASupersampledRender("ridges", RidgeScene(), 0, 0.95);
-  ExpectTheSilhouetteMovesTowardASupersampledRender("hills", HillsScene(), 4, 0.7);
-  ExpectTheSilhouetteMovesTowardASupersampledRender("ridges", RidgeScene(), 4, 0.95);
+  ExpectTheSilhouetteMovesTowardASupersampledRender("hills", HillsScene(), 0.65);
+  ExpectTheSilhouetteMovesTowardASupersampledRender("ridges", RidgeScene(), 0.95);
+  ExpectTheSilhouetteMovesTowardASupersampledRender("red-dwarf", Preset("red-dwarf"), 0.65);
+  ExpectTheSilhouetteMovesTowardASupersampledRender("mars", Preset("mars"), 1.1);
+  ExpectTheSilhouetteMovesTowardASupersampledRender("earth-orbit", Preset("earth-orbit"), 2.2);
+}
+
+// The filter runs only on the rows SilhouetteRows bounds (renderer/silhouette_band.h): every pair of a sky
+// pixel (its ray misses the planet's sphere, in double) and a terrain pixel next to it lies inside them, from
+// the ground to orbit, looking up, down and level, and with the camera below the hill tops (band to the top).
+TEST_F(GlTest, TheSilhouetteRowsHoldEverySkyTerrainEdge) {
+  constexpr int kW = 96;
+  constexpr int kH = 54;
+  struct View {
+    const char* name;
+    glm::dvec3 position_km;
+    double pitch_deg;
+    double max_height_km;
+  };
+  const View views[] = {{"default", {0.0, 1.5, 0.0}, 5.0, 1.2},    {"up", {0.0, 1.5, 0.0}, 25.0, 1.2},
+                        {"down", {0.0, 1.5, 0.0}, -20.0, 1.2},     {"ridges", {3.0, 0.2, 2.0}, 3.0, 2.5},
+                        {"high", {0.0, 30.0, 0.0}, -10.0, 1.2},    {"orbit", {0.0, 400.0, 0.0}, -15.0, 1.2}};
+  for (const View& view : views) {
+    core::Scene scene;
+    scene.camera.position_km = view.position_km;
+    scene.camera.pitch_deg = view.pitch_deg;
+    scene.terrain.max_height_km = view.max_height_km;
+    const Render render = RenderScene(scene, false, kW, kH);
+    const SkyParams params = MakeSkyParams(scene, kW, kH, Projection::kPerspective);
+    const RowBand band = SilhouetteRows(scene, params, kH);
+    const double radius = scene.atmosphere.planet.radius_km;
+    const glm::dvec3 camera = RenderedCameraKm(scene) - core::PlanetCenter(radius);
+    const auto sky = [&](int i, int j) {
+      if (render.covered[static_cast<std::size_t>(j) * kW + i]) return false;
+      const glm::dvec3 d = PerspectiveDirection(scene.camera, i, j, kW, kH);
+      const double b = glm::dot(camera, d);
+      const double c = glm::dot(camera, camera) - radius * radius;
+      return b >= 0.0 || b * b - c < 0.0;  // the ray misses the sphere
+    };
+    int edges = 0;
+    int outside = 0;
+    for (int j = 0; j < kH; ++j) {
+      for (int i = 0; i < kW; ++i) {
+        if (!sky(i, j)) continue;
+        const int di[4] = {1, -1, 0, 0};
+        const int dj[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int x = i + di[k];
+          const int y = j + dj[k];
+          if (x < 0 || y < 0 || x >= kW || y >= kH || !render.covered[static_cast<std::size_t>(y) * kW + x]) continue;
+          ++edges;
+          for (const int row : {kH - 1 - j, kH - 1 - y}) outside += row < band.lo || row > band.hi ? 1 : 0;
+        }
+      }
+    }
+    // The filter on the band against the filter on every row: the same pixels inside the band; outside it
+    // only terrain against the planet's ground could differ (coarse triangles' chords below the sphere).
+    const Render banded = RenderScene(scene, true, kW, kH);
+    const Render every_row = RenderScene(scene, true, kW, kH, true);
+    int differ_inside = 0;
+    int differ_outside = 0;
+    for (int j = 0; j < kH; ++j) {
+      const int row = kH - 1 - j;
+      for (int i = 0; i < kW; ++i) {
+        const std::size_t p = (static_cast<std::size_t>(j) * kW + i) * 4;
+        if (std::equal(banded.rgba.begin() + p, banded.rgba.begin() + p + 4, every_row.rgba.begin() + p)) continue;
+        ++(row < band.lo || row > band.hi ? differ_outside : differ_inside);
+      }
+    }
+    std::printf("%s: band rows %d-%d of %d, sky-terrain edges %d; the filter over every row differs %d pixels "
+                "inside the band, %d outside\n",
+                view.name, band.lo, band.hi, kH, edges, differ_inside, differ_outside);
+    EXPECT_EQ(outside, 0) << view.name;
+    EXPECT_EQ(differ_inside, 0) << view.name;
+    EXPECT_EQ(differ_outside, 0) << view.name;  // measured: none in these views
+  }
 }
 
 // The sun's disk (radiance ~1e4 of the sky's ~0.1) half behind the skyline: the filter mixes it into its

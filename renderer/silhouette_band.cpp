@@ -1,0 +1,54 @@
+#include "renderer/silhouette_band.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace sky::render {
+
+RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height) {
+  const glm::dvec3 from_center(params.camera_from_center_km);
+  const double r = glm::length(from_center);
+  const glm::dvec3 up = from_center / r;
+  const double radius = scene.atmosphere.planet.radius_km;
+  const double top = radius + std::max(scene.terrain.max_height_km, 0.0);
+  // sin of the elevations: the sphere's horizon (lowest sky) and the terrain ball's (highest terrain).
+  const auto horizon = [r](double sphere) { return -std::sqrt(std::max(0.0, 1.0 - (sphere / r) * (sphere / r))); };
+  const double sky_lowest = r > radius ? horizon(radius) : 0.0;
+  const double terrain_highest = r > top ? horizon(top) : 1.0;
+  const glm::dvec3 forward(params.camera_forward);
+  const glm::dvec3 right(params.camera_right);
+  const glm::dvec3 camera_up(params.camera_up);
+  const double b = glm::dot(right, up);
+  const double right2 = glm::dot(right, right);
+  RowBand band{height, -1};
+  for (int row = 0; row < height; ++row) {
+    // The row's directions forward + x right + y up, x in [-1, 1]: right is orthogonal to the rest, so
+    // sin(elevation) = (a + x b) / sqrt(|A|^2 + x^2 |right|^2), A = forward + y up, a = A . up.
+    const double y = 2.0 * (row + 0.5) / height - 1.0;
+    const glm::dvec3 a_vector = forward + y * camera_up;
+    const double a = glm::dot(a_vector, up);
+    const double a2 = glm::dot(a_vector, a_vector);
+    const auto sin_elevation = [&](double x) { return (a + x * b) / std::sqrt(a2 + x * x * right2); };
+    double low = std::min(sin_elevation(-1.0), sin_elevation(1.0));
+    double high = std::max(sin_elevation(-1.0), sin_elevation(1.0));
+    if (a != 0.0) {
+      const double x = b * a2 / (a * right2);  // where the derivative vanishes
+      if (std::abs(x) < 1.0) {
+        low = std::min(low, sin_elevation(x));
+        high = std::max(high, sin_elevation(x));
+      }
+    }
+    if (high >= sky_lowest && low <= terrain_highest) {
+      band.lo = std::min(band.lo, row);
+      band.hi = std::max(band.hi, row);
+    }
+  }
+  if (band.empty()) return band;
+  band.lo = std::max(band.lo - 2, 0);
+  band.hi = std::min(band.hi + 2, height - 1);
+  return band;
+}
+
+}  // namespace sky::render

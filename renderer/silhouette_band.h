@@ -1,0 +1,26 @@
+// The rows of a perspective image where the terrain's silhouette against the sky can lie: the silhouette
+// filter (render.antialias, resources/shaders/antialias.frag.glsl) runs only there.
+#pragma once
+
+#include "renderer/core/scene.h"
+#include "renderer/sky_params.h"
+
+namespace sky::render {
+
+// Image rows counted from the bottom (gl_FragCoord.y), inclusive; empty when lo > hi.
+struct RowBand {
+  int lo = 0;
+  int hi = -1;
+  bool empty() const noexcept { return lo > hi; }
+};
+
+// Sky is seen only above the planet sphere's horizon (the terrain covers the sphere and rises above it,
+// 0 <= h <= terrain.max_height_km, core/terrain.h): elevations above -acos(R / r) at the camera's radius r.
+// Terrain lies inside the sphere of radius R + max_height (a ball: its triangles too), so a camera above it
+// sees the terrain only below that sphere's horizon, -acos((R + H) / r); a camera below it anywhere. A row
+// belongs to the band when its range of elevations (exact along the row, from its two ends and the extremum
+// between them) meets [sky's lowest, terrain's highest], plus 2 rows each side: the silhouette pixel's
+// neighbour across the edge, and rounding. `params` is the frame's (its camera basis and position).
+RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height);
+
+}  // namespace sky::render
