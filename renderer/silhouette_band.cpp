@@ -23,16 +23,16 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
   const double b = glm::dot(right, up);
   const double right2 = glm::dot(right, right);
   RowBand band{height, -1};
-  for (int row = 0; row < height; ++row) {
-    // The row's directions forward + x right + y up, x in [-1, 1]: right is orthogonal to the rest, so
-    // sin(elevation) = (a + x b) / sqrt(|A|^2 + x^2 |right|^2), A = forward + y up, a = A . up.
-    const double y = 2.0 * (row + 0.5) / height - 1.0;
+  // The range of sin(elevation) along the image line at screen y: the directions forward + x right + y up,
+  // x in [-1, 1]; right is orthogonal to the rest, so sin(elevation) = (a + x b) / sqrt(|A|^2 + x^2 |right|^2),
+  // A = forward + y up, a = A . up: its ends and the extremum between them.
+  const auto range = [&](double y, double& low, double& high) {
     const glm::dvec3 a_vector = forward + y * camera_up;
     const double a = glm::dot(a_vector, up);
     const double a2 = glm::dot(a_vector, a_vector);
     const auto sin_elevation = [&](double x) { return (a + x * b) / std::sqrt(a2 + x * x * right2); };
-    double low = std::min(sin_elevation(-1.0), sin_elevation(1.0));
-    double high = std::max(sin_elevation(-1.0), sin_elevation(1.0));
+    low = std::min({low, sin_elevation(-1.0), sin_elevation(1.0)});
+    high = std::max({high, sin_elevation(-1.0), sin_elevation(1.0)});
     if (a != 0.0) {
       const double x = b * a2 / (a * right2);  // where the derivative vanishes
       if (std::abs(x) < 1.0) {
@@ -40,6 +40,14 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
         high = std::max(high, sin_elevation(x));
       }
     }
+  };
+  for (int row = 0; row < height; ++row) {
+    // The pixel row's whole height, its bottom and top lines (the elevation is monotone in y along a
+    // column): an interval narrower than a row, between two pixel centres, still selects the row.
+    double low = 2.0;
+    double high = -2.0;
+    range(2.0 * row / height - 1.0, low, high);
+    range(2.0 * (row + 1) / height - 1.0, low, high);
     if (high >= sky_lowest && low <= terrain_highest) {
       band.lo = std::min(band.lo, row);
       band.hi = std::max(band.hi, row);

@@ -18,9 +18,9 @@ struct RowBand {
 // 0 <= h <= terrain.max_height_km, core/terrain.h): elevations above -acos(R / r) at the camera's radius r.
 // Terrain lies inside the sphere of radius R + max_height (a ball: its triangles too), so a camera above it
 // sees the terrain only below that sphere's horizon, -acos((R + H) / r); a camera below it anywhere. A row
-// belongs to the band when its range of elevations (exact along the row, from its two ends and the extremum
-// between them) meets [sky's lowest, terrain's highest], plus 2 rows each side: the silhouette pixel's
-// neighbour across the edge, and rounding. `params` is the frame's (its camera basis and position).
+// belongs to the band when the range of elevations over its pixels' whole height (exact along its bottom and
+// top lines, from their two ends and the extremum between them) meets [sky's lowest, terrain's highest],
+// plus 2 rows each side: the silhouette pixel's neighbour across the edge, and rounding. `params` is the frame's (its camera basis and position).
 RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height);
 
 }  // namespace sky::render

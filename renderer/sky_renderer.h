@@ -158,7 +158,8 @@ class SkyRenderer {
   // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective:
   // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
   // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
-  // the pixels the terrain left uncovered (stencil), the exposure pass ("exposure", with auto exposure or
+  // the pixels the terrain left uncovered (stencil), the silhouette filter ("antialias", with terrain and
+  // render.antialias: the terrain's edge against the sky mixed with its neighbours), the exposure pass ("exposure", with auto exposure or
   // DisplayOptions::measure: the image's luminance read back, exposure()) and the tone-map pass
   // ("tonemap", at exposure().ev, in the display's ViewMode), each timed. The
   // targets are re-created only when the size changes, the terrain's level-of-detail mesh only when the

@@ -221,9 +221,7 @@ TEST_F(GlTest, AntialiasMovesTheSilhouetteTowardASupersampledRender) {
 // The filter runs only on the rows SilhouetteRows bounds (renderer/silhouette_band.h): every pair of a sky
 // pixel (its ray misses the planet's sphere, in double) and a terrain pixel next to it lies inside them, from
 // the ground to orbit, looking up, down and level, and with the camera below the hill tops (band to the top).
-TEST_F(GlTest, TheSilhouetteRowsHoldEverySkyTerrainEdge) {
-  constexpr int kW = 96;
-  constexpr int kH = 54;
+void ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(int kW, int kH) {
   struct View {
     const char* name;
     glm::dvec3 position_km;
@@ -280,13 +278,19 @@ TEST_F(GlTest, TheSilhouetteRowsHoldEverySkyTerrainEdge) {
         ++(row < band.lo || row > band.hi ? differ_outside : differ_inside);
       }
     }
-    std::printf("%s: band rows %d-%d of %d, sky-terrain edges %d; the filter over every row differs %d pixels "
+    std::printf("%dx%d %s: band rows %d-%d of %d, sky-terrain edges %d; the filter over every row differs %d pixels "
                 "inside the band, %d outside\n",
-                view.name, band.lo, band.hi, kH, edges, differ_inside, differ_outside);
+                kW, kH, view.name, band.lo, band.hi, kH, edges, differ_inside, differ_outside);
     EXPECT_EQ(outside, 0) << view.name;
     EXPECT_EQ(differ_inside, 0) << view.name;
     EXPECT_EQ(differ_outside, 0) << view.name;  // measured: none in these views
   }
+}
+
+// At 96 x 54 and at 8 x 4, where the band's elevations fall between two rows' centres.
+TEST_F(GlTest, TheSilhouetteRowsHoldEverySkyTerrainEdge) {
+  ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(96, 54);
+  ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(8, 4);
 }
 
 // The sun's disk (radiance ~1e4 of the sky's ~0.1) half behind the skyline: the filter mixes it into its
