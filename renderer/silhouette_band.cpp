@@ -14,7 +14,9 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
   const double radius = scene.atmosphere.planet.radius_km;
   const double top = radius + std::max(scene.terrain.max_height_km, 0.0);
   // sin of the elevations: the sphere's horizon (lowest sky) and the terrain ball's (highest terrain).
-  const auto horizon = [r](double sphere) { return -std::sqrt(std::max(0.0, 1.0 - (sphere / r) * (sphere / r))); };
+  const auto horizon = [r](double sphere) {
+    return -std::sqrt(std::max(0.0, 1.0 - (sphere / r) * (sphere / r)));
+  };
   const double sky_lowest = r > radius ? horizon(radius) : 0.0;
   const double terrain_highest = r > top ? horizon(top) : 1.0;
   const glm::dvec3 forward(params.camera_forward);
@@ -24,8 +26,8 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
   const double right2 = glm::dot(right, right);
   RowBand band{height, -1};
   // The range of sin(elevation) along the image line at screen y: the directions forward + x right + y up,
-  // x in [-1, 1]; right is orthogonal to the rest, so sin(elevation) = (a + x b) / sqrt(|A|^2 + x^2 |right|^2),
-  // A = forward + y up, a = A . up: its ends and the extremum between them.
+  // x in [-1, 1]; right is orthogonal to the rest, so sin(elevation) = (a + x b) / sqrt(|A|^2 + x^2
+  // |right|^2), A = forward + y up, a = A . up: its ends and the extremum between them.
   const auto range = [&](double y, double& low, double& high) {
     const glm::dvec3 a_vector = forward + y * camera_up;
     const double a = glm::dot(a_vector, up);

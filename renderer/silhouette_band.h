@@ -20,7 +20,8 @@ struct RowBand {
 // sees the terrain only below that sphere's horizon, -acos((R + H) / r); a camera below it anywhere. A row
 // belongs to the band when the range of elevations over its pixels' whole height (exact along its bottom and
 // top lines, from their two ends and the extremum between them) meets [sky's lowest, terrain's highest],
-// plus 2 rows each side: the silhouette pixel's neighbour across the edge, and rounding. `params` is the frame's (its camera basis and position).
+// plus 2 rows each side: the silhouette pixel's neighbour across the edge, and rounding. `params` is the
+// frame's (its camera basis and position).
 RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height);
 
 }  // namespace sky::render

@@ -91,10 +91,12 @@ const std::vector<PassSpec>& PassTable() {
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, then the terrain's
 // distance, then the antialias pass's copy of the HDR image.
+// clang-format off
 constexpr std::array<const char*, 9> kSamplerUnits = {
     "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
     "hdr_unfiltered"};
+// clang-format on
 
 const PassSpec& Pass(std::string_view name) {
   for (const PassSpec& pass : PassTable()) {
@@ -235,7 +237,9 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap, ViewMode view) {
   return key;
 }
 
-gl::ProgramKey AntialiasProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}}; }
+gl::ProgramKey AntialiasProgramKey() {
+  return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}};
+}
 
 gl::ProgramKey ExposureProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kExposurePass).fragment}, {}}; }
 
@@ -554,11 +558,10 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   const gl::Program* exposure_program =
       auto_exposure || display_options_.measure ? &programs_.Get(ExposureProgramKey()) : nullptr;
   const gl::Program* terrain_program = nullptr;
-  // The silhouette filter: only where terrain is drawn.
   // The silhouette filter: only where terrain is drawn, on the rows where its silhouette can meet the sky.
   const RowBand silhouette_rows = !terrain || !scene.render.antialias ? RowBand{}
-                                  : overrides_.antialias_every_row  ? RowBand{0, height - 1}
-                                                                    : SilhouetteRows(scene, params, height);
+                                  : overrides_.antialias_every_row    ? RowBand{0, height - 1}
+                                                                      : SilhouetteRows(scene, params, height);
   const gl::Program* antialias = silhouette_rows.empty() ? nullptr : &programs_.Get(AntialiasProgramKey());
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
   // the volume), and with the LUT method the volume and the mask that separates the two.

@@ -159,9 +159,9 @@ class SkyRenderer {
   // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
   // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
   // the pixels the terrain left uncovered (stencil), the silhouette filter ("antialias", with terrain and
-  // render.antialias: the terrain's edge against the sky mixed with its neighbours), the exposure pass ("exposure", with auto exposure or
-  // DisplayOptions::measure: the image's luminance read back, exposure()) and the tone-map pass
-  // ("tonemap", at exposure().ev, in the display's ViewMode), each timed. The
+  // render.antialias: the terrain's edge against the sky mixed with its neighbours), the exposure pass
+  // ("exposure", with auto exposure or DisplayOptions::measure: the image's luminance read back, exposure())
+  // and the tone-map pass ("tonemap", at exposure().ev, in the display's ViewMode), each timed. The
   // targets are re-created only when the size changes, the terrain's level-of-detail mesh only when the
   // camera, the terrain or the planet radius change. Equirect images draw no terrain (its triangles would
   // need splitting at the seam and poles), only the planet's ground. Throws std::invalid_argument, before any
@@ -257,7 +257,7 @@ class SkyRenderer {
   gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none
   gl::Renderbuffer depth_stencil_;  // terrain depth test (32-bit float); stencil 1 where terrain covers
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
-  gl::Texture hdr_unfiltered_;       // antialias: a copy of hdr_ before the filter
+  gl::Texture hdr_unfiltered_;      // antialias: a copy of hdr_ before the filter
   gl::Framebuffer hdr_unfiltered_target_;
   gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;

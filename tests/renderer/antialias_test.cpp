@@ -26,8 +26,8 @@ namespace {
 using gl::test::GlTest;
 
 struct Render {
-  std::vector<float> rgba;      // linear, row 0 at the top
-  std::vector<bool> covered;    // terrain coverage
+  std::vector<float> rgba;    // linear, row 0 at the top
+  std::vector<bool> covered;  // terrain coverage
   std::vector<std::string> ran;
 };
 
@@ -140,7 +140,7 @@ TEST_F(GlTest, AntialiasLeavesASkyWithoutASilhouetteUnchanged) {
 // steeply within the sky pixel next to the planet, so its centre is not the sky that the edge pixel holds).
 // Each held at its ratio plus a margin.
 void ExpectTheSilhouetteMovesTowardASupersampledRender(const char* name, const core::Scene& scene,
-                                                        double max_ratio) {
+                                                       double max_ratio) {
   constexpr int kW = 160;
   constexpr int kH = 90;
   constexpr int kS = 4;
@@ -199,12 +199,16 @@ void ExpectTheSilhouetteMovesTowardASupersampledRender(const char* name, const c
   error_on /= silhouette;
   std::sort(errors_off.begin(), errors_off.end());
   std::sort(errors_on.begin(), errors_on.end());
-  const auto p90 = [](const std::vector<double>& v) { return v[static_cast<std::size_t>(0.9 * (v.size() - 1))]; };
+  const auto p90 = [](const std::vector<double>& v) {
+    return v[static_cast<std::size_t>(0.9 * (v.size() - 1))];
+  };
   std::printf(
-      "%s: silhouette pixels %d: blended by the filter %d (%.0f%%), intermediate in the 4x4 reference %d (%.0f%%); "
+      "%s: silhouette pixels %d: blended by the filter %d (%.0f%%), intermediate in the 4x4 reference %d "
+      "(%.0f%%); "
       "error / edge contrast: mean %.3f -> %.3f, p90 %.3f -> %.3f; changed away from the silhouette %d\n",
-      name, silhouette, changed, 100.0 * changed / silhouette, reference_blended, 100.0 * reference_blended / silhouette,
-      error_off, error_on, p90(errors_off), p90(errors_on), changed_away);
+      name, silhouette, changed, 100.0 * changed / silhouette, reference_blended,
+      100.0 * reference_blended / silhouette, error_off, error_on, p90(errors_off), p90(errors_on),
+      changed_away);
   EXPECT_EQ(changed_away, 0);
   EXPECT_GT(changed, silhouette / 3);
   EXPECT_LT(error_on, max_ratio * error_off) << name;
@@ -228,9 +232,9 @@ void ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(int kW, int kH) {
     double pitch_deg;
     double max_height_km;
   };
-  const View views[] = {{"default", {0.0, 1.5, 0.0}, 5.0, 1.2},    {"up", {0.0, 1.5, 0.0}, 25.0, 1.2},
-                        {"down", {0.0, 1.5, 0.0}, -20.0, 1.2},     {"ridges", {3.0, 0.2, 2.0}, 3.0, 2.5},
-                        {"high", {0.0, 30.0, 0.0}, -10.0, 1.2},    {"orbit", {0.0, 400.0, 0.0}, -15.0, 1.2}};
+  const View views[] = {{"default", {0.0, 1.5, 0.0}, 5.0, 1.2}, {"up", {0.0, 1.5, 0.0}, 25.0, 1.2},
+                        {"down", {0.0, 1.5, 0.0}, -20.0, 1.2},  {"ridges", {3.0, 0.2, 2.0}, 3.0, 2.5},
+                        {"high", {0.0, 30.0, 0.0}, -10.0, 1.2}, {"orbit", {0.0, 400.0, 0.0}, -15.0, 1.2}};
   for (const View& view : views) {
     core::Scene scene;
     scene.camera.position_km = view.position_km;
@@ -258,7 +262,8 @@ void ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(int kW, int kH) {
         for (int k = 0; k < 4; ++k) {
           const int x = i + di[k];
           const int y = j + dj[k];
-          if (x < 0 || y < 0 || x >= kW || y >= kH || !render.covered[static_cast<std::size_t>(y) * kW + x]) continue;
+          if (x < 0 || y < 0 || x >= kW || y >= kH || !render.covered[static_cast<std::size_t>(y) * kW + x])
+            continue;
           ++edges;
           for (const int row : {kH - 1 - j, kH - 1 - y}) outside += row < band.lo || row > band.hi ? 1 : 0;
         }
@@ -274,13 +279,15 @@ void ExpectTheSilhouetteRowsHoldEverySkyTerrainEdge(int kW, int kH) {
       const int row = kH - 1 - j;
       for (int i = 0; i < kW; ++i) {
         const std::size_t p = (static_cast<std::size_t>(j) * kW + i) * 4;
-        if (std::equal(banded.rgba.begin() + p, banded.rgba.begin() + p + 4, every_row.rgba.begin() + p)) continue;
+        if (std::equal(banded.rgba.begin() + p, banded.rgba.begin() + p + 4, every_row.rgba.begin() + p))
+          continue;
         ++(row < band.lo || row > band.hi ? differ_outside : differ_inside);
       }
     }
-    std::printf("%dx%d %s: band rows %d-%d of %d, sky-terrain edges %d; the filter over every row differs %d pixels "
-                "inside the band, %d outside\n",
-                kW, kH, view.name, band.lo, band.hi, kH, edges, differ_inside, differ_outside);
+    std::printf(
+        "%dx%d %s: band rows %d-%d of %d, sky-terrain edges %d; the filter over every row differs %d pixels "
+        "inside the band, %d outside\n",
+        kW, kH, view.name, band.lo, band.hi, kH, edges, differ_inside, differ_outside);
     EXPECT_EQ(outside, 0) << view.name;
     EXPECT_EQ(differ_inside, 0) << view.name;
     EXPECT_EQ(differ_outside, 0) << view.name;  // measured: none in these views
@@ -302,7 +309,8 @@ TEST_F(GlTest, AntialiasKeepsEveryPixelFiniteWithTheSunOnTheSkyline) {
   scene.sun.angular_radius_deg = 2.0;
   const Render on = RenderScene(scene, true, 160, 90);
   ASSERT_TRUE(Ran(on, kAntialiasPass));
-  EXPECT_TRUE(std::all_of(on.rgba.begin(), on.rgba.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; }));
+  EXPECT_TRUE(
+      std::all_of(on.rgba.begin(), on.rgba.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; }));
 }
 
 }  // namespace

@@ -390,14 +390,15 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   scene.render.method = core::Method::kLut;
   SkyRenderer renderer;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  for (const char* pass : {kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass, kSkyViewPass,
-                           kAerialPerspectivePass, kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}) {
+  for (const char* pass :
+       {kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass, kSkyViewPass, kAerialPerspectivePass,
+        kTerrainPass, kAerialCompositePass, kSkyPass, kAntialiasPass, kTonemapPass}) {
     EXPECT_TRUE(Ran(renderer, pass)) << pass;
   }
 
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran,
-            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass,
+                                                             kAntialiasPass, kTonemapPass}));
   EXPECT_EQ(renderer.report().skipped,
             (std::vector<std::string>{kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass,
                                       kSkyViewPass, kAerialPerspectivePass, kExposurePass}));
@@ -417,8 +418,8 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
 
   scene.camera.exposure_ev = 1.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran,
-            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass,
+                                                             kAntialiasPass, kTonemapPass}));
 
   scene.atmosphere.rayleigh.scale_height_km = 7.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
