@@ -691,14 +691,16 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   if (antialias != nullptr) {
     // The silhouette pixels mixed with their neighbour across the edge (antialias.frag.glsl), read from a
     // copy of the image; the pass discards every other pixel, which keeps its value. Both the copy and the
-    // draw cover only the rows where the silhouette can lie (its neighbours across the edge included).
+    // draw cover only the rows where the silhouette can lie (its neighbours across the edge included); the
+    // copy one row more each side, so that a pixel drawn never reads a row the copy left out.
     const auto scope = timer_.Measure(kAntialiasPass);
     const int rows = silhouette_rows.hi - silhouette_rows.lo + 1;
+    const int copy_lo = std::max(silhouette_rows.lo - 1, 0);
+    const int copy_end = std::min(silhouette_rows.hi + 2, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_target_.id());
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, hdr_unfiltered_target_.id());
-    glBlitFramebuffer(0, silhouette_rows.lo, width, silhouette_rows.hi + 1, 0, silhouette_rows.lo, width,
-                      silhouette_rows.hi + 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, copy_lo, width, copy_end, 0, copy_lo, width, copy_end, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     hdr_target_.Bind();
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, silhouette_rows.lo, width, rows);
