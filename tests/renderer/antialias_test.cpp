@@ -308,9 +308,17 @@ TEST_F(GlTest, AntialiasKeepsEveryPixelFiniteWithTheSunOnTheSkyline) {
   scene.sun.elevation_deg = 1.0;
   scene.sun.angular_radius_deg = 2.0;
   const Render on = RenderScene(scene, true, 160, 90);
+  const Render off = RenderScene(scene, false, 160, 90);
   ASSERT_TRUE(Ran(on, kAntialiasPass));
   EXPECT_TRUE(
       std::all_of(on.rgba.begin(), on.rgba.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; }));
+  // The disk (radiance ~260 for a 2 deg disk, the sky ~0.1) is mixed into some terrain pixel next to it.
+  double largest_change = 0.0;
+  for (std::size_t i = 0; i < on.rgba.size(); ++i) {
+    largest_change = std::max(largest_change, std::abs(static_cast<double>(on.rgba[i]) - off.rgba[i]));
+  }
+  std::printf("largest change by the filter with the sun on the skyline: %.3g\n", largest_change);
+  EXPECT_GT(largest_change, 1.0);
 }
 
 }  // namespace
