@@ -17,6 +17,7 @@
 #include "renderer/gl/readback.h"
 #include "renderer/render_size.h"
 #include "renderer/sampler_binding.h"
+#include "renderer/silhouette_band.h"
 
 namespace sky::render {
 namespace {
@@ -85,6 +86,10 @@ const std::vector<PassSpec>& PassTable() {
        {"transmittance_lut", "multiple_scattering_lut", "sky_view_lut", "sky_irradiance_lut", "terrain_shadow_map",
         "aerial_shaft_loss"},
        {}, RunsWhen::kEveryFrame, {}},
+      // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
+      {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl",
+       {"hdr_unfiltered", "terrain_distance"}, {},
+       RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
       {kTonemapPass, "tonemap.frag.glsl", "tonemap.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -94,11 +99,13 @@ const std::vector<PassSpec>& PassTable() {
 }
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, the terrain's
-// distance and the terrain's shadow map.
-constexpr std::array<const char*, 10> kSamplerUnits = {
-    "hdr_image",        "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
-    "aerial_inscatter", "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
-    "terrain_shadow_map", "aerial_shaft_loss"};
+// distance, the terrain's shadow map and the antialias pass's copy of the HDR image.
+// clang-format off
+constexpr std::array<const char*, 11> kSamplerUnits = {
+    "hdr_image",          "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
+    "aerial_inscatter",   "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
+    "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered"};
+// clang-format on
 
 // The table's LUT rows, in order (UpdateLuts' k): after the shadow map's.
 constexpr std::size_t kFirstLutRow = 1;
@@ -264,6 +271,10 @@ gl::ProgramKey TonemapProgramKey(core::Tonemap tonemap, ViewMode view) {
   return key;
 }
 
+gl::ProgramKey AntialiasProgramKey() {
+  return {{"fullscreen.vert.glsl"}, {Pass(kAntialiasPass).fragment}, {}};
+}
+
 gl::ProgramKey ExposureProgramKey() { return {{"fullscreen.vert.glsl"}, {Pass(kExposurePass).fragment}, {}}; }
 
 }  // namespace
@@ -299,6 +310,11 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   terrain_target_.AttachColor(1, terrain_distance_);
   terrain_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   terrain_target_.CheckComplete();
+  hdr_unfiltered_ = gl::Texture::Create2D("sky hdr unfiltered", width, height, gl::TextureFormat::kRGBA32F);
+  hdr_unfiltered_.SetFilter(GL_NEAREST);
+  hdr_unfiltered_target_ = gl::Framebuffer::Create("sky hdr unfiltered target");
+  hdr_unfiltered_target_.AttachColor(0, hdr_unfiltered_);
+  hdr_unfiltered_target_.CheckComplete();
   display_ = gl::Texture::Create2D("sky display", width, height, gl::TextureFormat::kRGBA8);
   display_target_ = gl::Framebuffer::Create("sky display target");
   display_target_.AttachColor(0, display_);
@@ -417,6 +433,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
         if (sampler == "hdr_image") return &hdr_;
         if (sampler == "terrain_distance") return &terrain_distance_;
         if (sampler == "terrain_shadow_map") return &shadow_map_;
+        if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = LutPass(k).writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
@@ -643,6 +660,11 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   const gl::Program* exposure_program =
       auto_exposure || display_options_.measure ? &programs_.Get(ExposureProgramKey()) : nullptr;
   const gl::Program* terrain_program = nullptr;
+  // The silhouette filter: only where terrain is drawn, on the rows where its silhouette can meet the sky.
+  const RowBand silhouette_rows = !terrain || !scene.render.antialias ? RowBand{}
+                                  : overrides_.antialias_every_row    ? RowBand{0, height - 1}
+                                                                      : SilhouetteRows(scene, params, height);
+  const gl::Program* antialias = silhouette_rows.empty() ? nullptr : &programs_.Get(AntialiasProgramKey());
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
   // the volume), and with the LUT method the volume and the mask that separates the two.
   const gl::Program* composite_march = nullptr;
@@ -812,6 +834,30 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     report_.ran.emplace_back(kSkyPass);
   }
   glDisable(GL_STENCIL_TEST);
+  if (antialias != nullptr) {
+    // The silhouette pixels mixed with their neighbour across the edge (antialias.frag.glsl), read from a
+    // copy of the image; the pass discards every other pixel, which keeps its value. Both the copy and the
+    // draw cover only the rows where the silhouette can lie (its neighbours across the edge included); the
+    // copy one row more each side, so that a pixel drawn never reads a row the copy left out.
+    const auto scope = timer_.Measure(kAntialiasPass);
+    const int rows = silhouette_rows.hi - silhouette_rows.lo + 1;
+    const int copy_lo = std::max(silhouette_rows.lo - 1, 0);
+    const int copy_end = std::min(silhouette_rows.hi + 2, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, hdr_target_.id());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, hdr_unfiltered_target_.id());
+    glBlitFramebuffer(0, copy_lo, width, copy_end, 0, copy_lo, width, copy_end, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    hdr_target_.Bind();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, silhouette_rows.lo, width, rows);
+    antialias->Use();
+    BindSamplers(*antialias, kAntialiasPass);
+    gl::DrawFullscreenTriangle(empty_);
+    glDisable(GL_SCISSOR_TEST);
+    report_.ran.emplace_back(kAntialiasPass);
+  } else {
+    report_.skipped.emplace_back(kAntialiasPass);
+  }
   exposure_ = {};
   exposure_.mode = scene.camera.exposure_mode;
   if (exposure_program != nullptr) {

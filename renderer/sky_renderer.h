@@ -56,6 +56,7 @@ inline constexpr const char* kAerialPerspectivePass = "aerial_perspective";
 inline constexpr const char* kTerrainPass = "terrain";
 inline constexpr const char* kAerialCompositePass = "aerial_composite";  // the air in front of the terrain
 inline constexpr const char* kSkyPass = "sky";
+inline constexpr const char* kAntialiasPass = "antialias";  // the terrain's silhouette against the sky
 inline constexpr const char* kExposurePass = "exposure";  // auto exposure: the HDR image's log2 luminance
 inline constexpr const char* kTonemapPass = "tonemap";
 
@@ -147,6 +148,7 @@ struct RendererOverrides {
   bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
   bool no_terrain_culling = false;  // select terrain nodes by distance alone, in view or not
   int ground_bounce_rounds = kGroundBounceRounds;  // interreflection rounds (measurements of 0, 1, 2, ...)
+  bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
 };
 
 // What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
@@ -178,9 +180,10 @@ class SkyRenderer {
   // changed. Then the terrain pass ("terrain", when terrain.enabled and the projection is perspective:
   // the lit surface and its distance, nearest first by the depth test), the aerial-perspective composite
   // ("aerial_composite": the air in front of the terrain, once per covered pixel), the sky pass ("sky") on
-  // the pixels the terrain left uncovered (stencil), the exposure pass ("exposure", with auto exposure or
-  // DisplayOptions::measure: the image's luminance read back, exposure()) and the tone-map pass
-  // ("tonemap", at exposure().ev, in the display's ViewMode), each timed. The
+  // the pixels the terrain left uncovered (stencil), the silhouette filter ("antialias", with terrain and
+  // render.antialias: the terrain's edge against the sky mixed with its neighbours), the exposure pass
+  // ("exposure", with auto exposure or DisplayOptions::measure: the image's luminance read back, exposure())
+  // and the tone-map pass ("tonemap", at exposure().ev, in the display's ViewMode), each timed. The
   // targets are re-created only when the size changes, the terrain's level-of-detail mesh only when the
   // camera, the terrain or the planet radius change. Equirect images draw no terrain (its triangles would
   // need splitting at the seam and poles), only the planet's ground. Throws std::invalid_argument, before any
@@ -282,6 +285,8 @@ class SkyRenderer {
   gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none
   gl::Renderbuffer depth_stencil_;  // terrain depth test (32-bit float); stencil 1 where terrain covers
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
+  gl::Texture hdr_unfiltered_;      // antialias: a copy of hdr_ before the filter
+  gl::Framebuffer hdr_unfiltered_target_;
   gl::Framebuffer terrain_target_;  // hdr_ (surface radiance), terrain_distance_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
   // The terrain's shadow map (core::kShadowCascades layers of DEPTH32F), a framebuffer per layer, its block.

@@ -226,6 +226,9 @@ constexpr std::array kFields{
     Boolean("/render/light_shafts",
             "The terrain's shadow in the air too: light shafts (volumetric shadows) in the sky and the haze",
             [](Scene& s) { return &s.render.light_shafts; }),
+    Boolean("/render/antialias",
+            "Smooth the terrain's silhouette against the sky (an edge filter on the silhouette's pixels)",
+            [](Scene& s) { return &s.render.antialias; }),
 };
 
 constexpr bool TableIsConsistent() {

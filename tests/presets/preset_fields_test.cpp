@@ -89,6 +89,7 @@ const std::map<std::string, FieldType> kSpecifiedTypes = {
     {"/render/multiple_scattering", FieldType::kBoolean},
     {"/render/terrain_shadows", FieldType::kBoolean},
     {"/render/light_shafts", FieldType::kBoolean},
+    {"/render/antialias", FieldType::kBoolean},
     {"/mie/phase", FieldType::kEnum},
     {"/render/method", FieldType::kEnum},
     {"/render/tonemap", FieldType::kEnum},
@@ -129,7 +130,7 @@ std::string ChannelPointer(const FieldDescriptor& field, int channel) {
 }
 
 TEST(SceneFields, CoverEveryFieldOfTheSceneOnce) {
-  EXPECT_EQ(SceneFields().size(), 46u);  // scene.h: 3 + 2 + 5 + 3 + 7 + 8 + 10 + 8 leaf fields
+  EXPECT_EQ(SceneFields().size(), 47u);  // scene.h: 3 + 2 + 5 + 3 + 7 + 8 + 10 + 9 leaf fields
   std::map<std::string_view, int> seen;
   for (const FieldDescriptor& field : SceneFields()) ++seen[field.pointer];
   for (const auto& [pointer, count] : seen) EXPECT_EQ(count, 1) << pointer;

@@ -392,13 +392,13 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
   renderer.Render(scene, 32, 18, Projection::kPerspective);
   for (const char* pass : {kTerrainShadowPass, kTransmittancePass, kMultipleScatteringPass, kSkyIrradiancePass,
                            kSkyViewPass, kAerialPerspectivePass, kTerrainPass, kAerialCompositePass, kSkyPass,
-                           kTonemapPass}) {
+                           kAntialiasPass, kTonemapPass}) {
     EXPECT_TRUE(Ran(renderer, pass)) << pass;
   }
 
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran,
-            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass,
+                                                             kAntialiasPass, kTonemapPass}));
   EXPECT_EQ(renderer.report().skipped,
             (std::vector<std::string>{kTerrainShadowPass, kTransmittancePass, kMultipleScatteringPass,
                                       kSkyIrradiancePass, kSkyViewPass, kAerialPerspectivePass, kExposurePass}));
@@ -418,8 +418,8 @@ TEST_F(GlTest, LutPassesRunOnlyWhenTheirInputsChange) {
 
   scene.camera.exposure_ev = 1.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
-  EXPECT_EQ(renderer.report().ran,
-            (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass, kTonemapPass}));
+  EXPECT_EQ(renderer.report().ran, (std::vector<std::string>{kTerrainPass, kAerialCompositePass, kSkyPass,
+                                                             kAntialiasPass, kTonemapPass}));
 
   scene.atmosphere.rayleigh.scale_height_km = 7.0;
   renderer.Render(scene, 32, 18, Projection::kPerspective);
