@@ -258,27 +258,40 @@ bool HitsBox(const glm::dvec3& origin, const glm::dvec3& inverse_direction, cons
 
 }  // namespace
 
-std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
-                                               const glm::dvec3& direction) {
+namespace {
+
+// Every triangle of `mesh` the ray meets at 0 < t < bound(), group boxes first: on_hit(first index, hit)
+// returns false to stop.
+template <typename Bound, typename OnHit>
+void ForEachTriangleHit(const TerrainMesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction,
+                        const Bound& bound, const OnHit& on_hit) {
   const glm::dvec3 inverse_direction = 1.0 / direction;
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_first = 0;
-  double best_u = 0.0;
-  double best_v = 0.0;
   for (const TerrainMesh::Group& group : mesh.groups) {
-    if (!HitsBox(origin, inverse_direction, group.lo, group.hi, best)) continue;
+    if (!HitsBox(origin, inverse_direction, group.lo, group.hi, bound())) continue;
     for (std::size_t i = group.first_index; i < group.first_index + group.index_count; i += 3) {
       const TriangleHit hit =
           IntersectTriangle(origin, direction, mesh.positions[mesh.indices[i]],
                             mesh.positions[mesh.indices[i + 1]], mesh.positions[mesh.indices[i + 2]]);
-      if (hit.t > 0.0 && hit.t < best) {
-        best = hit.t;
-        best_first = i;
-        best_u = hit.u;
-        best_v = hit.v;
-      }
+      if (hit.t > 0.0 && hit.t < bound() && !on_hit(i, hit)) return;
     }
   }
+}
+
+}  // namespace
+
+std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin,
+                                               const glm::dvec3& direction) {
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_first = 0;
+  double best_u = 0.0;
+  double best_v = 0.0;
+  ForEachTriangleHit(mesh, origin, direction, [&] { return best; }, [&](std::size_t first, const TriangleHit& hit) {
+    best = hit.t;
+    best_first = first;
+    best_u = hit.u;
+    best_v = hit.v;
+    return true;
+  });
   if (!std::isfinite(best)) return std::nullopt;
   const glm::dvec3 normal = mesh.normals[mesh.indices[best_first]] * (1.0 - best_u - best_v) +
                             mesh.normals[mesh.indices[best_first + 1]] * best_u +
@@ -287,18 +300,14 @@ std::optional<TerrainHit> IntersectTerrainMesh(const TerrainMesh& mesh, const gl
 }
 
 bool RayMeetsTerrainMesh(const TerrainMesh& mesh, const glm::dvec3& origin, const glm::dvec3& direction) {
-  const glm::dvec3 inverse_direction = 1.0 / direction;
-  const double infinity = std::numeric_limits<double>::infinity();
-  for (const TerrainMesh::Group& group : mesh.groups) {
-    if (!HitsBox(origin, inverse_direction, group.lo, group.hi, infinity)) continue;
-    for (std::size_t i = group.first_index; i < group.first_index + group.index_count; i += 3) {
-      const TriangleHit hit =
-          IntersectTriangle(origin, direction, mesh.positions[mesh.indices[i]],
-                            mesh.positions[mesh.indices[i + 1]], mesh.positions[mesh.indices[i + 2]]);
-      if (hit.t > 0.0) return true;
-    }
-  }
-  return false;
+  bool met = false;
+  ForEachTriangleHit(
+      mesh, origin, direction, [] { return std::numeric_limits<double>::infinity(); },
+      [&](std::size_t, const TriangleHit&) {
+        met = true;
+        return false;
+      });
+  return met;
 }
 
 }  // namespace sky::core

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,24 +52,29 @@ std::map<std::string, GLint> BlockOffsets(const gl::Program& program, const char
 }
 
 // A std140 block's members are all active (std140 and shared blocks are not pruned), so the driver's
-// list must be exactly kSkyParamsMembers, at the same offsets, and the block as large as the struct.
+// list must be exactly `members`, at the same offsets, and the block as large as the struct.
+void ExpectBlockMatches(const gl::Program& program, const char* block, std::span<const UniformMember> members,
+                        std::size_t struct_size) {
+  const std::map<std::string, GLint> offsets = BlockOffsets(program, block);
+  EXPECT_EQ(offsets.size(), members.size()) << block;
+  for (const UniformMember& member : members) {
+    const auto it = offsets.find(member.name);
+    ASSERT_NE(it, offsets.end()) << member.name << " is not in the GLSL block " << block;
+    EXPECT_EQ(static_cast<std::size_t>(it->second), member.offset) << member.name;
+  }
+  GLint size = 0;
+  glGetActiveUniformBlockiv(program.id(), glGetUniformBlockIndex(program.id(), block), GL_UNIFORM_BLOCK_DATA_SIZE,
+                            &size);
+  EXPECT_EQ(static_cast<std::size_t>(size), struct_size) << block;
+}
+
 TEST_F(GlTest, SkyParamsOffsetsMatchTheCppStruct) {
   gl::ProgramCache cache = RendererCache();
   const gl::Program& program =
       cache.Get({{"fullscreen.vert.glsl"},
                  {std::string(kSharedConstantsChunk), "atmosphere_common.glsl", "sky_raymarch.frag.glsl"},
                  {}});
-  const std::map<std::string, GLint> offsets = BlockOffsets(program);
-  EXPECT_EQ(offsets.size(), std::size(kSkyParamsMembers));
-  for (const UniformMember& member : kSkyParamsMembers) {
-    const auto it = offsets.find(member.name);
-    ASSERT_NE(it, offsets.end()) << member.name << " is not in the GLSL block";
-    EXPECT_EQ(static_cast<std::size_t>(it->second), member.offset) << member.name;
-  }
-  GLint size = 0;
-  glGetActiveUniformBlockiv(program.id(), glGetUniformBlockIndex(program.id(), "SkyParams"),
-                            GL_UNIFORM_BLOCK_DATA_SIZE, &size);
-  EXPECT_EQ(static_cast<std::size_t>(size), sizeof(SkyParams));
+  ExpectBlockMatches(program, "SkyParams", kSkyParamsMembers, sizeof(SkyParams));
 }
 
 // The same for the terrain shadow map's block (terrain_shadow.glsl), read by the terrain pass with shadows.
@@ -76,17 +82,7 @@ TEST_F(GlTest, ShadowParamsOffsetsMatchTheCppStruct) {
   gl::ProgramCache cache = RendererCache();
   const gl::Program& program =
       cache.Get({{"terrain_shadow.glsl", "terrain_shadow.vert.glsl"}, {"terrain_shadow.frag.glsl"}, {}});
-  const std::map<std::string, GLint> offsets = BlockOffsets(program, "ShadowParams");
-  EXPECT_EQ(offsets.size(), std::size(kShadowParamsMembers));
-  for (const UniformMember& member : kShadowParamsMembers) {
-    const auto it = offsets.find(member.name);
-    ASSERT_NE(it, offsets.end()) << member.name << " is not in the GLSL block";
-    EXPECT_EQ(static_cast<std::size_t>(it->second), member.offset) << member.name;
-  }
-  GLint size = 0;
-  glGetActiveUniformBlockiv(program.id(), glGetUniformBlockIndex(program.id(), "ShadowParams"),
-                            GL_UNIFORM_BLOCK_DATA_SIZE, &size);
-  EXPECT_EQ(static_cast<std::size_t>(size), sizeof(ShadowParams));
+  ExpectBlockMatches(program, "ShadowParams", kShadowParamsMembers, sizeof(ShadowParams));
 }
 
 // The generated chunk holds the C++ values exactly (as float), one line each.
