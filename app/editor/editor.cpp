@@ -794,9 +794,12 @@ std::string Editor::Screenshot(const std::string& path) {
   return {};
 }
 
-// Captures render on their own renderer, so the viewport's targets and LUTs stay as they are.
+// Captures render on their own renderer, so the viewport's targets and LUTs stay as they are; each use
+// starts from the headless display options (a false-colour screenshot must not leave an export after it in
+// false colour), and sets its own.
 render::SkyRenderer& Editor::CaptureRenderer() {
   if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
+  capture_renderer_->set_display(render::DisplayOptions{});
   return *capture_renderer_;
 }
 
@@ -1225,7 +1228,6 @@ void Editor::BrowserFrame() {
   } else {
     try {
       render::SkyRenderer& capture = CaptureRenderer();
-      capture.set_display(render::DisplayOptions{});
       capture.Render(preset.scene, kThumbnailWidth, kThumbnailHeight, render::Projection::kPerspective);
       thumbnail = {kThumbnailWidth, kThumbnailHeight, capture.ReadDisplayRgba8(), {}};
     } catch (const std::exception& error) {

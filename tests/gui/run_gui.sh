@@ -180,6 +180,10 @@ case $case in
     # False colour: the sun's clipped disk red; the normal view of the same frame has no pure red.
     "$png_check" false_colour.png "$w" "$h" --colour 255 0 0 0.001 1 || fail "no red where the sun clips"
     "$png_check" normal.png "$w" "$h" --colour 255 0 0 0 0 || fail "pure red in the normal view"
+    # An export is the image, whatever the viewport shows: the one right after the false-colour screenshot
+    # is the one after the normal screenshot, byte for byte.
+    cmp -s env_false_colour_view.png env_normal_view.png ||
+      fail "an environment map exported after a false-colour screenshot differs from one after a normal one"
     ;;
   pipeline)
     cp "$data/pipeline_session.txt" .
