@@ -64,9 +64,10 @@ core::Scene ShadowScene(core::Method method) {
 // (ExpectedRadiance with `casters`), shafts off (the surface alone). Every probe counts toward the median
 // and p95; lit probes (the CPU's ray toward the sun meets no triangle, N.L > 0.1) must match the lit
 // surface (no acne) and hidden ones the shadowed surface (no light leak or peter-panning) to 5 %, but for
-// the probes within the filter's footprint of a shadow's edge. Measured (64 x 36, every 2nd pixel):
-// raymarch and lut see the figures printed; held at the goals of issue 12 (median 0.5 %) and the stated
-// fractions.
+// the probes within the filter's footprint (and the normal offset: 2.5 texels of the point's cascade) of a
+// shadow's edge. Measured (llvmpipe, 64 x 36, every 2nd pixel: 384 terrain probes): median 0.26 %
+// (raymarch), 0.33 % (lut), p95 20 % (the edges); lit 56 of 56 and hidden 39 of 40 within 5 %, 44 at an
+// edge. Held at issue 12's goal (median 0.5 %) and at 97 % and 90 % of the lit and hidden probes.
 void ExpectShadowsMatchTheOracle(core::Method method) {
   constexpr int kW = 64;
   constexpr int kH = 36;
