@@ -770,10 +770,9 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       // Nearest first (early depth rejects what a nearer hill hides); with terrain shadows the mesh holds
       // their casters out of view too: only the groups in view.
       const bool in_view_only = shadow_frame_ && terrain_view.cull;
-      info_.terrain_triangles = terrain_mesh_.DrawGroupsNearestFirst(
-          terrain_view.position_km, [&](const core::TerrainMesh::Group& group) {
-            return !in_view_only || !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
-          });
+      info_.terrain_triangles = terrain_mesh_.DrawGroupsNearestFirst([&](const core::TerrainMesh::Group& group) {
+        return !in_view_only || !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
+      });
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);

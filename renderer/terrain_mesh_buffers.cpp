@@ -51,6 +51,15 @@ bool TerrainMeshBuffers::Update(const core::Terrain& terrain, double planet_radi
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(3 * sizeof(float)));
   glBindVertexArray(0);
   index_count_ = mesh.indices.size();
+  std::vector<double> distance(mesh.groups.size());
+  nearest_first_.resize(mesh.groups.size());
+  for (std::size_t g = 0; g < mesh.groups.size(); ++g) {
+    const core::TerrainMesh::Group& group = mesh.groups[g];
+    distance[g] = glm::length(glm::clamp(view.position_km, group.lo, group.hi) - view.position_km);
+    nearest_first_[g] = g;
+  }
+  std::sort(nearest_first_.begin(), nearest_first_.end(),
+            [&distance](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
   last_terrain_ = terrain;
   last_radius_km_ = planet_radius_km;
   last_view_ = view;
@@ -95,19 +104,16 @@ std::size_t TerrainMeshBuffers::DrawGroups(const std::function<bool(const core::
 }
 
 std::size_t TerrainMeshBuffers::DrawGroupsNearestFirst(
-    const glm::dvec3& camera_km, const std::function<bool(const core::TerrainMesh::Group&)>& keep) const {
+    const std::function<bool(const core::TerrainMesh::Group&)>& keep) const {
   if (index_count_ == 0) return 0;
-  std::vector<std::pair<double, const core::TerrainMesh::Group*>> order;
-  for (const core::TerrainMesh::Group& group : lod_.mesh().groups) {
-    if (keep(group)) order.emplace_back(glm::length(glm::clamp(camera_km, group.lo, group.hi) - camera_km), &group);
-  }
-  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   vertex_array_.Bind();
   std::size_t drawn = 0;
-  for (const auto& [distance, group] : order) {
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group->index_count), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(group->first_index * sizeof(std::uint32_t)));
-    drawn += group->index_count / 3;
+  for (const std::size_t g : nearest_first_) {
+    const core::TerrainMesh::Group& group = lod_.mesh().groups[g];
+    if (!keep(group)) continue;
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(group.index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(group.first_index * sizeof(std::uint32_t)));
+    drawn += group.index_count / 3;
   }
   glBindVertexArray(0);
   return drawn;

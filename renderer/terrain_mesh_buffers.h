@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "renderer/core/scene.h"
 #include "renderer/core/terrain_lod.h"
@@ -33,10 +34,9 @@ class TerrainMeshBuffers {
   // Draws only the mesh's groups (core::TerrainMesh::Group, one per level-of-detail region) that `keep`
   // accepts, consecutive ones in one call; returns the number of triangles drawn.
   std::size_t DrawGroups(const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
-  // The same, nearest group first (by the distance from `camera_km` to its box): the depth test then rejects
-  // most hidden fragments before they are shaded.
-  std::size_t DrawGroupsNearestFirst(const glm::dvec3& camera_km,
-                                     const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
+  // The same, nearest group first (by the distance from the camera the mesh was built for to the group's
+  // box, ordered once per build): the depth test then rejects most hidden fragments before they are shaded.
+  std::size_t DrawGroupsNearestFirst(const std::function<bool(const core::TerrainMesh::Group&)>& keep) const;
 
   // The mesh as last built (scene coordinates, double): what the oracle ray-traces.
   const core::TerrainMesh& mesh() const noexcept { return lod_.mesh(); }
@@ -49,6 +49,7 @@ class TerrainMeshBuffers {
   gl::Buffer indices_;
   gl::VertexArray vertex_array_;
   std::size_t index_count_ = 0;
+  std::vector<std::size_t> nearest_first_;  // indices into mesh().groups
   int builds_ = 0;
   bool built_ = false;
   core::Terrain last_terrain_;

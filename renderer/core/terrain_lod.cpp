@@ -30,10 +30,12 @@ double NearestDistance(const glm::dvec3& point, const glm::dvec3& lo, const glm:
   return glm::length(glm::clamp(point, lo, hi) - point);
 }
 
+}  // namespace
+
 // Whether the box [lo, hi] lies wholly outside one plane of the view frustum: behind the near plane, or
 // beyond the left, right, bottom or top side. A point at q = p - camera is inside when w = q.f >= near and
 // |q.r| <= w |r|^2, |q.u| <= w |u|^2.
-bool OutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dvec3& hi) {
+bool TerrainBoxOutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dvec3& hi) {
   const glm::dvec3 r = view.right / glm::dot(view.right, view.right);
   const glm::dvec3 u = view.up / glm::dot(view.up, view.up);
   const std::pair<glm::dvec3, double> planes[] = {{view.forward, view.near_km},
@@ -50,19 +52,17 @@ bool OutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dv
   return false;
 }
 
+namespace {
+
 // Whether a box's shadow can fall into the view: the box swept along -sun by the frame's shadow length
 // (the bounding box of both ends) is not wholly outside the frustum.
 bool ShadowMayReachView(const TerrainView& view, const TerrainShadowFrame& frame, const glm::dvec3& lo,
                         const glm::dvec3& hi) {
   const glm::dvec3 sweep = -frame.sun * frame.shadow_length_km;
-  return !OutsideFrustum(view, glm::min(lo, lo + sweep), glm::max(hi, hi + sweep));
+  return !TerrainBoxOutsideFrustum(view, glm::min(lo, lo + sweep), glm::max(hi, hi + sweep));
 }
 
 }  // namespace
-
-bool TerrainBoxOutsideFrustum(const TerrainView& view, const glm::dvec3& lo, const glm::dvec3& hi) {
-  return OutsideFrustum(view, lo, hi);
-}
 
 double TerrainFinestCellKm(const Terrain& terrain) {
   return std::max(terrain.feature_km / 256.0, terrain.max_height_km / 48.0);
@@ -208,7 +208,7 @@ bool TerrainLod::Select(int level, std::int64_t i, std::int64_t j, const Terrain
     const double camera_radius = glm::length(view.position_km - PlanetCenter(r));
     const double top = r + terrain_.max_height_km;
     const double horizon = SafeSqrt(camera_radius * camera_radius - r * r) + SafeSqrt(top * top - r * r);
-    const bool hidden = distance > horizon || OutsideFrustum(view, box.lo, box.hi);
+    const bool hidden = distance > horizon || TerrainBoxOutsideFrustum(view, box.lo, box.hi);
     const bool caster = hidden && view.casters && ShadowMayReachView(view, *view.casters, box.lo, box.hi) &&
                         BoxCastsIntoShadowFrame(*view.casters, view.position_km, box.lo, box.hi);
     if (hidden && !caster) {

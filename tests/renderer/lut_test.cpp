@@ -40,7 +40,7 @@ bool Contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-bool Ran(const SkyRenderer& renderer, const char* pass) { return Contains(renderer.report().ran, pass); }
+using test::Ran;
 
 // The LUT method, single scattering only, at the reference test's sample counts.
 core::Scene LutSingleScattering(core::Scene scene) {

@@ -125,6 +125,17 @@ bool AllFinite(const std::vector<float>& pixels) {
   return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
 }
 
+glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j) {
+  const std::size_t p =
+      (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
+  return {image[p], image[p + 1], image[p + 2]};
+}
+
+bool Ran(const SkyRenderer& renderer, const char* pass) {
+  const std::vector<std::string>& ran = renderer.report().ran;
+  return std::find(ran.begin(), ran.end(), pass) != ran.end();
+}
+
 std::vector<NamedScene> StiffCases() {
   std::vector<NamedScene> cases;
   core::Scene thin;

@@ -77,6 +77,12 @@ std::vector<NamedScene> StiffCases();
 // Every value finite and >= 0.
 bool AllFinite(const std::vector<float>& pixels);
 
+// Pixel (i, j) of an RGBA float image `width` wide (row 0 at the top), its RGB in double.
+glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j);
+
+// Whether the last Render ran `pass` (the FrameReport's ran list).
+bool Ran(const SkyRenderer& renderer, const char* pass);
+
 // A test name from a case name: '-' becomes '_'.
 std::string TestName(std::string name);
 

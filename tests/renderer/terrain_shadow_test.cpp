@@ -29,17 +29,12 @@ namespace {
 
 using gl::test::GlTest;
 
-glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j) {
-  const std::size_t p =
-      (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
-  return {image[p], image[p + 1], image[p + 2]};
-}
+using test::Pixel;
+using test::Ran;
 
 bool Contains(const std::vector<std::string>& list, const char* name) {
   return std::find(list.begin(), list.end(), name) != list.end();
 }
-
-bool Ran(const SkyRenderer& renderer, const char* pass) { return Contains(renderer.report().ran, pass); }
 
 // Tall hills (3 km, 8 km features) under a sun 3 degrees high, seen from 1.5 km across the sun's path:
 // long shadows over lit slopes. Single scattering and the oracle's sample counts.

@@ -27,15 +27,8 @@ namespace {
 
 using gl::test::GlTest;
 
-glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j) {
-  const std::size_t p =
-      (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
-  return {image[p], image[p + 1], image[p + 2]};
-}
-
-bool AllFinite(const std::vector<float>& pixels) {
-  return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
-}
+using test::AllFinite;
+using test::Pixel;
 
 // The default scene (camera 1.5 km up, planet-wide terrain up to 1.2 km high) without the sun disk.
 core::Scene DefaultScene() {
