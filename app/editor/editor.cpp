@@ -1555,8 +1555,12 @@ void Editor::Frame() {
       ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r[2]), static_cast<float>(r[3])));
       move_inspector_.reset();
     } else {
-      ImGui::SetNextWindowPos(viewport->WorkPos, ImGuiCond_FirstUseEver);
-      ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->WorkSize.y - kStatusHeight),
+      // Below the main menu bar (one frame height): on the first frame the viewport's work area does not
+      // know the menu bar yet (it learns it at the frame's end), and a first position at its top would put
+      // the inspector over the File, Edit and View menus for good (imgui.ini keeps it).
+      const float menu_height = ImGui::GetFrameHeight();
+      ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + menu_height), ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->Size.y - menu_height - kStatusHeight),
                                ImGuiCond_FirstUseEver);
     }
     ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f, 120.0f), ImVec2(FLT_MAX, FLT_MAX));
