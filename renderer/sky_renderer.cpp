@@ -7,12 +7,15 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <span>
 #include <string_view>
 
 #include <glm/geometric.hpp>
 
 #include "renderer/core/exposure.h"
 #include "renderer/core/geometry.h"
+#include "renderer/core/sky_regions.h"
+#include "renderer/core/sun_disk.h"
 #include "renderer/gl/embedded_shaders.h"
 #include "renderer/gl/readback.h"
 #include "renderer/render_size.h"
@@ -168,8 +171,16 @@ bool PlanetHidesSun(const core::Scene& scene, const SkyParams& params) {
   return sun_zenith > core::kPi - planet_radius + core::Radians(scene.sun.angular_radius_deg);
 }
 
+// Which of the sky pass's programs (core/sky_regions.h): the whole one over the full screen (equirect
+// images, RendererOverrides::whole_sky_pass) or over the ground's cone, the sun's cone without the ground's
+// code, the open sky with neither.
+enum class SkyRegion { kWhole, kGround, kSun, kOpenSky };
+
 // The sky pass: the raymarch, or the LUT method's (sky-view LUT or direct march).
-gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool sun_disk) {
+gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool sun_disk,
+                             SkyRegion region = SkyRegion::kWhole) {
+  if (region == SkyRegion::kOpenSky) sun_disk = false;
+  if (region == SkyRegion::kSun || region == SkyRegion::kOpenSky) defines["SKY_NO_GROUND"] = "";
   if (sun_disk) defines["SUN_DISK"] = "";
   if (lut && sky_view) defines["SKY_VIEW_LUT"] = "";
   const PassSpec& pass = Pass(kSkyPass);
@@ -178,7 +189,37 @@ gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool 
   if (sun_disk) fragment.emplace_back("sun_disk.glsl");
   AddShadowChunk(fragment, defines);
   fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
+  if (region == SkyRegion::kGround || region == SkyRegion::kSun) {
+    std::vector<std::string> vertex = {kConstants, "atmosphere_common.glsl"};
+    if (lut) vertex.emplace_back("lut_common.glsl");  // what atmosphere_common.glsl's variant calls
+    AddShadowChunk(vertex, defines);
+    vertex.emplace_back("sky_region.vert.glsl");
+    return {std::move(vertex), std::move(fragment), defines};
+  }
   return {{"fullscreen.vert.glsl"}, std::move(fragment), defines};
+}
+
+// The directions (camera-relative, float) of the sky pass's regions: the ground's cone, then the sun's (with
+// `sun_disk`); `ground_vertices` says where the first ends. Margins: two pixels at the image's centre (where
+// a perspective pixel subtends the largest angle) plus 1e-4 rad for the shaders' float ground test (its
+// error near the ground is about 2e-5 rad); the sun's cone holds the drawn disk (at least
+// kSunDiskMinRadiusPixels), its half-pixel edge and the derivative's neighbours.
+std::vector<glm::vec3> SkyRegionDirections(const core::Scene& scene, const SkyParams& params, int width, int height,
+                                           bool sun_disk, std::size_t* ground_vertices) {
+  const double pixel_rad = std::max(2.0 * glm::length(glm::dvec3(params.camera_right)) / width,
+                                    2.0 * glm::length(glm::dvec3(params.camera_up)) / height);
+  const core::Cone ground = core::GroundCone(glm::dvec3(params.camera_from_center_km),
+                                             scene.atmosphere.planet.radius_km, 2.0 * pixel_rad + 1e-4);
+  std::vector<glm::dvec3> directions = core::ConeTriangles(ground.axis, ground.half_angle_rad);
+  *ground_vertices = directions.size();
+  if (sun_disk) {
+    const double disk_rad =
+        std::max(core::Radians(scene.sun.angular_radius_deg), core::kSunDiskMinRadiusPixels * pixel_rad);
+    const std::vector<glm::dvec3> sun =
+        core::ConeTriangles(glm::dvec3(params.sun_direction), disk_rad + 4.0 * pixel_rad, 16);
+    directions.insert(directions.end(), sun.begin(), sun.end());
+  }
+  return {directions.begin(), directions.end()};
 }
 
 // The terrain pass: the lit surface only (its sunlight from the transmittance LUT with the LUT method).
@@ -290,6 +331,8 @@ SkyRenderer::SkyRenderer()
         return path == kSharedConstantsChunk ? SharedConstantsGlsl() : std::string(gl::EmbeddedShader(path));
       }),
       empty_(gl::VertexArray::Create("sky fullscreen")),
+      sky_regions_(gl::Buffer::Create("sky regions")),
+      sky_regions_array_(gl::VertexArray::Create("sky regions")),
       params_(gl::UniformBuffer<SkyParams>::Create("SkyParams")),
       shadow_params_(gl::UniformBuffer<ShadowParams>::Create("ShadowParams")) {}
 
@@ -654,7 +697,28 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   // Programs and the mesh first: compiling a variant and building the mesh are CPU work that the GPU
   // timers should not straddle (UpdateLuts gets its programs before its first timer too).
   const gl::ProgramKey sky_key = SkyProgramKey(defines, lut, sky_view, sun_disk);
-  const gl::Program& sky = programs_.Get(sky_key);
+  // The sky pass in regions (core/sky_regions.h) for a perspective image: the whole program over the
+  // ground's cone, the sun's over its cone, the open sky's elsewhere; one whole pass for equirect.
+  const bool sky_regions = projection == Projection::kPerspective && !overrides_.whole_sky_pass;
+  const gl::Program& sky = programs_.Get(sky_regions ? SkyProgramKey(defines, lut, sky_view, sun_disk, SkyRegion::kGround)
+                                                     : sky_key);
+  const gl::Program* sky_sun =
+      sky_regions && sun_disk ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, true, SkyRegion::kSun)) : nullptr;
+  const gl::Program* sky_open =
+      sky_regions ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, false, SkyRegion::kOpenSky)) : nullptr;
+  std::size_t ground_vertices = 0;
+  std::size_t region_vertices = 0;
+  if (sky_regions) {
+    const std::vector<glm::vec3> directions =
+        SkyRegionDirections(scene, params, width, height, sun_disk, &ground_vertices);
+    region_vertices = directions.size();
+    sky_regions_array_.Bind();
+    sky_regions_.Bind(GL_ARRAY_BUFFER);
+    sky_regions_.SetData(std::as_bytes(std::span<const glm::vec3>(directions)), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glBindVertexArray(0);
+  }
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap, display_options_.view));
   const bool auto_exposure = scene.camera.exposure_mode == core::ExposureMode::kAuto;
   const gl::Program* exposure_program =
@@ -680,8 +744,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       composite_volume = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume));
       composite_far_mask = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask));
     }
+    // CPU work; timed only by the wall clock (bench --pass-wall), where it is a pass's share of a frame.
+    const bool time_mesh = timer_.clock() == gl::GpuTimer::Clock::kWallBetweenFinishes;
+    if (time_mesh) timer_.Begin("terrain_mesh");
     terrain_view = TerrainViewOf(scene, params, !overrides_.no_terrain_culling, shadow_frame_);
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km, terrain_view);
+    if (time_mesh) timer_.End();
   }
   const gl::Program* shadow_program = shadow_frame_ ? &programs_.Get(TerrainShadowProgramKey()) : nullptr;
   report_.variant_key =
@@ -703,7 +771,10 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     const GLfloat no_terrain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 1, no_terrain);
   } else {
-    glClear(GL_COLOR_BUFFER_BIT);
+    // The sky's regions mark the pixels they drew in the stencil.
+    glStencilMask(0xFF);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   // The raymarch builds the sky irradiance LUT too, from the transmittance LUT: the LUT passes' variant
@@ -822,14 +893,39 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   hdr_target_.Bind();
   {
     const auto scope = timer_.Measure(kSkyPass);
-    sky.Use();
-    gl::BindUniformBlock(sky, "SkyParams", kSkyParamsBinding, params_);
-    gl::BindUniformBlock(sky, "ShadowParams", kShadowParamsBinding, shadow_params_);
     const double sun_radius = core::Radians(scene.sun.angular_radius_deg);
     const double half_sin = std::sin(0.5 * sun_radius);
-    sky.SetVec4("sun_disk", static_cast<float>(sun_radius), static_cast<float>(half_sin * half_sin), 0.0f, 0.0f);
-    BindSamplers(sky, kSkyPass);
-    gl::DrawFullscreenTriangle(empty_);
+    const auto use = [&](const gl::Program& program) {
+      program.Use();
+      gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
+      gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
+      program.SetVec4("sun_disk", static_cast<float>(sun_radius), static_cast<float>(half_sin * half_sin), 0.0f, 0.0f);
+      BindSamplers(program, kSkyPass);
+    };
+    if (sky_regions) {
+      // Each region draws only where the stencil is still 0 (no terrain, no region before it) and sets its
+      // bit 2: the ground's cone first, then the sun's, then the open sky over the rest.
+      glEnable(GL_STENCIL_TEST);
+      glStencilFunc(GL_EQUAL, 0, 0xFF);
+      glStencilMask(0x02);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+      sky_regions_array_.Bind();
+      use(sky);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ground_vertices));
+      if (sky_sun != nullptr) {
+        use(*sky_sun);
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(ground_vertices),
+                     static_cast<GLsizei>(region_vertices - ground_vertices));
+      }
+      glBindVertexArray(0);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      glStencilMask(0xFF);
+      use(*sky_open);
+      gl::DrawFullscreenTriangle(empty_);
+    } else {
+      use(sky);
+      gl::DrawFullscreenTriangle(empty_);
+    }
     report_.ran.emplace_back(kSkyPass);
   }
   glDisable(GL_STENCIL_TEST);

@@ -149,6 +149,7 @@ struct RendererOverrides {
   bool no_terrain_culling = false;  // select terrain nodes by distance alone, in view or not
   int ground_bounce_rounds = kGroundBounceRounds;  // interreflection rounds (measurements of 0, 1, 2, ...)
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
+  bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
 };
 
 // What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
@@ -280,6 +281,9 @@ class SkyRenderer {
 
   gl::ProgramCache programs_;
   gl::VertexArray empty_;
+  // The sky pass's regions (core::ConeTriangles: the ground's cone, then the sun's), rebuilt every frame.
+  gl::Buffer sky_regions_;
+  gl::VertexArray sky_regions_array_;
   gl::UniformBuffer<SkyParams> params_;
   gl::Texture hdr_;
   gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none

@@ -37,6 +37,7 @@ struct BenchOptions : SceneOptions {
   bool cold = false;
   bool moving = false;
   bool turning = false;
+  bool pass_wall = false;
 };
 
 // The floor under any sky pass: one full-screen triangle that only writes a colour into an RGBA32F target
@@ -51,6 +52,7 @@ FrameTimes RunFloor(const BenchOptions& options) {
   target.AttachColor(0, target_texture);
   target.CheckComplete();
   gl::GpuTimer timer;
+  if (options.pass_wall) timer.set_clock(gl::GpuTimer::Clock::kWallBetweenFinishes);
   return RunFrames(
       options.warmup, options.frames, timer,
       [&](int) {
@@ -117,6 +119,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
       result = RunFloor(options);
     } else {
       render::SkyRenderer renderer;
+      if (options.pass_wall) renderer.timer().set_clock(gl::GpuTimer::Clock::kWallBetweenFinishes);
       result = RunFrames(
           options.warmup, options.frames, renderer.timer(),
           [&](int frame) {
@@ -142,8 +145,12 @@ int Run(const BenchOptions& options, const CommandContext& context) {
 
   const std::string method = options.floor ? "floor" : render::MethodName(scene->render.method);
   const char* const timing =
-      "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: GL_TIME_ELAPSED per pass; "
-      "wall_ms: steady clock over the same span; medians";
+      options.pass_wall
+          ? "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: steady clock between a "
+            "glFinish before and after each pass (the frame serialised); wall_ms: steady clock over the frame; "
+            "medians"
+          : "frame_ms: GL_TIMESTAMP before the frame and after its glFinish; passes: GL_TIME_ELAPSED per pass; "
+            "wall_ms: steady clock over the same span; medians";
   if (options.json) {
     nlohmann::json report = {
         {"preset", options.preset},
@@ -163,6 +170,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
         {"cold", options.cold},
         {"moving", options.moving},
         {"turning", options.turning},
+        {"pass_wall", options.pass_wall},
     };
     nlohmann::json reports = nlohmann::json::array();
     for (const render::FrameReport& report : result.reports) reports.push_back(ReportJson(report));
@@ -184,7 +192,7 @@ int Run(const BenchOptions& options, const CommandContext& context) {
   context.out << "; " << options.frames << " frames after " << options.warmup << " warm-up\n";
   context.out << "frame (GPU, median): " << Ms(result.frame_ms)
               << "; wall per frame (median): " << Ms(result.wall_ms) << "\n";
-  context.out << "passes (GPU, median):";
+  context.out << (options.pass_wall ? "passes (wall between glFinish, median):" : "passes (GPU, median):");
   for (const auto& [pass, ms] : result.passes_ms) context.out << " " << pass << " " << Ms(ms);
   context.out << "\n";
   if (!options.floor && !result.reports.empty()) {
@@ -221,6 +229,10 @@ Command RegisterBenchCommand(CLI::App& root) {
   command->add_flag("--turning", options->turning,
                     "Turn the camera every frame (by 0.01 deg), as while looking around: the terrain's mesh, its "
                     "shadow map and the aerial-perspective volume redraw");
+  command->add_flag("--pass-wall", options->pass_wall,
+                    "Time each pass by the wall clock between a glFinish before and one after it (the frame "
+                    "serialised; CPU work such as the terrain mesh is timed too): a software rasterizer such as "
+                    "llvmpipe runs a pass's draws at a later flush, so its GL_TIME_ELAPSED queries mislead");
   command->add_flag("--floor", options->floor,
                     "Time the bare full-screen pass (one colour into RGBA32F) instead of the preset");
   command->footer(

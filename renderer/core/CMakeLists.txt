@@ -8,6 +8,7 @@ add_library(sky_core
   reference_integrator.cpp
   scene_fields.cpp
   sky_irradiance.cpp
+  sky_regions.cpp
   sun_arc.cpp
   sun_disk.cpp
   terrain.cpp

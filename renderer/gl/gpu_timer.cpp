@@ -1,6 +1,8 @@
 // GpuTimer: query rings per pass, read oldest first.
 #include "renderer/gl/gpu_timer.h"
 
+#include "renderer/gl/gl.h"
+
 #include <stdexcept>
 
 namespace sky::gl {
@@ -23,14 +25,25 @@ void GpuTimer::Begin(std::string_view pass) {
     it = rings_.emplace(std::string(pass), std::move(ring)).first;
   }
   Ring& ring = it->second;
+  running_ = &ring;
+  if (clock_ == Clock::kWallBetweenFinishes) {
+    glFinish();
+    wall_begin_ = std::chrono::steady_clock::now();
+    return;
+  }
   if (ring.pending == ring.queries.size()) ReadOldest(ring);  // the slot is still in flight: wait for it
   ring.queries[ring.next].Begin();
-  running_ = &ring;
 }
 
 void GpuTimer::End() {
   if (running_ == nullptr) throw std::logic_error("GpuTimer::End without Begin");
   Ring& ring = *running_;
+  if (clock_ == Clock::kWallBetweenFinishes) {
+    glFinish();
+    ring.latest_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_begin_).count();
+    running_ = nullptr;
+    return;
+  }
   ring.queries[ring.next].End();
   ring.next = (ring.next + 1) % ring.queries.size();
   ++ring.pending;

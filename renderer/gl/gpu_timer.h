@@ -1,7 +1,12 @@
 // GpuTimer: GPU time per named pass from GL_TIME_ELAPSED queries (core since GL 3.3, ARB_timer_query).
 // Each pass has a ring of queries, so a frame's result is read a few frames later, once it is available,
 // without stalling the pipeline; Wait() trades that for exact per-frame values (benchmarks).
+// Clock::kWallBetweenFinishes times each pass instead by the wall clock between a glFinish before and one
+// after it: a software rasterizer (Mesa's llvmpipe) runs a pass's draws when it flushes, often inside a
+// later pass, so its GL_TIME_ELAPSED values say little of what each pass costs (docs/performance.md).
 #pragma once
+
+#include <chrono>
 
 #include "renderer/gl/query.h"
 
@@ -31,8 +36,16 @@ class GpuTimer {
     GpuTimer* timer_;
   };
 
+  enum class Clock {
+    kGpuQueries,          // GL_TIME_ELAPSED queries, read without stalling
+    kWallBetweenFinishes  // glFinish, wall clock, the pass, glFinish: the pipeline serialised (benchmarks)
+  };
+
   // queries_per_pass: measurements of one pass that may be in flight before Begin waits for the oldest.
   explicit GpuTimer(int queries_per_pass = 4);
+
+  void set_clock(Clock clock) noexcept { clock_ = clock; }
+  Clock clock() const noexcept { return clock_; }
 
   // Starts timing `pass` until End(). Timings do not nest: throws std::logic_error while one is running.
   void Begin(std::string_view pass);
@@ -62,6 +75,8 @@ class GpuTimer {
   static void ReadOldest(Ring& ring);
 
   int queries_per_pass_;
+  Clock clock_ = Clock::kGpuQueries;
+  std::chrono::steady_clock::time_point wall_begin_;
   std::map<std::string, Ring, std::less<>> rings_;
   Ring* running_ = nullptr;
 };

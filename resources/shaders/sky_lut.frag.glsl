@@ -3,7 +3,9 @@
 // LUT; otherwise each pixel marches its view ray (MarchView with the transmittance and multiple-scattering
 // LUTs, no light march). TERRAIN_SHAFTS: the terrain's shadow in the in-scattered light, from the
 // aerial-perspective volume's shaft loss with the sky-view LUT, in the march otherwise. Then the sun disk (SUN_DISK: limb-darkened with an anti-aliased edge,
-// sun_disk.glsl) and the planet's shaded ground. Linear radiance out.
+// sun_disk.glsl) and the planet's shaded ground. SKY_NO_GROUND: no ground code, for the pixels the
+// renderer's regions keep away from the sphere (the sun's cone and the open sky: renderer/core/sky_regions.h).
+// Linear radiance out.
 out vec4 frag_color;
 
 void main() {
@@ -21,7 +23,11 @@ void main() {
   bool hits_ground = b < 0.0 && SolveSphere(b, h0 * (r0 + planet.x), g0, g1);
   float t_ground = max(g0, 0.0);
   vec3 inscatter = texture(sky_view_lut, SkyViewUv(MakeSkyViewFrame(), d, hits_ground)).rgb;
+  #ifdef SKY_NO_GROUND
+  vec3 transmittance = TransmittanceToTopLut(h0, mu);  // drawn where no ray hits the ground
+#else
   vec3 transmittance = hits_ground ? TransmittanceAlongLut(h0, r0, mu, t_ground, true) : TransmittanceToTopLut(h0, mu);
+#endif
 #ifdef TERRAIN_SHAFTS
   // Light shafts: the sky-view LUT holds the open sky's light; take out what the terrain's shadow removes
   // within the aerial-perspective volume's depth (its last slice along this pixel's direction).
@@ -44,6 +50,7 @@ void main() {
   float disk = SunDiskRadiance(d);  // out of the branches below: it takes screen-space derivatives
 #endif
   vec3 radiance = inscatter * sun_irradiance.rgb;
+#ifndef SKY_NO_GROUND
   if (hits_ground) {
     // The ground point on the sphere: altitude 0, normal = radial direction.
     vec3 up = normalize(oc + t_ground * d);
@@ -54,6 +61,13 @@ void main() {
   else if (samples.w != 0 && disk > 0.0) {
     radiance += sun_irradiance.rgb * disk * transmittance;
   }
+#endif
+#else
+#ifdef SUN_DISK
+  if (samples.w != 0 && disk > 0.0) {
+    radiance += sun_irradiance.rgb * disk * transmittance;
+  }
+#endif
 #endif
   frag_color = SanitizedColor(radiance);
 }

@@ -2,6 +2,8 @@
 // atmosphere_common.glsl), the sun disk, and the planet's shaded ground where the ray hits the
 // sphere; linear radiance out. Pixels the terrain covers are masked off by the stencil. SUN_DISK: the
 // disk's code (sun_disk.glsl: limb-darkened, anti-aliased edge; left out when it is off or the planet hides it).
+// SKY_NO_GROUND: no ground code, for the pixels the renderer's regions keep away from the sphere (the sun's
+// cone and the open sky: renderer/core/sky_regions.h).
 out vec4 frag_color;
 
 void main() {
@@ -12,6 +14,7 @@ void main() {
   float disk = SunDiskRadiance(d);  // out of the branches below: it takes screen-space derivatives
 #endif
   vec3 radiance = march.inscatter * sun_irradiance.rgb;
+#ifndef SKY_NO_GROUND
   if (march.hits_ground) {
     // The ground point on the sphere: altitude 0, normal = radial direction.
     vec3 point = camera_from_center_km.xyz + march.t_end * d;
@@ -23,6 +26,13 @@ void main() {
   else if (samples.w != 0 && disk > 0.0) {
     radiance += sun_irradiance.rgb * disk * march.transmittance;
   }
+#endif
+#else
+#ifdef SUN_DISK
+  if (samples.w != 0 && disk > 0.0) {
+    radiance += sun_irradiance.rgb * disk * march.transmittance;
+  }
+#endif
 #endif
   frag_color = SanitizedColor(radiance);
 }

@@ -11,6 +11,7 @@ sky_add_gtest(core_tests core
   path_tracer_test.cpp
   sun_arc_test.cpp
   sky_irradiance_test.cpp
+  sky_regions_test.cpp
   sun_disk_test.cpp
   exposure_test.cpp
 )

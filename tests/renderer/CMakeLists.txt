@@ -11,6 +11,7 @@ add_executable(sky_renderer_tests
   terrain_test.cpp
   golden_test.cpp
   antialias_test.cpp
+  sky_regions_test.cpp
   stiff_media_test.cpp
   sky_irradiance_lut_test.cpp
   terrain_shadow_test.cpp

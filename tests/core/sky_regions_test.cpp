@@ -1,0 +1,96 @@
+// The sky pass's regions (renderer/core/sky_regions.h): the triangles of a cone cover every direction in
+// it (the sky pass draws the ground's and the sun's code only there, so a direction left out would lose
+// its ground or its sun), and not much more (the covered band outside is what the full program costs in
+// excess); the ground cone holds exactly the rays that hit the sphere.
+#include "renderer/core/sky_regions.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <random>
+
+#include "renderer/core/geometry.h"
+
+namespace sky::core {
+namespace {
+
+bool Covered(const std::vector<glm::dvec3>& triangles, const glm::dvec3& d) {
+  for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
+    if (InSphericalTriangle(triangles[i], triangles[i + 1], triangles[i + 2], d)) return true;
+  }
+  return false;
+}
+
+glm::dvec3 RandomDirection(std::mt19937_64& random) {
+  std::normal_distribution<double> normal;
+  return glm::normalize(glm::dvec3(normal(random), normal(random), normal(random)));
+}
+
+// A direction at `polar` from the unit `axis`, at azimuth `azimuth` about it.
+glm::dvec3 AtAngle(const glm::dvec3& axis, double polar, double azimuth) {
+  const glm::dvec3 helper = std::abs(axis.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+  const glm::dvec3 x = glm::normalize(glm::cross(helper, axis));
+  const glm::dvec3 y = glm::cross(axis, x);
+  return std::cos(polar) * axis + std::sin(polar) * (std::cos(azimuth) * x + std::sin(azimuth) * y);
+}
+
+TEST(SkyRegions, ConeTrianglesCoverTheConeAndLittleMore) {
+  std::mt19937_64 random(7);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, -0.9, 0.2));
+  for (const double half_deg : {0.3, 10.0, 45.0, 89.0, 89.97, 90.0, 90.2, 120.0, 179.0, 180.0}) {
+    const double half = Radians(half_deg);
+    const std::vector<glm::dvec3> triangles = ConeTriangles(axis, half);
+    ASSERT_FALSE(triangles.empty());
+    int inside = 0;
+    // Random directions, and a dense ring just inside the edge, where a chord would cut the cone.
+    for (int i = 0; i < 4000; ++i) {
+      const glm::dvec3 d = RandomDirection(random);
+      if (glm::dot(d, axis) < std::cos(half)) continue;
+      ++inside;
+      EXPECT_TRUE(Covered(triangles, d)) << half_deg << " deg, random direction " << i;
+    }
+    for (int k = 0; k < 2048; ++k) {
+      const double azimuth = 2.0 * kPi * (k + 0.37) / 2048;
+      EXPECT_TRUE(Covered(triangles, AtAngle(axis, half * (1.0 - 1e-9), azimuth))) << half_deg << " deg, edge " << k;
+      // Not much more: nothing 1 degree (or a fifth of a small cone) beyond its edge.
+      const double beyond = half + std::min(Radians(1.0), 0.2 * half);
+      if (beyond < kPi) {
+        EXPECT_FALSE(Covered(triangles, AtAngle(axis, beyond, azimuth))) << half_deg << " deg, " << k;
+      }
+    }
+    if (half_deg >= 10.0) {
+      EXPECT_GT(inside, 0) << half_deg;
+    }
+  }
+}
+
+TEST(SkyRegions, GroundConeHoldsTheRaysThatHitTheSphere) {
+  constexpr double kRadius = 6360.0;
+  std::mt19937_64 random(11);
+  for (const double altitude : {0.001, 0.01, 2.0, 60.0, 400.0, 36000.0}) {
+    const glm::dvec3 camera(0.0, kRadius + altitude, 0.0);  // from the planet's centre
+    const Cone exact = GroundCone(camera, kRadius, 0.0);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+      // Directions crowded near the horizon: the tangent cone's edge.
+      glm::dvec3 d = RandomDirection(random);
+      if (i % 2 == 0) d = AtAngle(exact.axis, exact.half_angle_rad + 0.01 * std::tanh(d.x), 6.0 * d.y);
+      const bool hit = DistanceToGround(camera, d, glm::dvec3(0.0), kRadius).has_value();
+      if (hit) ++hits;
+      // Away from the edge by more than double's rounding the two tests agree.
+      const double from_edge = std::acos(std::clamp(glm::dot(exact.axis, d), -1.0, 1.0)) - exact.half_angle_rad;
+      if (std::abs(from_edge) > 1e-9) {
+        EXPECT_EQ(InCone(exact, d), hit) << altitude << " km, " << i;
+      }
+    }
+    EXPECT_GT(hits, 1000) << altitude;
+  }
+  // Inside the sphere (a camera never is, but the cone stays defined): a hemisphere plus the margin.
+  const Cone below = GroundCone(glm::dvec3(0.0, kRadius - 1.0, 0.0), kRadius, 0.01);
+  EXPECT_NEAR(below.half_angle_rad, 0.5 * kPi + 0.01, 1e-12);
+}
+
+}  // namespace
+}  // namespace sky::core
