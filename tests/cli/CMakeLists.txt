@@ -158,6 +158,7 @@ sky_bench_test(json raymarch builtin:earth-clear --width 32 --height 16 --frames
 sky_bench_test(json_light_off raymarch builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0
   --set /render/method=raymarch --set /render/light_samples=0)
 sky_bench_test(floor floor --floor --width 32 --height 16 --frames 3)
+sky_bench_test(pass_wall lut builtin:earth-clear --width 48 --height 27 --frames 1 --warmup 1 --pass-wall)
 sky_bench_test(json_lut lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 1)
 sky_bench_test(json_lut_cold lut builtin:earth-clear --width 32 --height 16 --frames 2 --warmup 0 --cold
   --set /render/method=lut)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs `skyeditor bench ARGS... --json` and checks the JSON: the keys, positive times, the sizes asked for,
-# one frame report per timed frame (a --cold lut frame rebuilds the transmittance LUT).
+# one frame report per timed frame (a --cold lut frame rebuilds the transmittance LUT); with --pass-wall
+# the passes fit inside the frame and include the terrain mesh.
 #   bench_check.sh SKYEDITOR EXPECTED_METHOD [BENCH ARGS...]
 # The command's stderr is printed, so ctest can skip on "no OpenGL context".
 set -u
@@ -33,5 +34,12 @@ for report in reports:
     assert "sky" in report["ran"] or d["method"] == "floor", "no sky pass in " + repr(report["ran"])
     if d["method"] == "lut" and d["cold"]:
         assert "transmittance_lut" in report["ran"], "a cold frame without the transmittance LUT"
+if d.get("pass_wall"):
+    # Each pass timed between glFinish calls inside the frame: with one timed frame they add up to no more
+    # than its wall time, and the terrain mesh (CPU) is among them when terrain is drawn.
+    if d["frames"] == 1:
+        assert sum(d["passes"].values()) <= d["wall_ms"], "passes %r exceed the frame %r" % (d["passes"], d["wall_ms"])
+    if "terrain" in reports[-1]["ran"]:
+        assert "terrain_mesh" in d["passes"], "no terrain_mesh in " + repr(sorted(d["passes"]))
 print("ok")
 ' <<<"$json" || { echo "FAIL: bad JSON report"; exit 1; }
