@@ -76,13 +76,13 @@ const std::vector<PassSpec>& PassTable() {
       {kAerialPerspectivePass, "aerial_perspective.frag.glsl", nullptr,
        {"transmittance_lut", "multiple_scattering_lut", "terrain_shadow_map"},
        {"aerial_inscatter", "aerial_transmittance", "aerial_shaft_loss"}, RunsWhen::kViewOrOrientationChanges, {}},
-      // The lit terrain surface and its distance (the sun's transmittance from the LUT with that method).
-      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl",
-       {"transmittance_lut", "sky_irradiance_lut", "terrain_shadow_map"}, {}, RunsWhen::kEveryFrame, {}},
-      // The air in front of the terrain, once per covered pixel.
+      // The terrain's distance and normal per pixel (nearest first by the depth test), nothing lit.
+      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {}, {"terrain_surface"}, RunsWhen::kEveryFrame, {}},
+      // The lit terrain surface and the air in front of it, once per covered pixel (the sun's
+      // transmittance from the LUT with that method).
       {kAerialCompositePass, "aerial_composite.frag.glsl", "aerial_composite.frag.glsl",
-       {"terrain_distance", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
-        "aerial_transmittance", "terrain_shadow_map"},
+       {"terrain_surface", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
+        "aerial_transmittance", "terrain_shadow_map", "sky_irradiance_lut"},
        {}, RunsWhen::kEveryFrame, {}},
       // The sky and the planet's ground where no terrain is (stencil 0).
       {kSkyPass, "sky_lut.frag.glsl", "sky_raymarch.frag.glsl",
@@ -91,7 +91,7 @@ const std::vector<PassSpec>& PassTable() {
        {}, RunsWhen::kEveryFrame, {}},
       // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
       {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl",
-       {"hdr_unfiltered", "terrain_distance"}, {},
+       {"hdr_unfiltered", "terrain_surface"}, {},
        RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -106,7 +106,7 @@ const std::vector<PassSpec>& PassTable() {
 // clang-format off
 constexpr std::array<const char*, 11> kSamplerUnits = {
     "hdr_image",          "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
-    "aerial_inscatter",   "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
+    "aerial_inscatter",   "aerial_transmittance", "terrain_surface",        "sky_irradiance_lut",
     "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered"};
 // clang-format on
 
@@ -222,7 +222,8 @@ std::vector<glm::vec3> SkyRegionDirections(const core::Scene& scene, const SkyPa
   return {directions.begin(), directions.end()};
 }
 
-// The terrain pass: the lit surface only (its sunlight from the transmittance LUT with the LUT method).
+// The terrain pass: each pixel's distance and normal (the composite lights them). TERRAIN_SHADOW only names
+// the frame's terrain variant (the composite's shading reads the map); the pass's shaders do not use it.
 gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z, bool shadow) {
   defines.erase("MULTIPLE_SCATTERING");
   defines.erase("TERRAIN_SHAFTS");  // the surface only: no view march
@@ -236,8 +237,6 @@ gl::ProgramKey TerrainProgramKey(gl::Defines defines, bool lut, bool reversed_z,
     fragment.emplace_back("lut_common.glsl");
   }
   vertex.emplace_back("terrain.vert.glsl");
-  AddShadowChunk(fragment, defines);
-  fragment.emplace_back("terrain_albedo.glsl");
   fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
   return {std::move(vertex), std::move(fragment), defines};
 }
@@ -252,15 +251,18 @@ gl::ProgramKey TerrainShadowProgramKey() {
 // the stencil mask that tells the two apart.
 enum class CompositeDraw { kMarch, kVolume, kFarMask };
 
-gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut, CompositeDraw draw) {
+// The two that shade the surface read the terrain's shadow map with `shadow` (TERRAIN_SHADOW).
+gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut, CompositeDraw draw, bool shadow) {
   const PassSpec& pass = Pass(kAerialCompositePass);
   if (draw == CompositeDraw::kVolume) defines["AERIAL_PERSPECTIVE"] = "";
   if (draw == CompositeDraw::kFarMask) defines["AERIAL_FAR_MASK"] = "";
-  // The volume's draw reads the shafts baked into the volume; the march and the mask need no shadow map.
+  // The volume's draw reads the shafts baked into the volume; only the march marches through the map.
   if (draw != CompositeDraw::kMarch) defines.erase("TERRAIN_SHAFTS");
+  if (shadow && draw != CompositeDraw::kFarMask) defines["TERRAIN_SHADOW"] = "";
   std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl"};
   if (lut) fragment.emplace_back("lut_common.glsl");
   AddShadowChunk(fragment, defines);
+  fragment.emplace_back("terrain_albedo.glsl");
   fragment.emplace_back(lut ? pass.fragment : pass.raymarch_fragment);
   return {{"fullscreen.vert.glsl"}, std::move(fragment), defines};
 }
@@ -340,8 +342,8 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   if (hdr_ && hdr_.width() == width && hdr_.height() == height) return;
   hdr_ = gl::Texture::Create2D("sky hdr", width, height, gl::TextureFormat::kRGBA32F);
   hdr_.SetFilter(GL_NEAREST);
-  terrain_distance_ = gl::Texture::Create2D("terrain distance", width, height, gl::TextureFormat::kR32F);
-  terrain_distance_.SetFilter(GL_NEAREST);
+  terrain_surface_ = gl::Texture::Create2D("terrain surface", width, height, gl::TextureFormat::kRGBA32F);
+  terrain_surface_.SetFilter(GL_NEAREST);
   // 32-bit float depth: reversed-Z keeps a relative precision of ~6e-8 at every distance.
   depth_stencil_ = gl::Renderbuffer::Create("sky depth stencil", GL_DEPTH32F_STENCIL8, width, height);
   hdr_target_ = gl::Framebuffer::Create("sky hdr target");
@@ -349,8 +351,7 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   hdr_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   hdr_target_.CheckComplete();
   terrain_target_ = gl::Framebuffer::Create("terrain target");
-  terrain_target_.AttachColor(0, hdr_);
-  terrain_target_.AttachColor(1, terrain_distance_);
+  terrain_target_.AttachColor(0, terrain_surface_);
   terrain_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   terrain_target_.CheckComplete();
   hdr_unfiltered_ = gl::Texture::Create2D("sky hdr unfiltered", width, height, gl::TextureFormat::kRGBA32F);
@@ -474,7 +475,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
       program,
       [this](std::string_view sampler) -> const gl::Texture* {
         if (sampler == "hdr_image") return &hdr_;
-        if (sampler == "terrain_distance") return &terrain_distance_;
+        if (sampler == "terrain_surface") return &terrain_surface_;
         if (sampler == "terrain_shadow_map") return &shadow_map_;
         if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
@@ -739,10 +740,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   if (terrain) {
     terrain_key = TerrainProgramKey(defines, lut, reversed_z, surface_shadow);
     terrain_program = &programs_.Get(*terrain_key);
-    composite_march = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kMarch));
+    composite_march = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kMarch, surface_shadow));
     if (lut) {
-      composite_volume = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume));
-      composite_far_mask = &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask));
+      composite_volume =
+          &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume, surface_shadow));
+      composite_far_mask =
+          &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask, surface_shadow));
     }
     // CPU work; timed only by the wall clock (bench --pass-wall), where it is a pass's share of a frame.
     const bool time_mesh = timer_.clock() == gl::GpuTimer::Clock::kWallBetweenFinishes;
@@ -762,14 +765,16 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   glViewport(0, 0, width, height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   if (terrain) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    // The terrain's distance 0 where it covers nothing.
     terrain_target_.Bind();
     glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
     glClearDepth(reversed_z ? 0.0 : 1.0);
     glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     const GLfloat no_terrain[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    glClearBufferfv(GL_COLOR, 1, no_terrain);
+    glClearBufferfv(GL_COLOR, 0, no_terrain);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   } else {
     // The sky's regions mark the pixels they drew in the stencil.
     glStencilMask(0xFF);
@@ -835,9 +840,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
-      gl::BindUniformBlock(*terrain_program, "ShadowParams", kShadowParamsBinding, shadow_params_);
       BindSamplers(*terrain_program, kTerrainPass);
-      SetTerrainAlbedoUniforms(*terrain_program, scene.terrain);
       // Nearest first (early depth rejects what a nearer hill hides); with terrain shadows the mesh holds
       // their casters out of view too: only the groups in view.
       const bool in_view_only = shadow_frame_ && terrain_view.cull;
@@ -849,8 +852,10 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       report_.ran.emplace_back(kTerrainPass);
     }
     {
-      // The air in front of each covered pixel, once: dst = inscatter + transmittance x surface. The LUT
-      // method first marks the pixels beyond the volume (stencil 1 -> 3; the mask's discard keeps the
+      // The lit surface and the air in front of it, once per covered pixel: inscatter + transmittance x
+      // surface, from the terrain's distance and normal (deferred: a software rasterizer shades each 4 x 4
+      // block a small triangle touches whole, so lighting in the terrain pass cost several times the
+      // pixels it covered, docs/performance.md). The LUT method first marks the pixels beyond the volume (stencil 1 -> 3; the mask's discard keeps the
       // nearer ones at 1), then reads the volume on stencil 1 and marches stencil 3: each program runs
       // only on its own pixels (a software rasterizer would otherwise run the march's code on every pixel).
       const auto scope = timer_.Measure(kAerialCompositePass);
@@ -861,6 +866,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
         gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
         BindSamplers(program, kAerialCompositePass);
+        SetTerrainAlbedoUniforms(program, scene.terrain);
         gl::DrawFullscreenTriangle(empty_);
       };
       constexpr GLint kFar = 3;
@@ -871,17 +877,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       }
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_SRC1_COLOR);
       if (composite_volume != nullptr) {
         draw(*composite_volume, 1, 0xFF);
         draw(*composite_march, kFar, 0xFF);
       } else {
         draw(*composite_march, 1, 0xFF);
       }
-      glDisable(GL_BLEND);
-      // Mesa refuses later draws into two or more buffers while a dual-source factor is set, enabled or not.
-      glBlendFunc(GL_ONE, GL_ZERO);
       report_.ran.emplace_back(kAerialCompositePass);
     }
     // The sky pass then draws only where stencil is still 0: it never overwrites terrain.
@@ -1000,10 +1001,9 @@ std::vector<float> SkyRenderer::ReadTerrainDistanceKm() const {
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
   terrain_target_.Bind();
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   std::vector<float> written(distance.size());
   glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, written.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
   gl::Framebuffer::BindDefault();
   glPixelStorei(GL_PACK_ALIGNMENT, alignment);
   gl::CheckErrors("SkyRenderer::ReadTerrainDistanceKm");

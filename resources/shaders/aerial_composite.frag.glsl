@@ -1,24 +1,43 @@
-// Aerial-perspective composite: full-screen draws over the terrain's pixels that add the air between the
-// camera and the surface, radiance = inscatter x E + transmittance x surface, with dual-source blending
-// (GL 3.3's ARB_blend_func_extended: dst' = src0 + src1 x dst, dst the surface radiance the terrain pass
-// left). The distance comes from the terrain pass's distance target. The raymarch marches every pixel
-// (MarchView). The LUT method splits the pixels by stencil, because a software rasterizer (llvmpipe) runs
-// both sides of a branch that diverges within its block of pixels, so one program holding the volume
-// lookup and the march costs the march's code on every pixel: AERIAL_FAR_MASK marks the pixels beyond the
-// volume's depth (its discard leaves the nearer ones), AERIAL_PERSPECTIVE reads the froxel volume on the
-// others, and the program without it marches the marked ones (renderer/sky_renderer.cpp).
-uniform sampler2D terrain_distance;  // r: km from the camera to the surface along the pixel's ray
+// Aerial-perspective composite: full-screen draws over the terrain's pixels that light the surface and add
+// the air between the camera and it, radiance = inscatter x E + transmittance x surface. The surface point
+// comes from the terrain pass's target (distance along the pixel's ray and normal), lit as the ground is
+// (SurfaceRadianceShadowed with TerrainAlbedo of terrain_albedo.glsl at its altitude and slope; with
+// TERRAIN_SHADOW the sun through the terrain's shadow map, terrain_shadow.glsl, the point lifted along its
+// normal). The raymarch marches every pixel (MarchView). The LUT method splits the pixels by stencil,
+// because a software rasterizer (llvmpipe) runs both sides of a branch that diverges within its block of
+// pixels, so one program holding the volume lookup and the march costs the march's code on every pixel:
+// AERIAL_FAR_MASK marks the pixels beyond the volume's depth (its discard leaves the nearer ones),
+// AERIAL_PERSPECTIVE reads the froxel volume on the others, and the program without it marches the marked
+// ones (renderer/sky_renderer.cpp).
+uniform sampler2D terrain_surface;  // r: km from the camera to the surface along the pixel's ray; gba: its normal
 
 #ifdef AERIAL_FAR_MASK
 void main() {
-  if (texelFetch(terrain_distance, ivec2(gl_FragCoord.xy), 0).r < lut_params.x) discard;
+  if (texelFetch(terrain_surface, ivec2(gl_FragCoord.xy), 0).r < lut_params.x) discard;
 }
 #else
-layout(location = 0, index = 0) out vec4 inscatter_out;
-layout(location = 0, index = 1) out vec4 transmittance_out;
+out vec4 frag_color;
+
+// The lit surface t km along unit direction d from the camera, unit normal n (linear radiance).
+vec3 TerrainSurfaceRadiance(vec3 d, float t, vec3 n) {
+  vec3 oc = camera_from_center_km.xyz;
+  float r0 = camera_from_center_km.w;
+  float h = max(AltitudeAlong(planet.w, r0, dot(oc, d), t), 0.0);
+  vec3 up = normalize(oc + t * d);
+  float b_sun = dot(oc, sun_direction.xyz) + t * dot(d, sun_direction.xyz);
+  vec3 albedo = TerrainAlbedo(ground_albedo.rgb, h, dot(n, up));
+#ifdef TERRAIN_SHADOW
+  float sun_visible = TerrainSunVisibility(t * d, n);
+#else
+  float sun_visible = 1.0;
+#endif
+  return SanitizedColor(SurfaceRadianceShadowed(albedo, h, planet.x + h, b_sun, n, up, sun_visible)).rgb;
+}
 
 void main() {
-  float t = texelFetch(terrain_distance, ivec2(gl_FragCoord.xy), 0).r;
+  vec4 surface = texelFetch(terrain_surface, ivec2(gl_FragCoord.xy), 0);
+  float t = surface.r;
+  vec3 d = ViewDirection(gl_FragCoord.xy);
 #ifdef AERIAL_PERSPECTIVE
   // Only pixels nearer than the volume's depth (t < lut_params.x) reach this variant. Froxel coordinates:
   // the pixel's screen position (texel centres at the edges), slice from t = D ((k + 1) / n)^2; in front
@@ -33,9 +52,9 @@ void main() {
   march.inscatter = weight * texture(aerial_inscatter, uvw).rgb;
   march.transmittance = mix(vec3(1.0), texture(aerial_transmittance, uvw).rgb, weight);
 #else
-  ViewMarch march = MarchView(ViewDirection(gl_FragCoord.xy), t);
+  ViewMarch march = MarchView(d, t);
 #endif
-  inscatter_out = vec4(SanitizedColor(march.inscatter * sun_irradiance.rgb).rgb, 0.0);
-  transmittance_out = vec4(clamp(march.transmittance, 0.0, 1.0), 1.0);
+  vec3 inscatter = SanitizedColor(march.inscatter * sun_irradiance.rgb).rgb;
+  frag_color = SanitizedColor(inscatter + clamp(march.transmittance, 0.0, 1.0) * TerrainSurfaceRadiance(d, t, surface.gba));
 }
 #endif

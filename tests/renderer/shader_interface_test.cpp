@@ -106,12 +106,13 @@ TEST_F(GlTest, ProgramsListTheirActiveSamplersAndEachNeedsATexture) {
   EXPECT_EQ(tonemap.samplers(), (std::vector<std::string>{"hdr_image"}));
   const gl::Program& composite = cache.Get({{"fullscreen.vert.glsl"},
                                             {std::string(kSharedConstantsChunk), "atmosphere_common.glsl",
-                                             "lut_common.glsl", "aerial_composite.frag.glsl"},
+                                             "lut_common.glsl", "terrain_albedo.glsl", "aerial_composite.frag.glsl"},
                                             {{"AERIAL_PERSPECTIVE", ""}, {"TRANSMITTANCE_LUT", ""}}});
   std::vector<std::string> samplers = composite.samplers();
   std::sort(samplers.begin(), samplers.end());
   EXPECT_EQ(samplers,
-            (std::vector<std::string>{"aerial_inscatter", "aerial_transmittance", "terrain_distance"}));
+            (std::vector<std::string>{"aerial_inscatter", "aerial_transmittance", "sky_irradiance_lut",
+                                      "terrain_surface", "transmittance_lut"}));
 
   const gl::Texture hdr = gl::Texture::Create2D("hdr", 4, 4, gl::TextureFormat::kRGBA32F);
   const SamplerUnits units = [](std::string_view) { return GLuint{3}; };
