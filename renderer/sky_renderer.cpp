@@ -247,18 +247,16 @@ gl::ProgramKey TerrainShadowProgramKey() {
 }
 
 // The aerial-perspective composite's draws (aerial_composite.frag.glsl): the view march (the raymarch's
-// pixels, and the LUT method's beyond the volume), the froxel volume (the LUT method's nearer pixels) and
-// the stencil mask that tells the two apart.
-enum class CompositeDraw { kMarch, kVolume, kFarMask };
+// pixels, and the LUT method's beyond the volume) and the froxel volume (the LUT method's nearer pixels);
+// both light the surface, reading the terrain's shadow map with `shadow` (TERRAIN_SHADOW).
+enum class CompositeDraw { kMarch, kVolume };
 
-// The two that shade the surface read the terrain's shadow map with `shadow` (TERRAIN_SHADOW).
 gl::ProgramKey AerialCompositeProgramKey(gl::Defines defines, bool lut, CompositeDraw draw, bool shadow) {
   const PassSpec& pass = Pass(kAerialCompositePass);
   if (draw == CompositeDraw::kVolume) defines["AERIAL_PERSPECTIVE"] = "";
-  if (draw == CompositeDraw::kFarMask) defines["AERIAL_FAR_MASK"] = "";
   // The volume's draw reads the shafts baked into the volume; only the march marches through the map.
   if (draw != CompositeDraw::kMarch) defines.erase("TERRAIN_SHAFTS");
-  if (shadow && draw != CompositeDraw::kFarMask) defines["TERRAIN_SHADOW"] = "";
+  if (shadow) defines["TERRAIN_SHADOW"] = "";
   std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl"};
   if (lut) fragment.emplace_back("lut_common.glsl");
   AddShadowChunk(fragment, defines);
@@ -709,10 +707,25 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       sky_regions ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, false, SkyRegion::kOpenSky)) : nullptr;
   std::size_t ground_vertices = 0;
   std::size_t region_vertices = 0;
-  if (sky_regions) {
-    const std::vector<glm::vec3> directions =
-        SkyRegionDirections(scene, params, width, height, sun_disk, &ground_vertices);
+  // The LUT method's composite marks the terrain's pixels beyond the volume's depth by drawing the sphere
+  // of that radius around the camera with the depth test (its triangles lie inside it: every pixel whose
+  // terrain is farther than the sphere is marked, and a few just nearer, which the march serves as well).
+  const bool far_mask = terrain && lut;
+  std::size_t far_mask_vertices = 0;
+  if (sky_regions || far_mask) {
+    std::vector<glm::vec3> directions;
+    if (sky_regions) directions = SkyRegionDirections(scene, params, width, height, sun_disk, &ground_vertices);
     region_vertices = directions.size();
+    if (far_mask) {
+      const glm::dvec3 forward(params.camera_forward);
+      const double corner = std::atan(
+          std::sqrt(glm::dot(glm::dvec3(params.camera_right), glm::dvec3(params.camera_right)) +
+                    glm::dot(glm::dvec3(params.camera_up), glm::dvec3(params.camera_up))));
+      for (const glm::dvec3& direction : core::ConeTriangles(forward, std::min(corner + 0.05, 1.55), 32)) {
+        directions.push_back(glm::vec3(direction * kAerialPerspectiveDepthKm));
+      }
+      far_mask_vertices = directions.size() - region_vertices;
+    }
     sky_regions_array_.Bind();
     sky_regions_.Bind(GL_ARRAY_BUFFER);
     sky_regions_.SetData(std::as_bytes(std::span<const glm::vec3>(directions)), GL_STREAM_DRAW);
@@ -734,7 +747,6 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   // the volume), and with the LUT method the volume and the mask that separates the two.
   const gl::Program* composite_march = nullptr;
   const gl::Program* composite_volume = nullptr;
-  const gl::Program* composite_far_mask = nullptr;
   std::optional<gl::ProgramKey> terrain_key;
   core::TerrainView terrain_view;
   if (terrain) {
@@ -744,8 +756,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     if (lut) {
       composite_volume =
           &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume, surface_shadow));
-      composite_far_mask =
-          &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kFarMask, surface_shadow));
+
     }
     // CPU work; timed only by the wall clock (bench --pass-wall), where it is a pass's share of a frame.
     const bool time_mesh = timer_.clock() == gl::GpuTimer::Clock::kWallBetweenFinishes;
@@ -855,9 +866,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       // The lit surface and the air in front of it, once per covered pixel: inscatter + transmittance x
       // surface, from the terrain's distance and normal (deferred: a software rasterizer shades each 4 x 4
       // block a small triangle touches whole, so lighting in the terrain pass cost several times the
-      // pixels it covered, docs/performance.md). The LUT method first marks the pixels beyond the volume (stencil 1 -> 3; the mask's discard keeps the
-      // nearer ones at 1), then reads the volume on stencil 1 and marches stencil 3: each program runs
-      // only on its own pixels (a software rasterizer would otherwise run the march's code on every pixel).
+      // pixels it covered, docs/performance.md). The LUT method first marks the pixels beyond the volume
+      // (stencil 1 -> 3) where the volume's sphere is nearer than the terrain (the terrain's program on
+      // the sphere's triangles, depth test on, no colour or depth written: early tests only; a discarding
+      // full-screen mask cost a tenth of the frame), then reads the volume on stencil 1 and marches
+      // stencil 3: each program runs only on its own pixels (a software rasterizer would otherwise run the
+      // march's code on every pixel).
       const auto scope = timer_.Measure(kAerialCompositePass);
       hdr_target_.Bind();
       const auto draw = [&](const gl::Program& program, GLint stencil, GLuint stencil_mask) {
@@ -870,11 +884,23 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         gl::DrawFullscreenTriangle(empty_);
       };
       constexpr GLint kFar = 3;
-      if (composite_far_mask != nullptr) {
+      if (far_mask) {
+        if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(reversed_z ? GL_GREATER : GL_LESS);
+        glDepthMask(GL_FALSE);
         glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glStencilFunc(GL_EQUAL, kFar, 0x01);  // the terrain's pixels (bit 1); 3 where the sphere is nearer
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-        draw(*composite_far_mask, kFar, 0x01);  // tests the terrain's bit 1, writes 3 where not discarded
+        terrain_program->Use();
+        gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
+        sky_regions_array_.Bind();
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(region_vertices), static_cast<GLsizei>(far_mask_vertices));
+        glBindVertexArray(0);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_DEPTH_TEST);
+        if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       }
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       if (composite_volume != nullptr) {

@@ -6,16 +6,11 @@
 // normal). The raymarch marches every pixel (MarchView). The LUT method splits the pixels by stencil,
 // because a software rasterizer (llvmpipe) runs both sides of a branch that diverges within its block of
 // pixels, so one program holding the volume lookup and the march costs the march's code on every pixel:
-// AERIAL_FAR_MASK marks the pixels beyond the volume's depth (its discard leaves the nearer ones),
+// the renderer marks the pixels beyond the volume's depth (the volume's sphere drawn with the depth test),
 // AERIAL_PERSPECTIVE reads the froxel volume on the others, and the program without it marches the marked
 // ones (renderer/sky_renderer.cpp).
 uniform sampler2D terrain_surface;  // r: km from the camera to the surface along the pixel's ray; gba: its normal
 
-#ifdef AERIAL_FAR_MASK
-void main() {
-  if (texelFetch(terrain_surface, ivec2(gl_FragCoord.xy), 0).r < lut_params.x) discard;
-}
-#else
 out vec4 frag_color;
 
 // The lit surface t km along unit direction d from the camera, unit normal n (linear radiance).
@@ -57,4 +52,3 @@ void main() {
   vec3 inscatter = SanitizedColor(march.inscatter * sun_irradiance.rgb).rgb;
   frag_color = SanitizedColor(inscatter + clamp(march.transmittance, 0.0, 1.0) * TerrainSurfaceRadiance(d, t, surface.gba));
 }
-#endif
