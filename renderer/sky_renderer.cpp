@@ -77,11 +77,12 @@ const std::vector<PassSpec>& PassTable() {
        {"transmittance_lut", "multiple_scattering_lut", "terrain_shadow_map"},
        {"aerial_inscatter", "aerial_transmittance", "aerial_shaft_loss"}, RunsWhen::kViewOrOrientationChanges, {}},
       // The terrain's distance and normal per pixel (nearest first by the depth test), nothing lit.
-      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {}, {"terrain_surface"}, RunsWhen::kEveryFrame, {}},
+      {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {}, {"terrain_distance", "terrain_normal"},
+       RunsWhen::kEveryFrame, {}},
       // The lit terrain surface and the air in front of it, once per covered pixel (the sun's
       // transmittance from the LUT with that method).
       {kAerialCompositePass, "aerial_composite.frag.glsl", "aerial_composite.frag.glsl",
-       {"terrain_surface", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
+       {"terrain_distance", "terrain_normal", "transmittance_lut", "multiple_scattering_lut", "aerial_inscatter",
         "aerial_transmittance", "terrain_shadow_map", "sky_irradiance_lut"},
        {}, RunsWhen::kEveryFrame, {}},
       // The sky and the planet's ground where no terrain is (stencil 0).
@@ -91,7 +92,7 @@ const std::vector<PassSpec>& PassTable() {
        {}, RunsWhen::kEveryFrame, {}},
       // The terrain's silhouette against the sky smoothed (render.antialias): reads a copy of the image.
       {kAntialiasPass, "antialias.frag.glsl", "antialias.frag.glsl",
-       {"hdr_unfiltered", "terrain_surface"}, {},
+       {"hdr_unfiltered", "terrain_distance"}, {},
        RunsWhen::kEveryFrame, {}},
       // Auto exposure (and the editor's histogram): the HDR image's log2 luminance in blocks, read back.
       {kExposurePass, "exposure.frag.glsl", "exposure.frag.glsl", {"hdr_image"}, {}, RunsWhen::kEveryFrame, {}},
@@ -102,12 +103,12 @@ const std::vector<PassSpec>& PassTable() {
 }
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, the terrain's
-// distance, the terrain's shadow map and the antialias pass's copy of the HDR image.
+// distance, the terrain's shadow map, the antialias pass's copy of the HDR image and the terrain's normal.
 // clang-format off
-constexpr std::array<const char*, 11> kSamplerUnits = {
+constexpr std::array<const char*, 12> kSamplerUnits = {
     "hdr_image",          "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
-    "aerial_inscatter",   "aerial_transmittance", "terrain_surface",        "sky_irradiance_lut",
-    "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered"};
+    "aerial_inscatter",   "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
+    "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered",          "terrain_normal"};
 // clang-format on
 
 // The table's LUT rows, in order (UpdateLuts' k): after the shadow map's.
@@ -340,8 +341,10 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   if (hdr_ && hdr_.width() == width && hdr_.height() == height) return;
   hdr_ = gl::Texture::Create2D("sky hdr", width, height, gl::TextureFormat::kRGBA32F);
   hdr_.SetFilter(GL_NEAREST);
-  terrain_surface_ = gl::Texture::Create2D("terrain surface", width, height, gl::TextureFormat::kRGBA32F);
-  terrain_surface_.SetFilter(GL_NEAREST);
+  terrain_distance_ = gl::Texture::Create2D("terrain distance", width, height, gl::TextureFormat::kR32F);
+  terrain_distance_.SetFilter(GL_NEAREST);
+  terrain_normal_ = gl::Texture::Create2D("terrain normal", width, height, gl::TextureFormat::kRGBA32F);
+  terrain_normal_.SetFilter(GL_NEAREST);
   // 32-bit float depth: reversed-Z keeps a relative precision of ~6e-8 at every distance.
   depth_stencil_ = gl::Renderbuffer::Create("sky depth stencil", GL_DEPTH32F_STENCIL8, width, height);
   hdr_target_ = gl::Framebuffer::Create("sky hdr target");
@@ -349,7 +352,8 @@ void SkyRenderer::EnsureTargets(int width, int height) {
   hdr_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   hdr_target_.CheckComplete();
   terrain_target_ = gl::Framebuffer::Create("terrain target");
-  terrain_target_.AttachColor(0, terrain_surface_);
+  terrain_target_.AttachColor(0, terrain_distance_);
+  terrain_target_.AttachColor(1, terrain_normal_);
   terrain_target_.AttachRenderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
   terrain_target_.CheckComplete();
   hdr_unfiltered_ = gl::Texture::Create2D("sky hdr unfiltered", width, height, gl::TextureFormat::kRGBA32F);
@@ -473,7 +477,8 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
       program,
       [this](std::string_view sampler) -> const gl::Texture* {
         if (sampler == "hdr_image") return &hdr_;
-        if (sampler == "terrain_surface") return &terrain_surface_;
+        if (sampler == "terrain_distance") return &terrain_distance_;
+        if (sampler == "terrain_normal") return &terrain_normal_;
         if (sampler == "terrain_shadow_map") return &shadow_map_;
         if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
         for (std::size_t k = 0; k < kLutCount; ++k) {
@@ -775,8 +780,9 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   hdr_target_.Bind();
   glViewport(0, 0, width, height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  // The HDR image is not cleared: the composite (stencil 1 and 3) and the sky pass (stencil 0) write every
+  // pixel. The terrain's normal is read only where its distance is written (stencil 1).
   if (terrain) {
-    glClear(GL_COLOR_BUFFER_BIT);
     // The terrain's distance 0 where it covers nothing.
     terrain_target_.Bind();
     glDepthMask(GL_TRUE);
@@ -787,10 +793,11 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     glClearBufferfv(GL_COLOR, 0, no_terrain);
     glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   } else {
-    // The sky's regions mark the pixels they drew in the stencil.
+    // The sky's regions mark the pixels they drew in the stencil (depth too: one write of the packed buffer).
+    glDepthMask(GL_TRUE);
     glStencilMask(0xFF);
     glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   // The raymarch builds the sky irradiance LUT too, from the transmittance LUT: the LUT passes' variant

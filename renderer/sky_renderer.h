@@ -286,13 +286,13 @@ class SkyRenderer {
   gl::VertexArray sky_regions_array_;
   gl::UniformBuffer<SkyParams> params_;
   gl::Texture hdr_;
-  gl::Texture terrain_surface_;     // RGBA32F: r km to the terrain along the pixel's ray (0 where there is
-                                    // none), gba its unit normal: the terrain pass's output
+  gl::Texture terrain_distance_;    // R32F: km to the terrain along the pixel's ray, 0 where there is none
+  gl::Texture terrain_normal_;      // RGBA32F: rgb the terrain's unit normal where the distance is written
   gl::Renderbuffer depth_stencil_;  // terrain depth test (32-bit float); stencil 1 where terrain covers
   gl::Framebuffer hdr_target_;      // hdr_ + depth_stencil_
   gl::Texture hdr_unfiltered_;      // antialias: a copy of hdr_ before the filter
   gl::Framebuffer hdr_unfiltered_target_;
-  gl::Framebuffer terrain_target_;  // terrain_surface_ + depth_stencil_
+  gl::Framebuffer terrain_target_;  // terrain_distance_, terrain_normal_ + depth_stencil_
   TerrainMeshBuffers terrain_mesh_;
   // The terrain's shadow map (core::kShadowCascades layers of DEPTH32F), a framebuffer per layer, its block.
   gl::Texture shadow_map_;

@@ -1,6 +1,6 @@
 // Aerial-perspective composite: full-screen draws over the terrain's pixels that light the surface and add
 // the air between the camera and it, radiance = inscatter x E + transmittance x surface. The surface point
-// comes from the terrain pass's target (distance along the pixel's ray and normal), lit as the ground is
+// comes from the terrain pass's targets (distance along the pixel's ray, normal), lit as the ground is
 // (SurfaceRadianceShadowed with TerrainAlbedo of terrain_albedo.glsl at its altitude and slope; with
 // TERRAIN_SHADOW the sun through the terrain's shadow map, terrain_shadow.glsl, the point lifted along its
 // normal). The raymarch marches every pixel (MarchView). The LUT method splits the pixels by stencil,
@@ -9,7 +9,8 @@
 // the renderer marks the pixels beyond the volume's depth (the volume's sphere drawn with the depth test),
 // AERIAL_PERSPECTIVE reads the froxel volume on the others, and the program without it marches the marked
 // ones (renderer/sky_renderer.cpp).
-uniform sampler2D terrain_surface;  // r: km from the camera to the surface along the pixel's ray; gba: its normal
+uniform sampler2D terrain_distance;  // r: km from the camera to the surface along the pixel's ray
+uniform sampler2D terrain_normal;    // rgb: the surface's unit normal
 
 out vec4 frag_color;
 
@@ -30,8 +31,8 @@ vec3 TerrainSurfaceRadiance(vec3 d, float t, vec3 n) {
 }
 
 void main() {
-  vec4 surface = texelFetch(terrain_surface, ivec2(gl_FragCoord.xy), 0);
-  float t = surface.r;
+  float t = texelFetch(terrain_distance, ivec2(gl_FragCoord.xy), 0).r;
+  vec3 n = texelFetch(terrain_normal, ivec2(gl_FragCoord.xy), 0).rgb;
   vec3 d = ViewDirection(gl_FragCoord.xy);
 #ifdef AERIAL_PERSPECTIVE
   // Only pixels nearer than the volume's depth (t < lut_params.x) reach this variant. Froxel coordinates:
@@ -50,5 +51,5 @@ void main() {
   ViewMarch march = MarchView(d, t);
 #endif
   vec3 inscatter = SanitizedColor(march.inscatter * sun_irradiance.rgb).rgb;
-  frag_color = SanitizedColor(inscatter + clamp(march.transmittance, 0.0, 1.0) * TerrainSurfaceRadiance(d, t, surface.gba));
+  frag_color = SanitizedColor(inscatter + clamp(march.transmittance, 0.0, 1.0) * TerrainSurfaceRadiance(d, t, n));
 }

@@ -1,7 +1,7 @@
 // Terrain silhouette anti-aliasing (docs/conventions.md, "Anti-aliased terrain silhouettes"): a
 // morphological filter (after Reshetov 2009, "Morphological antialiasing", and Lottes 2009, FXAA, for the
 // edge orientation and the search along the edge) on the HDR image, driven by the terrain's coverage mask
-// (the terrain's distance > 0) instead of luminance. Only pixels with a 4-neighbour on the other side of the
+// (terrain_distance > 0) instead of luminance. Only pixels with a 4-neighbour on the other side of the
 // silhouette are written; every other pixel is discarded, so the sky away from the terrain and the terrain's
 // interior keep their values bit for bit. A silhouette pixel is mixed with its neighbour across the edge by
 // the area that a reconstructed edge line gives the neighbour's side within it:
@@ -19,7 +19,7 @@
 // Mixing finite, non-negative radiances with a weight in [0, 1/2] keeps every pixel finite and >= 0 (the
 // image's values are at most 1e30).
 uniform sampler2D hdr_unfiltered;    // the HDR image before the filter (a copy)
-uniform sampler2D terrain_surface;  // r: the terrain's distance, > 0 where it covers the pixel
+uniform sampler2D terrain_distance;  // > 0 where the terrain covers the pixel
 
 out vec4 frag_color;
 
@@ -27,7 +27,7 @@ const int kSearch = 16;
 
 ivec2 image_max;
 
-float Covered(ivec2 p) { return texelFetch(terrain_surface, clamp(p, ivec2(0), image_max), 0).r > 0.0 ? 1.0 : 0.0; }
+float Covered(ivec2 p) { return texelFetch(terrain_distance, clamp(p, ivec2(0), image_max), 0).r > 0.0 ? 1.0 : 0.0; }
 
 // The signed height of the edge line at x (pixels along the edge from our pixel's centre) in units of
 // pixels toward the neighbour: the line passes (x_left, h_left), (x_center, 0), (x_right, h_right).
@@ -37,7 +37,7 @@ float EdgeHeight(float x, float x_left, float h_left, float x_center, float x_ri
 }
 
 void main() {
-  image_max = textureSize(terrain_surface, 0) - 1;
+  image_max = textureSize(terrain_distance, 0) - 1;
   ivec2 p = ivec2(gl_FragCoord.xy);
   float m = Covered(p);
   float n = Covered(p + ivec2(0, 1));

@@ -112,7 +112,7 @@ TEST_F(GlTest, ProgramsListTheirActiveSamplersAndEachNeedsATexture) {
   std::sort(samplers.begin(), samplers.end());
   EXPECT_EQ(samplers,
             (std::vector<std::string>{"aerial_inscatter", "aerial_transmittance", "sky_irradiance_lut",
-                                      "terrain_surface", "transmittance_lut"}));
+                                      "terrain_distance", "terrain_normal", "transmittance_lut"}));
 
   const gl::Texture hdr = gl::Texture::Create2D("hdr", 4, 4, gl::TextureFormat::kRGBA32F);
   const SamplerUnits units = [](std::string_view) { return GLuint{3}; };
