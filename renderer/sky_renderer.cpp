@@ -856,6 +856,12 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glEnable(GL_STENCIL_TEST);
       glStencilFunc(GL_ALWAYS, 1, 0xFF);
       glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+      // Only the faces turned toward the camera (counter-clockwise on screen: the mesh winds each face
+      // counter-clockwise seen from the side its normal points to). A camera above a heightfield sees a
+      // back face only through a front face nearer it, so culling changes no pixel; llvmpipe then sets up
+      // and bins only those triangles.
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
       terrain_program->Use();
       gl::BindUniformBlock(*terrain_program, "SkyParams", kSkyParamsBinding, params_);
       BindSamplers(*terrain_program, kTerrainPass);
@@ -865,6 +871,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       info_.terrain_triangles = terrain_mesh_.DrawGroupsNearestFirst([&](const core::TerrainMesh::Group& group) {
         return !in_view_only || !core::TerrainBoxOutsideFrustum(terrain_view, group.lo, group.hi);
       });
+      glDisable(GL_CULL_FACE);
       glDisable(GL_DEPTH_TEST);
       if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
       report_.ran.emplace_back(kTerrainPass);
