@@ -726,7 +726,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       const double corner = std::atan(
           std::sqrt(glm::dot(glm::dvec3(params.camera_right), glm::dvec3(params.camera_right)) +
                     glm::dot(glm::dvec3(params.camera_up), glm::dvec3(params.camera_up))));
-      for (const glm::dvec3& direction : core::ConeTriangles(forward, std::min(corner + 0.05, 1.55), 32)) {
+      for (const glm::dvec3& direction : core::ConeTriangles(forward, std::min(corner + 0.05, core::kPi), 32)) {
         directions.push_back(glm::vec3(direction * kAerialPerspectiveDepthKm));
       }
       far_mask_vertices = directions.size() - region_vertices;
@@ -749,7 +749,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
                                                                       : SilhouetteRows(scene, params, height);
   const gl::Program* antialias = silhouette_rows.empty() ? nullptr : &programs_.Get(AntialiasProgramKey());
   // The composite's programs: the march (every pixel with the raymarch; with the LUT method those beyond
-  // the volume), and with the LUT method the volume and the mask that separates the two.
+  // the volume), and with the LUT method the volume (the terrain's program draws the mask between them).
   const gl::Program* composite_march = nullptr;
   const gl::Program* composite_volume = nullptr;
   std::optional<gl::ProgramKey> terrain_key;
@@ -761,14 +761,16 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
     if (lut) {
       composite_volume =
           &programs_.Get(AerialCompositeProgramKey(defines, lut, CompositeDraw::kVolume, surface_shadow));
-
     }
     // CPU work; timed only by the wall clock (bench --pass-wall), where it is a pass's share of a frame.
     const bool time_mesh = timer_.clock() == gl::GpuTimer::Clock::kWallBetweenFinishes;
     if (time_mesh) timer_.Begin("terrain_mesh");
     terrain_view = TerrainViewOf(scene, params, !overrides_.no_terrain_culling, shadow_frame_);
     terrain_mesh_.Update(scene.terrain, scene.atmosphere.planet.radius_km, terrain_view);
-    if (time_mesh) timer_.End();
+    if (time_mesh) {
+      timer_.End();
+      report_.ran.emplace_back("terrain_mesh");  // so that the bench counts its time in this frame
+    }
   }
   const gl::Program* shadow_program = shadow_frame_ ? &programs_.Get(TerrainShadowProgramKey()) : nullptr;
   report_.variant_key =

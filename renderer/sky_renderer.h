@@ -281,7 +281,8 @@ class SkyRenderer {
 
   gl::ProgramCache programs_;
   gl::VertexArray empty_;
-  // The sky pass's regions (core::ConeTriangles: the ground's cone, then the sun's), rebuilt every frame.
+  // Screen regions drawn as cones of directions (core::ConeTriangles), rebuilt every frame: the sky pass's
+  // (the ground's cone, then the sun's), then the composite's far mask (the volume's sphere over the view).
   gl::Buffer sky_regions_;
   gl::VertexArray sky_regions_array_;
   gl::UniformBuffer<SkyParams> params_;

@@ -1,7 +1,6 @@
 // Frame timing with GL_TIMESTAMP brackets (app/analysis/frame_timing.h).
 #include "app/analysis/frame_timing.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -26,13 +25,10 @@ FrameTimes SummarizeFrames(std::vector<FrameSample> samples) {
     frame_ms.push_back(sample.frame_ms);
     wall_ms.push_back(sample.wall_ms);
     if (sample.report) {
-      // The passes that ran this frame (a skipped pass keeps its last value), and timed work that is no
-      // pass of the report (the terrain mesh's CPU time under bench --pass-wall).
-      const auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-      };
-      for (const auto& [pass, ms] : sample.passes_ms) {
-        if (listed(sample.report->ran, pass) || !listed(sample.report->skipped, pass)) passes_ms[pass].push_back(ms);
+      for (const std::string& pass : sample.report->ran) {
+        if (const auto it = sample.passes_ms.find(pass); it != sample.passes_ms.end()) {
+          passes_ms[pass].push_back(it->second);
+        }
       }
       result.reports.push_back(std::move(*sample.report));
     } else {
