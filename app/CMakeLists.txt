@@ -43,8 +43,10 @@ add_library(sky::sweep ALIAS sky_sweep)
 target_include_directories(sky_sweep PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_sweep PUBLIC sky::presets)
 
-# sky::editor_script — the editor's script parser and settings store, without a window (tests, fuzz targets).
-add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp editor/section_clipboard.cpp
+# sky::editor_script — the editor's parts without a window (tests, fuzz targets): the script parser, the settings
+# store, the document and its files (the unsaved-changes question, Save As, recent files), the clipboard, thumbnails.
+add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp editor/document_files.cpp
+                              editor/section_clipboard.cpp
                               editor/thumbnail_cache.cpp)
 add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")

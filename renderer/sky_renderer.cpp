@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/core/scene_fields.h"
 #include "renderer/core/exposure.h"
 #include "renderer/core/geometry.h"
 #include "renderer/gl/embedded_shaders.h"
@@ -283,7 +284,7 @@ const char* ProjectionName(Projection projection) {
   return projection == Projection::kEquirect ? "equirect" : "perspective";
 }
 
-const char* MethodName(core::Method method) { return method == core::Method::kLut ? "lut" : "raymarch"; }
+const char* MethodName(core::Method method) { return core::MethodText(method).data(); }
 
 SkyRenderer::SkyRenderer()
     : programs_([](std::string_view path) {

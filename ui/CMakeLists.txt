@@ -2,6 +2,7 @@
 add_library(sky_ui
   accuracy_panel.cpp
   camera_control.cpp
+  camera_input.cpp
   coefficient_color.cpp
   document.cpp
   editor_panels.cpp

@@ -19,7 +19,7 @@ std::optional<int> CheapestRowUnder(const std::vector<AccuracyRow>& rows, double
 }
 
 void ApplyRow(const AccuracyRow& row, core::Scene& scene) {
-  scene.render.method = row.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
+  scene.render.method = row.method;
   scene.render.view_samples = row.view_samples;
   scene.render.light_samples = row.light_samples;
   if (scene.render.method == core::Method::kLut) scene.render.lut_scale = row.lut_scale;

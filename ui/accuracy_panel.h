@@ -14,7 +14,7 @@ namespace sky::ui {
 
 struct AccuracyRow {
   std::string label;  // "raymarch 16x8"
-  std::string method;
+  core::Method method = core::Method::kRaymarch;
   int view_samples = 0;
   int light_samples = 0;
   double frame_ms = 0.0;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string_view>
 
+#include "renderer/core/scene_fields.h"
 #include "ui/file_names.h"
 #include "ui/undo_label.h"
 
@@ -373,7 +374,7 @@ void DrawOverlay(const OverlayInfo& info) {
     ImGui::Text("presented %.0f fps (wall clock), editor frame %.2f ms", info.presented_fps, info.cpu_frame_ms);
     if (info.rendering_idle) ImGui::TextUnformatted("(scene unchanged: not redrawn)");
     for (const auto& [name, ms] : info.passes) ImGui::Text("  %s %.3f ms", name.c_str(), ms);
-    ImGui::Text("%d x %d, %s", info.width, info.height, info.method.c_str());
+    ImGui::Text("%d x %d, %s", info.width, info.height, std::string(core::MethodText(info.method)).c_str());
     ImGui::TextUnformatted(info.renderer.c_str());
   }
   ImGui::End();

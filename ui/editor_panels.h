@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/core/scene.h"
 #include "ui/document.h"
 
 namespace sky::ui {
@@ -123,7 +124,7 @@ struct OverlayInfo {
   std::vector<std::pair<std::string, double>> passes;  // pass -> ms (GL_TIME_ELAPSED)
   int width = 0;   // the scene's render size
   int height = 0;
-  std::string method;
+  core::Method method = core::Method::kLut;
   std::string renderer;  // GL_RENDERER
   bool rendering_idle = false;  // nothing changed: the last image is shown again
 };

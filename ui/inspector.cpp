@@ -56,7 +56,11 @@ class FieldEditor {
         finished = Integer(field);
         break;
       case FieldType::kBoolean:
-        ImGui::Checkbox(FieldLabel(field).c_str(), field.boolean(scene_));
+        if (bool checked = *field.boolean(scene_); ImGui::Checkbox(FieldLabel(field).c_str(), &checked)) {
+          FieldValue value;
+          value.boolean = checked;
+          Apply(field, value);
+        }
         finished = ImGui::IsItemDeactivatedAfterEdit();
         break;
       case FieldType::kEnum:
@@ -107,27 +111,32 @@ class FieldEditor {
   }
 
  private:
-  void Clamp(const FieldDescriptor& field, double* value, double previous) {
-    const ClampedValue clamped = ClampToField(field, *value, previous);
-    if (clamped.changed) {
-      *value = clamped.value;
-      if (!clamped.message.empty()) result_.messages.push_back(clamped.message);
-    }
+  // Every control's edit goes into the scene through ui::SetField (ui/field_edit.h), as a script's `set`.
+  void Apply(const FieldDescriptor& field, const FieldValue& value) {
+    FieldEdit edit = SetField(field, scene_, value);
+    for (std::string& message : edit.messages) result_.messages.push_back(std::move(message));
   }
-
-  void ClampVector(const FieldDescriptor& field, glm::dvec3* value, const glm::dvec3& previous) {
-    for (int c = 0; c < 3; ++c) Clamp(field, &(*value)[c], previous[c]);
+  void ApplyNumber(const FieldDescriptor& field, double value) {
+    FieldValue typed;
+    typed.number = value;
+    Apply(field, typed);
+  }
+  void ApplyVector(const FieldDescriptor& field, const glm::dvec3& value) {
+    FieldValue typed;
+    typed.vector = value;
+    Apply(field, typed);
   }
 
   bool Number(const FieldDescriptor& field) {
-    double* value = field.number(scene_);
-    const double previous = *value;
+    const double previous = *field.number(scene_);
+    double edited = previous;
+    double* value = &edited;
     const std::string format = NumberFormat(field);
     const bool wide = field.min >= 0.0 && field.max / std::max(field.min, 1e-3) >= 1e3;
     const ImGuiSliderFlags flags = wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
     ImGui::SliderScalar(FieldLabel(field).c_str(), ImGuiDataType_Double, value, &field.min, &field.max,
                         format.c_str(), flags);
-    if (*value != previous) Clamp(field, value, previous);
+    if (edited != previous) ApplyNumber(field, edited);
     return ImGui::IsItemDeactivatedAfterEdit();
   }
 
@@ -145,11 +154,7 @@ class FieldEditor {
       ImGui::InputScalar(FieldLabel(field).c_str(), ImGuiDataType_S64, &value);
     }
     const bool finished = ImGui::IsItemDeactivatedAfterEdit();
-    if (value != previous) {
-      double typed = static_cast<double>(value);
-      Clamp(field, &typed, static_cast<double>(previous));
-      field.set_integer(scene_, static_cast<std::int64_t>(typed));
-    }
+    if (value != previous) ApplyNumber(field, static_cast<double>(value));
     return finished;
   }
 
@@ -162,7 +167,9 @@ class FieldEditor {
       for (std::size_t i = 0; i < field.choices.size(); ++i) {
         const bool selected = static_cast<std::int64_t>(i) == current;
         if (ImGui::Selectable(std::string(field.choices[i]).c_str(), selected)) {
-          field.set_integer(scene_, static_cast<std::int64_t>(i));
+          FieldValue choice;
+          choice.choice = static_cast<std::int64_t>(i);
+          Apply(field, choice);
           finished = true;
         }
       }
@@ -173,8 +180,8 @@ class FieldEditor {
 
   // An albedo: a plain colour in [0, 1] plus its numbers.
   bool Albedo(const FieldDescriptor& field) {
-    glm::dvec3* value = field.vector(scene_);
-    const glm::dvec3 previous = *value;
+    const glm::dvec3 previous = *field.vector(scene_);
+    const glm::dvec3* value = &previous;
     std::array<float, 3> color{static_cast<float>(value->x), static_cast<float>(value->y),
                                static_cast<float>(value->z)};
     ImGui::ColorEdit3(FieldLabel(field).c_str(), color.data(), ImGuiColorEditFlags_Float);
@@ -182,16 +189,16 @@ class FieldEditor {
     const glm::dvec3 edited(color[0], color[1], color[2]);
     if (glm::dvec3(static_cast<float>(previous.x), static_cast<float>(previous.y),
                    static_cast<float>(previous.z)) != edited) {
-      *value = edited;
-      ClampVector(field, value, previous);
+      ApplyVector(field, edited);
     }
     return finished;
   }
 
   // Colour (largest channel 1) x scale on a logarithmic slider, and the raw values (field unit).
   bool ColorScaleControl(const FieldDescriptor& field) {
-    glm::dvec3* value = field.vector(scene_);
-    const glm::dvec3 previous = *value;
+    const glm::dvec3 previous = *field.vector(scene_);
+    glm::dvec3 edited = previous;
+    glm::dvec3* value = &edited;
     ColorScale color_scale = ToColorScale(previous);
     const std::string label = FieldLabel(field);
     bool finished = false;
@@ -231,19 +238,20 @@ class FieldEditor {
       *value = raw;
     }
     finished |= ImGui::IsItemDeactivatedAfterEdit();
-    if (*value != previous) ClampVector(field, value, previous);
+    if (edited != previous) ApplyVector(field, edited);
     return finished;
   }
 
   bool Vector(const FieldDescriptor& field) {
-    glm::dvec3* value = field.vector(scene_);
-    const glm::dvec3 previous = *value;
+    const glm::dvec3 previous = *field.vector(scene_);
+    glm::dvec3 edited = previous;
+    glm::dvec3* value = &edited;
     const float speed = static_cast<float>(std::max(0.001, 0.005 * std::abs(previous.y)));
     const std::string format = NumberFormat(field);
     ImGui::DragScalarN(FieldLabel(field).c_str(), ImGuiDataType_Double, &value->x, 3, speed, &field.min,
                        &field.max, format.c_str());
     const bool finished = ImGui::IsItemDeactivatedAfterEdit();
-    if (*value != previous) ClampVector(field, value, previous);
+    if (edited != previous) ApplyVector(field, edited);
     return finished;
   }
 

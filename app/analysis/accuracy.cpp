@@ -17,6 +17,7 @@
 #include "renderer/core/sun_disk.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_params.h"
+#include "renderer/core/scene_fields.h"
 
 namespace sky::app {
 namespace {
@@ -66,7 +67,7 @@ std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_sa
   std::vector<AccuracyConfiguration> configurations;
   for (const int view : view_samples) {
     for (const int light : light_samples) {
-      configurations.push_back({"raymarch", view, light, "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
+      configurations.push_back({core::Method::kRaymarch, view, light, "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
     }
   }
   return configurations;
@@ -76,13 +77,13 @@ std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples
   std::vector<AccuracyConfiguration> configurations;
   const int default_samples = core::RenderSettings{}.view_samples;
   for (const int view : view_samples) {
-    configurations.push_back({"lut", view, 0, "lut " + std::to_string(view), 1.0});
+    configurations.push_back({core::Method::kLut, view, 0, "lut " + std::to_string(view), 1.0});
   }
   for (const double scale : lut_scales) {
     if (scale == 1.0) continue;
     std::ostringstream label;
     label << "lut " << default_samples << " (LUTs x" << scale << ")";
-    configurations.push_back({"lut", default_samples, 0, label.str(), scale});
+    configurations.push_back({core::Method::kLut, default_samples, 0, label.str(), scale});
   }
   return configurations;
 }
@@ -195,7 +196,7 @@ void AccuracyMeasurement::ReferenceSlice() {
 // the probes with their reference.
 ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const AccuracyConfiguration& configuration) const {
   core::Scene configured = scene_;
-  configured.render.method = configuration.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
+  configured.render.method = configuration.method;
   configured.render.view_samples = configuration.view_samples;
   configured.render.light_samples = configuration.light_samples;
   configured.render.lut_scale = configuration.lut_scale;  // absolute: the sweep's, not x the scene's
@@ -225,7 +226,7 @@ ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const Accu
   row.view_samples = configuration.view_samples;
   row.light_samples = configuration.light_samples;
   row.lut_scale = configuration.lut_scale;
-  if (configuration.method == "lut") {
+  if (configuration.method == core::Method::kLut) {
     const render::LutSizes sizes = render::LutSizes{}.Scaled(configuration.lut_scale);
     std::ostringstream settings;
     settings << "transmittance " << sizes.transmittance_width << "x" << sizes.transmittance_height << "; multiple scattering "
@@ -276,14 +277,14 @@ PlotImage ErrorTimePlot(const std::vector<ReportRow>& rows, const std::string& t
   spec.width = width;
   spec.height = height;
   int index = 0;
-  for (const std::string method : {"raymarch", "lut"}) {
+  for (const core::Method method : {core::Method::kRaymarch, core::Method::kLut}) {
     PlotSeries series;
     for (const ReportRow& row : rows) {
       if (row.method == method) series.points.emplace_back(row.frame_ms * 1e-3, RankError(row));
     }
     if (series.points.empty()) continue;
     std::sort(series.points.begin(), series.points.end());
-    series.name = method;
+    series.name = core::MethodText(method);
     series.color = DefaultColor(index++);
     series.connect = false;
     spec.series.push_back(series);

@@ -39,7 +39,7 @@ struct ProbePixel {
 std::vector<ProbePixel> ProbePixels(const core::Scene& scene, int width, int height);
 
 struct AccuracyConfiguration {
-  std::string method;  // "raymarch", "lut"
+  core::Method method = core::Method::kRaymarch;
   int view_samples;
   int light_samples;
   std::string label;       // unique within a sweep

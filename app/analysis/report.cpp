@@ -1,5 +1,6 @@
 // Error statistics, Pareto front and tables of the report (app/analysis/report.h).
 #include "app/analysis/report.h"
+#include "renderer/core/scene_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -106,7 +107,7 @@ std::string ReportCsv(const std::vector<ReportRow>& rows) {
          "max_rel,non_finite_probes,non_finite_pixels\n";
   csv.precision(9);
   for (const ReportRow& row : rows) {
-    csv << '"' << row.label << "\"," << row.method << ',' << row.view_samples << ',' << row.light_samples << ",\""
+    csv << '"' << row.label << "\"," << core::MethodText(row.method) << ',' << row.view_samples << ',' << row.light_samples << ",\""
         << row.settings << "\"," << row.frame_ms << ',' << row.wall_ms << ',' << row.error.probes << ','
         << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ',' << row.error.max << ','
         << row.error.non_finite << ',' << row.non_finite_pixels << '\n';

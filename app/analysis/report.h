@@ -10,6 +10,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "renderer/core/scene.h"
+
 namespace sky::app {
 
 // Relative error of one probe: |actual - expected| / max(|expected|, floor) over RGB (Euclidean norms);
@@ -30,7 +32,7 @@ double Percentile(std::vector<double> values, double fraction);
 double Median(std::vector<double> values);
 
 struct ReportRow {
-  std::string method;     // "raymarch", "lut"
+  core::Method method = core::Method::kRaymarch;
   std::string label;      // "raymarch 16x8", unique within a report
   int view_samples = 0;
   int light_samples = 0;  // raymarch: 0 = no light march

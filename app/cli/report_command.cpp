@@ -19,6 +19,7 @@
 #include "app/io/image_io.h"
 #include "presets/atomic_file.h"
 #include "renderer/sky_renderer.h"
+#include "renderer/core/scene_fields.h"
 
 #ifndef SKY_VERSION
 #error "SKY_VERSION must be defined by the build (app/CMakeLists.txt)"
@@ -87,7 +88,9 @@ AccuracyOptions MeasurementOptions(const ReportOptions& options) {
 
 // The configurations every stability case runs: the raymarch at its defaults and at high counts.
 std::vector<AccuracyConfiguration> StabilityConfigurations() {
-  return {{"raymarch", 32, 8, "raymarch 32x8"}, {"raymarch", 128, 32, "raymarch 128x32"}, {"lut", 32, 0, "lut 32"}};
+  return {{core::Method::kRaymarch, 32, 8, "raymarch 32x8"},
+          {core::Method::kRaymarch, 128, 32, "raymarch 128x32"},
+          {core::Method::kLut, 32, 0, "lut 32"}};
 }
 
 int RunStability(const ReportOptions& options, const CommandContext& context, gl::HeadlessContext& gl_context) {
@@ -111,7 +114,7 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
       const std::string status =
           StabilityStatus(stability_case, row.error.rmse, row.non_finite_pixels + row.error.non_finite);
       const bool ok = status == "ok";
-      csv << stability_case.name << ',' << row.method << ",\"" << row.label << "\"," << row.frame_ms << ','
+      csv << stability_case.name << ',' << core::MethodText(row.method) << ",\"" << row.label << "\"," << row.frame_ms << ','
           << row.error.probes << ',' << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ','
           << row.error.max << ',' << row.non_finite_pixels << ',' << stability_case.max_rmse << ','
           << stability_case.limitation_rmse << ',' << status << '\n';

@@ -30,6 +30,7 @@
 
 #include "app/analysis/accuracy.h"
 #include "app/editor/config_store.h"
+#include "app/editor/document_files.h"
 #include "app/editor/editor_script.h"
 #include "app/editor/pipeline_export.h"
 #include "app/editor/section_clipboard.h"
@@ -51,7 +52,7 @@
 #include "renderer/render_size.h"
 #include "renderer/sky_renderer.h"
 #include "ui/accuracy_panel.h"
-#include "ui/camera_control.h"
+#include "ui/camera_input.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
 #include "ui/exposure_panel.h"
@@ -145,55 +146,51 @@ class Editor final : public EditorActions {
 
   int Run();
 
-  // EditorActions: what the menu, the shortcuts and scripts do.
-  std::string Open(const std::string& preset) override;
-  std::string Save(const std::string& path) override;
-  std::string Set(const std::string& pointer, const std::string& value, const std::string& merge_key) override;
+  // EditorActions: what scripts reach; the menu's actions through Dispatch, as the menu sends them.
+  core::Result Dispatch(const ui::Intent& intent) override { return HandleOne(intent); }
+  bool UnsavedQuestion() const override { return files_.guard().Waiting(); }
+  core::Result Set(const std::string& pointer, const std::string& value, const std::string& merge_key) override {
+    return files_.SetField(pointer, value, merge_key);
+  }
   void EndEdit() override { document_.EndEdit(); }
-  void Undo() override;
-  void Redo() override;
-  void New() override;
-  std::string Screenshot(const std::string& path) override;
-  std::string ExportEnvironment(const std::string& path, int width, int height) override;
-  std::string ExportPipeline(const std::string& kind, const std::string& path, int size) override;
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
-  std::string WindowScreenshot(const std::string& path) override;
-  std::string MeasureAccuracy() override;
+  core::Result WindowScreenshot(const std::string& path) override;
+  core::Result MeasureAccuracy() override;
   bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
-  std::string ApplyCheapest(double budget) override;
-  std::string SetTimeOfDay(double hours) override;
+  core::Result ApplyCheapest(double budget) override;
+  core::Result SetTimeOfDay(double hours) override;
   void PlayTimeOfDay(double hours_per_second) override;
   void PauseTimeOfDay() override;
-  std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
-                             int height) override;
+  core::Result RenderSequence(const std::string& sweep, const std::string& pattern, int width,
+                              int height) override;
   bool RenderingSequence() const override { return sequence_ != nullptr; }
-  std::string SaveAs(const std::string& path) override;
-  std::string AnswerOverwrite(bool replace) override;
-  std::string ResetField(const std::string& pointer, bool to_default) override;
-  std::string OpenDialog(const std::string& kind) override;
-  const ui::FileDialogState& dialog() const override { return dialog_; }
+  core::Result ResetField(const std::string& pointer, bool to_default) override {
+    return files_.ResetField(pointer, to_default);
+  }
+  core::Result OpenDialog(const std::string& kind) override { return files_.OpenDialog(kind); }
+  const ui::FileDialogState& dialog() const override { return files_.dialog(); }
   void ShowHelp(bool show) override { show_help_ = show; }
   void SetFalseColour(bool on) override { false_colour_ = on; }
   void ShowOverlay(bool show) override { show_overlay_ = show; }
   void ShowExposure(bool show) override { show_exposure_ = show; }
   std::optional<double> ViewportExposureEv() const override;
   bool HintShown() const override { return show_hint_; }
-  std::string GoToHistory(int step) override;
   void ShowHistory(bool show) override { show_history_ = show; }
-  std::string CopySection(const std::string& section) override;
-  std::string PasteSection(const std::string& section) override;
-  std::string TakeSnapshot(const std::string& name) override;
-  std::string RemoveSnapshot(const std::string& name) override;
-  std::string RestoreSnapshot(const std::string& name) override;
-  std::string Compare(const std::string& mode, const std::string& name) override;
+  core::Result CopySection(const std::string& section) override;
+  core::Result PasteSection(const std::string& section) override {
+    return files_.PasteSection(section, Clipboard());
+  }
+  core::Result TakeSnapshot(const std::string& name) override;
+  core::Result RemoveSnapshot(const std::string& name) override;
+  core::Result RestoreSnapshot(const std::string& name) override;
+  core::Result Compare(const std::string& mode, const std::string& name) override;
   void ShowSnapshots(bool show) override { show_snapshots_ = show; }
   void ShowBrowser(bool show) override;
   void WaitForBrowser() override { browser_wait_ = show_browser_; }
-  std::string OpenBrowserCard(int index) override;
+  core::Result OpenBrowserCard(int index) override;
   std::size_t BrowserCardCount() const override { return browser_.size(); }
-  std::string AnswerUnsaved(const std::string& answer) override;
-  std::string SetSectionOpen(const std::string& section, bool open) override;
+  core::Result SetSectionOpen(const std::string& section, bool open) override;
   bool SectionOpen(const std::string& section) const override {
     return inspector_state_.open_sections.contains(section);
   }
@@ -219,8 +216,11 @@ class Editor final : public EditorActions {
   void HandleViewportInput();
   void HandleShortcuts();
   void Handle(const std::vector<ui::Intent>& intents);
-  void HandleOne(const ui::Intent& intent);
-  void RunGuarded(ui::GuardedAction action, const std::string& argument);
+  core::Result HandleOne(const ui::Intent& intent);
+  // The captures and exports the intents ask for (the document's side is DocumentFiles').
+  core::Result Screenshot(const std::string& path);
+  core::Result ExportEnvironment(const std::string& path, int width, int height);
+  core::Result ExportPipeline(const std::string& kind, const std::string& path, int size);
   void Status(const std::string& message, bool error = false);
   void RenderScene(int fb_width, int fb_height);
   void BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const;
@@ -232,27 +232,24 @@ class Editor final : public EditorActions {
   render::SkyRenderer& CaptureRenderer();
   void AccuracyFrame();
   void FinishAccuracy();
-  void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {});
-  presets::Preset CurrentPreset() const;
-  std::string DefaultSaveDirectory() const;
+  void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {}) {
+    files_.Commit(scene, merge_key, label);
+  }
 
   EditorOptions options_;
   const CommandContext& context_;
   GLFWwindow* window_ = nullptr;
   bool imgui_ready_ = false;
   std::string ini_path_;
-  std::unique_ptr<RecentFiles> recent_;
   std::unique_ptr<render::SkyRenderer> renderer_;
   std::unique_ptr<render::SkyRenderer> capture_renderer_;  // screenshots and exports: CaptureRenderer()
   std::string gl_renderer_;                 // GL_RENDERER, read once
   std::vector<std::string> builtin_names_;  // the menu's built-in presets, listed once (each is parsed)
   FrameTimestamps frame_time_;
 
-  ui::Document document_;
-  presets::Preset meta_;  // name, description and unknown keys of the open preset; its scene is unused
-  core::Camera preset_camera_;
-  core::Scene opened_scene_;    // the document as opened: the inspector's R goes back to it
-  std::string overwrite_path_;  // Save As to an existing file waits for "Replace?" (DrawOverwriteDialog)
+  // The document and its files, the unsaved-changes question, recent files, the file dialog.
+  DocumentFiles files_{[this](const std::string& message, bool error) { Status(message, error); }};
+  ui::Document& document_ = files_.document();
   bool show_help_ = false;      // Help > Controls and shortcuts
   bool show_history_ = false;   // Edit > History
   // View > Snapshots: A/B comparison; B renders on its own renderer (its LUTs and exposure its own).
@@ -283,14 +280,9 @@ class Editor final : public EditorActions {
   bool show_hint_ =
       false;  // the first-start hint (no imgui.ini yet), until dismissed or the viewport is used
   ui::InspectorState inspector_state_;
-  ui::FileDialogState dialog_;
-  ui::UnsavedChangesGuard guard_;
   std::string status_ = "ready";
   bool status_error_ = false;
-  std::vector<std::string> load_errors_;
-  std::string load_errors_title_;
-  bool quit_ = false;
-  bool save_then_continue_ = false;
+  bool quit_ = false;  // an unattended run's window was closed (an interactive close asks first)
 
   bool show_overlay_ = true;
   bool show_exposure_ = false;  // View > Exposure: the histogram (the viewport runs the exposure pass)
@@ -299,10 +291,7 @@ class Editor final : public EditorActions {
   std::optional<double> last_render_s_;  // Now() of the last scene render (auto exposure's adaptation step)
   bool show_inspector_ = true;
   float render_scale_ = 0.5f;
-  double fly_speed_scale_ = 1.0;
-  bool looking_ = false;
-  bool dragging_sun_ = false;
-  bool flying_ = false;
+  ui::CameraInputState camera_input_;  // look, fly and sun drag in progress (ui/camera_input.h)
   bool was_playing_ = false;
   double frame_dt_s_ = 0.0;  // the last frame's duration (at most 0.1 s): flying and playing
 
@@ -386,7 +375,7 @@ void Editor::Start() {
     std::error_code error;
     show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
   }
-  recent_ = std::make_unique<RecentFiles>(config.empty() ? std::filesystem::path() : config / "recent.json");
+  files_.UseRecentFiles(config.empty() ? std::filesystem::path() : config / "recent.json");
   sections_path_ = config.empty() ? std::filesystem::path() : config / "inspector.json";
   if (const std::optional<std::set<std::string>> open = ReadOpenSections(sections_path_)) {
     inspector_state_.open_sections = *open;
@@ -438,33 +427,8 @@ void Editor::Status(const std::string& message, bool error) {
   if (window_ != nullptr && (options_.frames > 0 || script_)) (error ? context_.err : context_.out) << message << "\n";
 }
 
-presets::Preset Editor::CurrentPreset() const {
-  presets::Preset preset = meta_;
-  preset.scene = document_.scene();
-  preset.name = document_.name();
-  preset.description = document_.description();
-  return preset;
-}
-
-std::string Editor::DefaultSaveDirectory() const {
-  std::error_code error;
-  if (!document_.path().empty()) {
-    return std::filesystem::absolute(document_.path(), error).parent_path().string();
-  }
-  return std::filesystem::current_path(error).string();
-}
-
-// Every edit keeps the sun on its time-of-day arc (renderer/core/sun_arc.h): a moved sun turns the
-// arc, a changed arc moves the sun to the same time on it.
-// The step is labelled `label`, or by what changed (ui/undo_label.h).
-void Editor::Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label) {
-  core::Scene kept = scene;
-  core::KeepSunOnArc(document_.scene().sun, kept.sun);
-  document_.Edit(kept, merge_key, label);
-}
-
-std::string Editor::SetTimeOfDay(double hours) {
-  if (!(hours >= 0.0 && hours <= 24.0)) return "time of day: expected hours in [0, 24]";
+core::Result Editor::SetTimeOfDay(double hours) {
+  if (!(hours >= 0.0 && hours <= 24.0)) return core::Result::Error("time of day: expected hours in [0, 24]");
   core::Scene scene = document_.scene();
   core::SetTimeOfDay(scene.sun, hours);
   Commit(scene, {});
@@ -482,11 +446,11 @@ void Editor::PauseTimeOfDay() {
   document_.EndEdit();
 }
 
-std::string Editor::RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+core::Result Editor::RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
                                    int height) {
   const auto fail = [this](const std::string& message) {
     Status("sequence not started: " + message, true);
-    return message;
+    return core::Result::Error(message);
   };
   const SweepParse sweep = ParseSweep(sweep_text);
   if (!sweep.sweep) return fail(sweep.error);
@@ -494,7 +458,7 @@ std::string Editor::RenderSequence(const std::string& sweep_text, const std::str
   if (!ImageFormatFromPath(pattern))
     return fail("\"" + pattern + "\": unknown image extension (use .png, .hdr or .exr)");
   if (std::string error = render::CheckRenderSize(width, height); !error.empty()) return fail(error);
-  presets::Preset preset = CurrentPreset();
+  presets::Preset preset = files_.CurrentPreset();
   sequence_ = std::make_unique<SweepRender>(preset, *sweep.sweep, pattern, width, height,
                                             render::Projection::kPerspective);
   sequence_view_ = {true, 0, sequence_->count(), {}};
@@ -502,70 +466,6 @@ std::string Editor::RenderSequence(const std::string& sweep_text, const std::str
   sequence_state_ = {
       sweep.sweep->pointer, sweep.sweep->from, sweep.sweep->to, sweep.sweep->count, pattern, width, height};
   Status("rendering a sequence: " + std::to_string(sequence_->count()) + " frames " + pattern);
-  return {};
-}
-
-// Save As: a file that exists is replaced only after "Replace?" (AnswerOverwrite), the menu's and a
-// script's alike.
-std::string Editor::SaveAs(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::exists(path, error)) {
-    overwrite_path_ = path;
-    Status(path + " exists: replace it?");
-    return {};
-  }
-  return SaveAndContinue(path);
-}
-
-// Saves to `path`, then runs the action an unsaved-changes question was holding, if it was waiting on
-// this save.
-std::string Editor::SaveAndContinue(const std::string& path) {
-  if (const std::string failed = Save(path); !failed.empty()) return failed;
-  if (save_then_continue_) {
-    save_then_continue_ = false;
-    RunGuarded(guard_.Discard(), guard_.argument());
-  }
-  return {};
-}
-
-std::string Editor::AnswerOverwrite(bool replace) {
-  if (overwrite_path_.empty()) return "no file is waiting to be replaced";
-  const std::string path = std::exchange(overwrite_path_, std::string());
-  if (!replace) {
-    save_then_continue_ = false;  // an unsaved-changes question asks again
-    Status("not saved: " + path + " kept");
-    return {};
-  }
-  return SaveAndContinue(path);
-}
-
-std::string Editor::ResetField(const std::string& pointer, bool to_default) {
-  const core::FieldDescriptor* field = core::FindField(pointer);
-  if (field == nullptr) return pointer + ": no such preset field";
-  core::Scene scene = document_.scene();
-  ui::ResetField(*field, scene, to_default ? core::Scene{} : opened_scene_);
-  const std::string change = ui::DescribeSceneEdit(document_.scene(), scene);
-  if (!change.empty()) Commit(scene, {}, (to_default ? "Reset to the default: " : "Reset: ") + change);
-  Status(pointer + " = " + core::FormatValue(*field, document_.scene()) +
-         (to_default ? " (the default)" : " (as opened)"));
-  return {};
-}
-
-// The file dialogs start in the preset's folder with a file named after the preset (ui/file_names.h).
-std::string Editor::OpenDialog(const std::string& kind) {
-  const std::map<std::string, ui::FileDialogMode> kinds = {
-      {"open", ui::FileDialogMode::kOpen},
-      {"save-as", ui::FileDialogMode::kSaveAs},
-      {"export-environment", ui::FileDialogMode::kExportEnvironment},
-      {"export-cube", ui::FileDialogMode::kExportCubeMap},
-      {"export-sh", ui::FileDialogMode::kExportSh},
-      {"export-unreal", ui::FileDialogMode::kExportUnreal}};
-  const auto found = kinds.find(kind);
-  if (found == kinds.end()) return "unknown dialog " + kind;
-  const std::string directory = DefaultSaveDirectory();
-  std::string path = ui::SuggestedPath(found->second, directory, document_.name());
-  if (found->second == ui::FileDialogMode::kSaveAs && !document_.path().empty()) path = document_.path();
-  dialog_.Open(found->second, directory, path);
   return {};
 }
 
@@ -609,130 +509,6 @@ void Editor::PlayFrame() {
   Commit(scene, std::string(ui::kTimeOfDayMergeKey));
 }
 
-std::string Editor::Open(const std::string& preset) {
-  const presets::LoadResult loaded = presets::LoadPreset(preset);
-  if (!loaded.Ok()) {
-    load_errors_.clear();
-    for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
-      load_errors_.push_back(std::string(presets::SeverityName(diagnostic.severity)) + ": " + diagnostic.ToString());
-    }
-    load_errors_title_ = preset;
-    const std::string message =
-        preset + ": not loaded, the current scene is kept: " + JoinDiagnostics(loaded.diagnostics, presets::Severity::kError);
-    Status(message, true);
-    return message;
-  }
-  const bool builtin = preset.starts_with(presets::kBuiltinPrefix);
-  meta_ = *loaded.preset;
-  document_.Opened(meta_.scene, meta_.name, builtin ? std::string() : preset, meta_.description);
-  preset_camera_ = meta_.scene.camera;
-  opened_scene_ = meta_.scene;
-  std::string message = "opened " + preset;
-  const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
-  if (!warnings.empty()) message += " (warnings: " + warnings + ")";
-  if (!builtin && recent_) {
-    const std::string error = recent_->Add(preset);
-    if (!error.empty()) message += " (recent files not saved: " + error + ")";
-  }
-  Status(message);
-  return {};
-}
-
-std::string Editor::Save(const std::string& path) {
-  const std::string target = path.empty() ? document_.path() : path;
-  if (target.empty()) {
-    OpenDialog("save-as");
-    return "no file to save to yet";
-  }
-  const presets::WriteResult written = presets::SavePresetFile(target, CurrentPreset());
-  if (!written.Ok()) {
-    const std::string message = "not saved, the changes are kept: " + written.error;
-    Status(message, true);
-    return message;
-  }
-  document_.Saved(target);
-  if (recent_) recent_->Add(target);
-  Status("saved " + target);
-  return {};
-}
-
-std::string Editor::Set(const std::string& pointer, const std::string& value, const std::string& merge_key) {
-  const presets::Override override_value{pointer, value};
-  const presets::LoadResult result = presets::ApplyOverrides(CurrentPreset(), std::span(&override_value, 1));
-  if (!result.Ok()) {
-    const std::string message = "not set: " + JoinDiagnostics(result.diagnostics, presets::Severity::kError);
-    Status(message, true);
-    return message;
-  }
-  // One override changes one of them; each is an undo step that makes the document dirty.
-  if (result.preset->name != document_.name()) document_.Rename(result.preset->name, merge_key);
-  if (result.preset->description != document_.description()) document_.Describe(result.preset->description, merge_key);
-  Commit(result.preset->scene, merge_key);
-  return {};
-}
-
-void Editor::Undo() {
-  if (!document_.CanUndo()) return Status("nothing to undo");
-  const std::string label = document_.UndoLabel();
-  document_.Undo();
-  Status("undone: " + label);
-}
-
-void Editor::Redo() {
-  if (!document_.CanRedo()) return Status("nothing to redo");
-  document_.Redo();
-  Status("redone: " + document_.UndoLabel());
-}
-
-// A section's Copy: its fields as preset JSON on the clipboard (app/editor/section_clipboard.h).
-std::string Editor::CopySection(const std::string& section) {
-  const std::string text = SectionJson(CurrentPreset(), section);
-  if (text.empty()) return section + ": not a preset section";
-  SetClipboard(text);
-  Status("copied the " + ui::SectionTitle(section) + " section as JSON (" + std::to_string(text.size()) +
-         " bytes)");
-  return {};
-}
-
-// A section's Paste: validated as a preset file is; one undo step, or an error and no change.
-std::string Editor::PasteSection(const std::string& section) {
-  const SectionPaste paste = app::PasteSection(CurrentPreset(), section, Clipboard());
-  if (!paste.scene) {
-    const std::string message = "not pasted into " + section + ": " + paste.error;
-    Status(message, true);
-    return message;
-  }
-  if (*paste.scene == document_.scene()) {
-    Status("pasted into " + ui::SectionTitle(section) + ": nothing changed");
-    return {};
-  }
-  const std::string change = ui::DescribeSceneEdit(document_.scene(), *paste.scene);
-  Commit(*paste.scene, {}, "Paste " + ui::SectionTitle(section) + ": " + change);
-  Status("pasted into " + ui::SectionTitle(section) + ": " + change);
-  return {};
-}
-
-// Edit > History: a click on a step goes there; the steps after it stay for redo until the next edit.
-std::string Editor::GoToHistory(int step) {
-  const std::vector<std::string> history = document_.History();
-  if (step < 0 || static_cast<std::size_t>(step) >= history.size()) {
-    return "history: no step " + std::to_string(step) + " (the history has steps 0 to " +
-           std::to_string(history.size() - 1) + ")";
-  }
-  document_.GoTo(static_cast<std::size_t>(step));
-  Status("history: step " + std::to_string(step) + ", " + history[static_cast<std::size_t>(step)]);
-  return {};
-}
-
-void Editor::New() {
-  meta_ = presets::Preset{};
-  meta_.name = "Untitled";
-  document_.Opened(core::Scene{}, "Untitled", {});
-  preset_camera_ = core::Scene{}.camera;
-  opened_scene_ = core::Scene{};
-  Status("new preset (the defaults: Earth, clear sky)");
-}
-
 std::optional<double> Editor::ViewportExposureEv() const {
   if (!renderer_ || !rendered_scene_) return std::nullopt;
   return renderer_->exposure().ev;
@@ -740,10 +516,10 @@ std::optional<double> Editor::ViewportExposureEv() const {
 
 // The viewport as framed on screen: its rectangle's size, the viewport's exposure (auto exposure as
 // adapted there, fixed for the capture) and view mode; a named capture's sidecar states the EV used.
-std::string Editor::Screenshot(const std::string& path) {
+core::Result Editor::Screenshot(const std::string& path) {
   const int width = viewport_.width;
   const int height = viewport_.height;
-  if (width <= 0 || height <= 0) return "the window has no size";
+  if (width <= 0 || height <= 0) return core::Result::Error("the window has no size");
   core::Scene scene = snapshots_.Viewed(document_.scene());  // B when the viewport shows a snapshot
   const double exposure_ev = ViewportExposureEv().value_or(scene.camera.exposure_ev);
   const bool auto_exposure = scene.camera.exposure_mode == core::ExposureMode::kAuto;
@@ -754,7 +530,7 @@ std::string Editor::Screenshot(const std::string& path) {
   std::string target = path;
   std::string preset_copy;
   if (target.empty()) {
-    const std::string stem = DefaultSaveDirectory() + "/skyeditor-" + Timestamp();
+    const std::string stem = files_.DefaultSaveDirectory() + "/skyeditor-" + Timestamp();
     target = stem + ".png";
     preset_copy = stem + std::string(ui::kScreenshotSidecarSuffix);  // not offered by Open (ui/file_names.h)
   }
@@ -766,7 +542,7 @@ std::string Editor::Screenshot(const std::string& path) {
       RenderImageFile(capture, scene, width, height, render::Projection::kPerspective, target);
   if (!error.empty()) {
     Status("screenshot failed: " + error, true);
-    return error;
+    return core::Result::Error(error);
   }
   const double used_ev = capture.exposure().ev;
   std::string message = "screenshot " + target + " (" + std::to_string(width) + "x" + std::to_string(height) +
@@ -774,21 +550,10 @@ std::string Editor::Screenshot(const std::string& path) {
                         core::FormatNumber(std::round(used_ev * 100.0) / 100.0) + " EV" +
                         (auto_exposure ? " auto" : "") + (false_colour_ ? ", false colour" : "") + ")";
   if (!preset_copy.empty()) {
-    // The document as it is, and under "capture" what this image used (an unknown key to the preset
-    // format, kept by load and save).
-    presets::Preset sidecar = CurrentPreset();
-    nlohmann::json extra = sidecar.unknown_json.empty()
-                               ? nlohmann::json::object()
-                               : nlohmann::json::parse(sidecar.unknown_json, nullptr, false);
-    if (!extra.is_object()) extra = nlohmann::json::object();
-    extra["capture"] = {{"exposure_ev", used_ev},
-                        {"exposure_mode", auto_exposure ? "auto" : "manual"},
-                        {"view", false_colour_ ? "false-colour" : "image"},
-                        {"width", width},
-                        {"height", height}};
-    sidecar.unknown_json = extra.dump();
-    const presets::WriteResult written = presets::SavePresetFile(preset_copy, sidecar);
-    message += written.Ok() ? ", preset " + preset_copy : ", preset copy failed: " + written.error;
+    // The document as it is, and under "capture" what this image used.
+    const core::Result written = files_.WriteCaptureSidecar(
+        preset_copy, {used_ev, auto_exposure, false_colour_, width, height});
+    message += written ? ", preset " + preset_copy : ", preset copy failed: " + written.error();
   }
   Status(message);
   return {};
@@ -803,45 +568,28 @@ render::SkyRenderer& Editor::CaptureRenderer() {
   return *capture_renderer_;
 }
 
-std::string Editor::ExportEnvironment(const std::string& path, int width, int height) {
+core::Result Editor::ExportEnvironment(const std::string& path, int width, int height) {
   const std::string error =
       RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kEquirect, path);
   if (!error.empty()) {
     Status("export failed: " + error, true);
-    return error;
+    return core::Result::Error(error);
   }
   Status("environment map " + path + " (" + std::to_string(width) + "x" + std::to_string(height) +
          " equirect, sky and planet ground, no terrain)");
   return {};
 }
 
-std::string Editor::ExportPipeline(const std::string& kind, const std::string& path, int size) {
+core::Result Editor::ExportPipeline(const std::string& kind, const std::string& path, int size) {
   const std::map<std::string, PipelineExport> kinds = {
       {"cube", PipelineExport::kCubeMap}, {"sh", PipelineExport::kSh}, {"unreal", PipelineExport::kUnreal}};
   const auto found = kinds.find(kind);
-  if (found == kinds.end()) return "export-pipeline: unknown kind " + kind + " (cube, sh, unreal)";
-  if (size < 1 || size > 8192) return "export-pipeline: the face size must be 1 to 8192";
+  if (found == kinds.end()) return core::Result::Error("export-pipeline: unknown kind " + kind + " (cube, sh, unreal)");
+  if (size < 1 || size > 8192) return core::Result::Error("export-pipeline: the face size must be 1 to 8192");
   const PipelineExportResult result =
       ExportForPipeline(CaptureRenderer(), document_.scene(), document_.name(), found->second, path, size);
   Status(result.error.empty() ? result.status : "export failed: " + result.error, !result.error.empty());
-  return result.error;
-}
-
-void Editor::RunGuarded(ui::GuardedAction action, const std::string& argument) {
-  switch (action) {
-    case ui::GuardedAction::kNew:
-      New();
-      break;
-    case ui::GuardedAction::kOpen:
-    case ui::GuardedAction::kOpenBuiltin:
-      Open(argument);
-      break;
-    case ui::GuardedAction::kQuit:
-      quit_ = true;
-      break;
-    case ui::GuardedAction::kNone:
-      break;
-  }
+  return result.error.empty() ? core::Result::Ok() : core::Result::Error(result.error);
 }
 
 void Editor::Handle(const std::vector<ui::Intent>& intents) {
@@ -854,92 +602,26 @@ void Editor::Handle(const std::vector<ui::Intent>& intents) {
   }
 }
 
-void Editor::HandleOne(const ui::Intent& intent) {
+// One dispatcher for the menu, the shortcuts, the panels and scripts: the document's intents go to
+// DocumentFiles (the unsaved-changes question included), the captures and the browser stay here.
+core::Result Editor::HandleOne(const ui::Intent& intent) {
+  if (DocumentFiles::Handles(intent.type)) return files_.Handle(intent);
   switch (intent.type) {
-    case ui::IntentType::kNew:
-      RunGuarded(guard_.Request(ui::GuardedAction::kNew, {}, document_.Dirty()), guard_.argument());
-      break;
-    case ui::IntentType::kOpen:
-      if (intent.path.empty()) {
-        dialog_.Open(ui::FileDialogMode::kOpen, DefaultSaveDirectory(), {});
-      } else {
-        RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, document_.Dirty()), guard_.argument());
-      }
-      break;
-    case ui::IntentType::kOpenBuiltin:
-      RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path,
-                                document_.Dirty()),
-                 guard_.argument());
-      break;
-    case ui::IntentType::kSave:
-      Save({});
-      break;
-    case ui::IntentType::kSaveAs:
-      if (intent.path.empty()) {
-        OpenDialog("save-as");
-      } else {
-        SaveAs(intent.path);
-      }
-      break;
-    case ui::IntentType::kOverwriteReplace:
-      AnswerOverwrite(true);
-      break;
-    case ui::IntentType::kOverwriteCancel:
-      AnswerOverwrite(false);
-      break;
-    case ui::IntentType::kUndo:
-      Undo();
-      break;
-    case ui::IntentType::kRedo:
-      Redo();
-      break;
-    case ui::IntentType::kScreenshot:
-      Screenshot({});
-      break;
+    case ui::IntentType::kScreenshot:  // path: empty for F12's name in the preset's folder
+      return Screenshot(intent.path);
     case ui::IntentType::kExportEnvironment:
-      ExportEnvironment(intent.path, intent.width, intent.height);
-      break;
+      return ExportEnvironment(intent.path, intent.width, intent.height);
     case ui::IntentType::kExportCubeMap:
-      ExportPipeline("cube", intent.path, intent.width);
-      break;
+      return ExportPipeline("cube", intent.path, intent.width);
     case ui::IntentType::kExportSh:
-      ExportPipeline("sh", intent.path, 1);
-      break;
+      return ExportPipeline("sh", intent.path, 1);
     case ui::IntentType::kExportUnreal:
-      ExportPipeline("unreal", intent.path, 1);
-      break;
-    case ui::IntentType::kResetCamera: {
-      core::Scene scene = document_.scene();
-      scene.camera = preset_camera_;
-      Commit(scene, {}, "Preset camera");
-      Status("camera of the preset restored");
-      break;
-    }
+      return ExportPipeline("unreal", intent.path, 1);
     case ui::IntentType::kShowBrowser:
       ShowBrowser(!show_browser_);
-      break;
-    case ui::IntentType::kGoToHistory:
-      GoToHistory(intent.width);
-      break;
-    case ui::IntentType::kQuit:
-      RunGuarded(guard_.Request(ui::GuardedAction::kQuit, {}, document_.Dirty()), guard_.argument());
-      break;
-    case ui::IntentType::kUnsavedSave:
-      if (document_.path().empty()) {
-        save_then_continue_ = true;  // Save As first; the pending action runs after it succeeds
-        OpenDialog("save-as");
-      } else if (Save({}).empty()) {
-        RunGuarded(guard_.Discard(), guard_.argument());
-      }
-      break;
-    case ui::IntentType::kUnsavedDiscard:
-      RunGuarded(guard_.Discard(), guard_.argument());
-      break;
-    case ui::IntentType::kUnsavedCancel:
-      guard_.Cancel();
-      save_then_continue_ = false;
-      Status("cancelled");
-      break;
+      return {};
+    default:
+      return core::Result::Error("unhandled intent");
   }
 }
 
@@ -966,62 +648,51 @@ void Editor::HandleShortcuts() {
   Handle(intents);
 }
 
+// The keys and the mouse into ui::StepCameraInput (ui/camera_input.h), and its change into the document.
 void Editor::HandleViewportInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const auto now = std::chrono::steady_clock::now();
-  // At most 0.1 s: the first frame after a wait for input does not fly the time it waited.
-  const double dt = std::min(std::chrono::duration<double>(now - last_frame_).count(), 0.1);
+  const double dt = std::min(std::chrono::duration<double>(now - last_frame_).count(), ui::kMaxInputDtS);
   last_frame_ = now;
   frame_dt_s_ = dt;
 
-  // Mouse: right-drag looks, Ctrl + left-drag moves the sun, the wheel scales the flying speed.
-  const bool mouse_free = !io.WantCaptureMouse;
-  if (mouse_free && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) looking_ = true;
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) looking_ = false;
-  if (mouse_free && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) dragging_sun_ = true;
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    if (dragging_sun_) document_.EndEdit();
-    dragging_sun_ = false;
-  }
-  if (mouse_free && io.MouseWheel != 0.0f) {
-    fly_speed_scale_ = std::clamp(fly_speed_scale_ * std::pow(1.25, io.MouseWheel), 1e-3, 1e3);
-    Status("flying speed x" + std::to_string(fly_speed_scale_).substr(0, 6));
-  }
+  ui::ViewportInput input;
+  input.mouse_free = !io.WantCaptureMouse;
+  input.keys_free = !io.WantCaptureKeyboard;
+  input.ctrl = io.KeyCtrl;
+  input.right_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  input.right_down = ImGui::IsMouseDown(ImGuiMouseButton_Right);
+  input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  input.left_down = ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  input.wheel = io.MouseWheel;
+  const auto down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
+  input.w = down(GLFW_KEY_W);
+  input.a = down(GLFW_KEY_A);
+  input.s = down(GLFW_KEY_S);
+  input.d = down(GLFW_KEY_D);
+  input.e = down(GLFW_KEY_E);
+  input.q = down(GLFW_KEY_Q);
+  input.mouse_dx = io.MouseDelta.x;
+  input.mouse_dy = io.MouseDelta.y;
+  input.mouse_x = io.MousePos.x;
+  input.mouse_y = io.MousePos.y;
+  input.viewport = viewport_;
+  input.pixels_per_point = io.DisplayFramebufferScale.x;
+  input.dt_s = dt;
 
+  const ui::CameraInputChange change = ui::StepCameraInput(camera_input_, input, document_.scene());
+  if (change.drag_ended) document_.EndEdit();
+  if (change.speed_scale) Status("flying speed x" + std::to_string(*change.speed_scale).substr(0, 6));
   core::Scene scene = document_.scene();
-  if (dragging_sun_) {
-    // The viewport's rectangle in window coordinates (the mouse's).
-    const float scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
-    scene.sun = ui::SunThroughPixel(scene.sun, scene.camera, io.MousePos.x - viewport_.x / scale,
-                                    io.MousePos.y - viewport_.y / scale,
-                                    std::max(1, static_cast<int>(viewport_.width / scale)),
-                                    std::max(1, static_cast<int>(viewport_.height / scale)));
-    Commit(scene, "/sun/drag");
+  if (change.sun) {
+    scene.sun = *change.sun;
+    Commit(scene, ui::kSunDragMergeKey);
   }
-
-  ui::FlyInput fly;
-  if (!io.WantCaptureKeyboard && !io.KeyCtrl) {
-    const auto down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS ? 1.0 : 0.0; };
-    fly.forward = down(GLFW_KEY_W) - down(GLFW_KEY_S);
-    fly.right = down(GLFW_KEY_D) - down(GLFW_KEY_A);
-    fly.up = down(GLFW_KEY_E) - down(GLFW_KEY_Q);
+  if (change.camera) {
+    scene.camera = *change.camera;
+    Commit(scene, ui::kCameraFlyMergeKey, "Camera moved");
   }
-  if (looking_) {
-    fly.look_dx_px = io.MouseDelta.x;
-    fly.look_dy_px = io.MouseDelta.y;
-  }
-  fly.dt_s = dt;
-  fly.speed_scale = fly_speed_scale_;
-  const bool moving = fly.forward != 0.0 || fly.right != 0.0 || fly.up != 0.0 ||
-                      (looking_ && (fly.look_dx_px != 0.0 || fly.look_dy_px != 0.0));
-  if (moving) {
-    scene.camera = ui::FlyCamera(scene.camera, fly, scene.atmosphere.planet.radius_km);
-    Commit(scene, "/camera/fly", "Camera moved");
-    flying_ = true;
-  } else if (flying_ && !looking_) {
-    document_.EndEdit();
-    flying_ = false;
-  }
+  if (change.flight_ended) document_.EndEdit();
 }
 
 // The viewport's view mode, histogram and, interactively, auto exposure's adaptation since the last
@@ -1172,8 +843,8 @@ void Editor::ShowBrowser(bool show) {
   std::vector<std::pair<std::string, bool>> sources;
   for (const std::string& name : builtin_names_)
     sources.emplace_back(std::string(presets::kBuiltinPrefix) + name, true);
-  if (recent_) {
-    for (const std::string& path : recent_->paths()) sources.emplace_back(path, false);
+  if (files_.recent() != nullptr) {
+    for (const std::string& path : files_.recent()->paths()) sources.emplace_back(path, false);
   }
   for (const auto& [source, builtin] : sources) {
     BrowserEntry entry;
@@ -1255,39 +926,38 @@ void Editor::BrowserFrame() {
 }
 
 // A card's click: as File > Open (or a built-in from the menu), through the unsaved-changes question.
-std::string Editor::OpenBrowserCard(int index) {
+core::Result Editor::OpenBrowserCard(int index) {
   if (index < 0 || static_cast<std::size_t>(index) >= browser_.size()) {
-    return "the browser has no preset " + std::to_string(index) + " (" + std::to_string(browser_.size()) +
-           " listed)";
+    return core::Result::Error("the browser has no preset " + std::to_string(index) + " (" + std::to_string(browser_.size()) +
+           " listed)");
   }
   const BrowserEntry& entry = browser_[static_cast<std::size_t>(index)];
-  if (!entry.card.loadable) return entry.card.source + ": " + entry.card.description;
+  if (!entry.card.loadable) return core::Result::Error(entry.card.source + ": " + entry.card.description);
   const std::string source = entry.card.source;
   if (entry.card.builtin) {
     HandleOne({ui::IntentType::kOpenBuiltin, source.substr(presets::kBuiltinPrefix.size())});
   } else {
     HandleOne({ui::IntentType::kOpen, source});
   }
-  if (guard_.Waiting()) Status(source + ": the document has unsaved changes: save, discard or cancel?");
   return {};
 }
 
-std::string Editor::AnswerUnsaved(const std::string& answer) {
-  if (!guard_.Waiting()) return "no unsaved-changes question waits";
-  if (answer == "save") {
-    HandleOne({ui::IntentType::kUnsavedSave, {}});
-  } else if (answer == "discard") {
-    HandleOne({ui::IntentType::kUnsavedDiscard, {}});
-  } else {
-    HandleOne({ui::IntentType::kUnsavedCancel, {}});
-  }
+
+// A section's Copy: its fields as preset JSON on the clipboard (app/editor/section_clipboard.h).
+core::Result Editor::CopySection(const std::string& section) {
+  const std::string text = files_.CopySection(section);
+  if (text.empty()) return core::Result::Error(section + ": not a preset section");
+  SetClipboard(text);
+  Status("copied the " + ui::SectionTitle(section) + " section as JSON (" + std::to_string(text.size()) +
+         " bytes)");
   return {};
 }
 
-std::string Editor::SetSectionOpen(const std::string& section, bool open) {
+
+core::Result Editor::SetSectionOpen(const std::string& section, bool open) {
   const auto sections = core::SceneSections();
   if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
-    return section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)";
+    return core::Result::Error(section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)");
   }
   if (open) {
     inspector_state_.open_sections.insert(section);
@@ -1299,39 +969,39 @@ std::string Editor::SetSectionOpen(const std::string& section, bool open) {
   return {};
 }
 
-std::string Editor::TakeSnapshot(const std::string& name) {
+core::Result Editor::TakeSnapshot(const std::string& name) {
   if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
     Status("no snapshot: " + error, true);
-    return error;
+    return core::Result::Error(error);
   }
   Status("snapshot " + name + " taken (" + std::to_string(snapshots_.all().size()) + " of " +
          std::to_string(ui::kMaxSnapshots) + ")");
   return {};
 }
 
-std::string Editor::RemoveSnapshot(const std::string& name) {
-  if (!snapshots_.Remove(name)) return "no snapshot " + name;
+core::Result Editor::RemoveSnapshot(const std::string& name) {
+  if (!snapshots_.Remove(name)) return core::Result::Error("no snapshot " + name);
   Status("snapshot " + name + " deleted");
   return {};
 }
 
-std::string Editor::RestoreSnapshot(const std::string& name) {
+core::Result Editor::RestoreSnapshot(const std::string& name) {
   const ui::Snapshot* snapshot = snapshots_.Find(name);
-  if (snapshot == nullptr) return "no snapshot " + name;
+  if (snapshot == nullptr) return core::Result::Error("no snapshot " + name);
   Commit(snapshot->scene, {}, "Restore snapshot " + name);
   Status("snapshot " + name + " restored (one undo step)");
   return {};
 }
 
-std::string Editor::Compare(const std::string& mode, const std::string& name) {
-  if (!name.empty() && !snapshots_.Select(name)) return "no snapshot " + name;
+core::Result Editor::Compare(const std::string& mode, const std::string& name) {
+  if (!name.empty() && !snapshots_.Select(name)) return core::Result::Error("no snapshot " + name);
   if (mode == "a") {
     snapshots_.set_mode(ui::CompareMode::kCurrent);
   } else if (mode == "b" || mode == "split") {
-    if (snapshots_.selected() == nullptr) return "no snapshot to compare with: take one first";
+    if (snapshots_.selected() == nullptr) return core::Result::Error("no snapshot to compare with: take one first");
     snapshots_.set_mode(mode == "b" ? ui::CompareMode::kSnapshot : ui::CompareMode::kSplit);
   } else {
-    return "compare: expected a, b or split, got " + mode;
+    return core::Result::Error("compare: expected a, b or split, got " + mode);
   }
   Status(mode == "a" ? std::string("viewport: the current scene (A)")
                      : "viewport: " + std::string(mode == "b" ? "snapshot " : "split, A | ") +
@@ -1371,15 +1041,15 @@ std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
   std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
   const std::vector<AccuracyConfiguration> lut = LutSweep({4, 8, 16, 32, 64}, {0.5, 2.0});
   sweep.insert(sweep.end(), lut.begin(), lut.end());
-  const std::string method = scene.render.method == core::Method::kLut ? "lut" : "raymarch";
-  const std::string label = method + " " + std::to_string(scene.render.view_samples) + "x" +
+  const core::Method method = scene.render.method;
+  const std::string label = std::string(core::MethodText(method)) + " " + std::to_string(scene.render.view_samples) + "x" +
                             std::to_string(scene.render.light_samples) + " (current)";
   sweep.push_back({method, scene.render.view_samples, scene.render.light_samples, label,
                    scene.render.method == core::Method::kLut ? scene.render.lut_scale : 1.0});
   return sweep;
 }
 
-std::string Editor::MeasureAccuracy() {
+core::Result Editor::MeasureAccuracy() {
   AccuracyOptions options;
   options.width = 160;
   options.height = 90;
@@ -1447,9 +1117,9 @@ void Editor::FinishAccuracy() {
   accuracy_.reset();
 }
 
-std::string Editor::ApplyCheapest(double budget) {
+core::Result Editor::ApplyCheapest(double budget) {
   const std::optional<int> best = ui::CheapestRowUnder(accuracy_view_.rows, budget);
-  if (!best) return "no measured setting reaches " + std::to_string(100.0 * budget) + " %";
+  if (!best) return core::Result::Error("no measured setting reaches " + std::to_string(100.0 * budget) + " %");
   const ui::AccuracyRow& row = accuracy_view_.rows[static_cast<std::size_t>(*best)];
   core::Scene scene = document_.scene();
   ui::ApplyRow(row, scene);
@@ -1458,9 +1128,9 @@ std::string Editor::ApplyCheapest(double budget) {
   return {};
 }
 
-std::string Editor::WindowScreenshot(const std::string& path) {
+core::Result Editor::WindowScreenshot(const std::string& path) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(path);
-  if (format != ImageFormat::kPng) return path + ": a window screenshot is a PNG; use a .png path";
+  if (format != ImageFormat::kPng) return core::Result::Error(path + ": a window screenshot is a PNG; use a .png path");
   window_shot_ = path;
   window_shot_error_.clear();
   return {};
@@ -1488,7 +1158,7 @@ void Editor::Frame() {
   // An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
   const bool interactive = options_.frames == 0 && !script_;
   const bool held =
-      ImGui::IsAnyMouseDown() || flying_ || looking_ || dragging_sun_ || inspector_state_.playing;
+      ImGui::IsAnyMouseDown() || camera_input_.flying || camera_input_.looking || camera_input_.dragging_sun || inspector_state_.playing;
   const double wait_s = ui::WaitTimeoutS(
       {.busy = !interactive || !idle_ || held || accuracy_ || sequence_ || settle_frames_ > 0,
        .full_size_pending = pacing_.full_size_pending(),
@@ -1532,7 +1202,7 @@ void Editor::Frame() {
   menu.show_browser = &show_browser_;
   menu.has_path = !document_.path().empty();
   menu.builtins = builtin_names_;
-  if (recent_) menu.recent = recent_->paths();
+  if (files_.recent() != nullptr) menu.recent = files_.recent()->paths();
   menu.show_overlay = &show_overlay_;
   menu.show_inspector = &show_inspector_;
   menu.render_scale = &render_scale_;
@@ -1541,9 +1211,9 @@ void Editor::Frame() {
   menu.show_help = &show_help_;
   menu.show_exposure = &show_exposure_;
   menu.false_colour = &false_colour_;
-  menu.directory = DefaultSaveDirectory();
+  menu.directory = files_.DefaultSaveDirectory();
   menu.name = document_.name();
-  const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, dialog_);
+  const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, files_.dialog());
   intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
   if (show_inspector_) {
     // Movable and resizable; imgui.ini keeps where it was. At the window's left edge it is a column the
@@ -1585,7 +1255,7 @@ void Editor::Frame() {
       if (text.finished) document_.EndEdit();
       core::Scene edited = document_.scene();
       const ui::InspectorResult result =
-          ui::DrawInspector(edited, opened_scene_, core::Scene{}, inspector_state_);
+          ui::DrawInspector(edited, files_.opened_scene(), core::Scene{}, inspector_state_);
       ImGui::PopItemWidth();
       if (result.changed) Commit(edited, result.merge_key);
       if (result.edit_finished) document_.EndEdit();
@@ -1662,26 +1332,13 @@ void Editor::Frame() {
     ImGui::End();
   }
 
-  if (dialog_.needs_listing) {
-    dialog_.needs_listing = false;
-    dialog_.entries.clear();
-    dialog_.listing_error.clear();
-    std::error_code error;
-    for (std::filesystem::directory_iterator it(dialog_.directory, error), end; !error && it != end; it.increment(error)) {
-      std::error_code type_error;
-      dialog_.entries.push_back({it->path().filename().string(), it->is_directory(type_error)});
-    }
-    if (error) dialog_.listing_error = dialog_.directory + ": " + error.message();
-    std::sort(dialog_.entries.begin(), dialog_.entries.end(), [](const auto& a, const auto& b) {
-      return a.is_directory != b.is_directory ? a.is_directory : a.name < b.name;
-    });
-  }
-  const std::vector<ui::Intent> dialog_intents = ui::DrawFileDialog(dialog_);
+  files_.ListDialogDirectory();
+  const std::vector<ui::Intent> dialog_intents = ui::DrawFileDialog(files_.dialog());
   intents.insert(intents.end(), dialog_intents.begin(), dialog_intents.end());
   // The question waits while its Save goes through Save As (the file dialog); Cancel there asks again.
-  const bool ask = guard_.Waiting() && dialog_.mode == ui::FileDialogMode::kClosed;
+  const bool ask = files_.guard().Waiting() && files_.dialog().mode == ui::FileDialogMode::kClosed;
   const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(ask, document_.name());
-  const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(overwrite_path_);
+  const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(files_.overwrite_path());
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
   ui::DrawHelpWindow(&show_help_);
   HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
@@ -1699,18 +1356,19 @@ void Editor::Frame() {
         ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());
     intents.insert(intents.end(), history_intents.begin(), history_intents.end());
   }
-  if (show_hint_ && (ui::DrawFirstStartHint() || looking_ || flying_ || dragging_sun_)) show_hint_ = false;
+  if (show_hint_ && (ui::DrawFirstStartHint() || camera_input_.looking || camera_input_.flying ||
+                     camera_input_.dragging_sun)) show_hint_ = false;
   intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
 
-  if (!load_errors_.empty()) {
+  if (!files_.load_errors().empty()) {
     bool open = true;
     ImGui::SetNextWindowSize(ImVec2(560.0f, 220.0f), ImGuiCond_Appearing);
-    if (ImGui::Begin(("Not loaded: " + load_errors_title_ + "###load errors").c_str(), &open)) {
+    if (ImGui::Begin(("Not loaded: " + files_.load_errors_title() + "###load errors").c_str(), &open)) {
       ImGui::TextUnformatted("The preset has errors; the current scene is unchanged.");
-      for (const std::string& line : load_errors_) ImGui::BulletText("%s", line.c_str());
+      for (const std::string& line : files_.load_errors()) ImGui::BulletText("%s", line.c_str());
     }
     ImGui::End();
-    if (!open) load_errors_.clear();
+    if (!open) files_.ClearLoadErrors();
   }
 
   frame_time_.Poll();
@@ -1722,7 +1380,7 @@ void Editor::Frame() {
     for (const auto& [pass, ms] : renderer_->timer().LatestMsByPass()) overlay.passes.emplace_back(pass, ms);
     overlay.width = renderer_->info().width;
     overlay.height = renderer_->info().height;
-    overlay.method = document_.scene().render.method == core::Method::kLut ? "lut" : "raymarch";
+    overlay.method = document_.scene().render.method;
     overlay.renderer = gl_renderer_;
     overlay.rendering_idle = idle_;
     ui::DrawOverlay(overlay);
@@ -1776,8 +1434,8 @@ int Editor::Run() {
   const std::string preset =
       options_.preset.empty() ? std::string(presets::kBuiltinPrefix) + std::string(presets::kDefaultBuiltinPreset)
                               : options_.preset;
-  if (const std::string error = Open(preset); !error.empty()) {
-    context_.err << "skyeditor: " << error << "\n";
+  if (const core::Result opened = files_.Open(preset); !opened) {
+    context_.err << "skyeditor: " << opened.error() << "\n";
     return kExitFailure;
   }
   try {
@@ -1786,8 +1444,8 @@ int Editor::Run() {
     context_.err << "skyeditor: " << error.what() << "\n";
     return kExitFailure;
   }
-  if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) recent_->Add(preset);
-  while (!quit_) {
+  if (!options_.preset.empty() && !preset.starts_with(presets::kBuiltinPrefix)) files_.recent()->Add(preset);
+  while (!quit_ && !files_.quit_requested()) {
     Frame();
     if (script_ && !window_shot_error_.empty()) {  // the window screenshot the last command asked for
       context_.err << "skyeditor: " << script_->Where() << ": " << window_shot_error_ << "\n";
@@ -1808,9 +1466,8 @@ int Editor::Run() {
     if (options_.frames > 0 && frames_done_ >= options_.frames && (!script_ || script_->Done())) break;
   }
   if (exit_code_ == kExitOk && !options_.screenshot.empty()) {
-    const std::string error = Screenshot(options_.screenshot);
-    if (!error.empty()) {
-      context_.err << "skyeditor: screenshot: " << error << "\n";
+    if (const core::Result shot = Screenshot(options_.screenshot); !shot) {
+      context_.err << "skyeditor: screenshot: " << shot.error() << "\n";
       exit_code_ = kExitFailure;
     }
   }

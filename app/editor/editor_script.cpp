@@ -103,6 +103,7 @@ const std::map<std::string, CommandSpec, std::less<>>& Commands() {
       {"browser-open", {1, 1, Form::kStep}},
       {"expect-browser", {1, 1, Form::kStep}},
       {"answer-unsaved", {1, 1, Form::kUnsaved}},
+      {"expect-unsaved", {1, 1, Form::kBoolean}},
       {"snapshot-delete", {1, 1, Form::kAny}},
       {"snapshot-restore", {1, 1, Form::kAny}},
       {"compare", {1, 2, Form::kCompare}},
@@ -360,32 +361,33 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
   if (std::string error = CheckScriptCommand(line.words); !error.empty()) return error;
   const std::vector<std::string>& w = line.words;
   const std::string& command = w[0];
-  if (command == "open") return editor.Open(w[1]);
-  if (command == "new") {
-    editor.New();
-    return {};
-  }
+  // The menu's actions, as the menu sends them (EditorActions::Dispatch).
+  const auto dispatch = [&editor](ui::IntentType type, std::string path = {}, int width = 0, int height = 0) {
+    return editor.Dispatch({type, std::move(path), width, height}).error();
+  };
+  if (command == "open") return dispatch(ui::IntentType::kOpen, w[1]);
+  if (command == "new") return dispatch(ui::IntentType::kNew);
   if (command == "set") {
-    const std::string error = editor.Set(w[1], w[2], {});
+    const core::Result result = editor.Set(w[1], w[2], {});
     editor.EndEdit();
-    return error;
+    return result.error();
   }
   if (command == "drag") {  // drag POINTER V1 V2 ...: one continuous edit, one undo step
     for (std::size_t i = 2; i < w.size(); ++i) {
-      if (std::string error = editor.Set(w[1], w[i], w[1]); !error.empty()) return error;
+      if (const core::Result result = editor.Set(w[1], w[i], w[1]); !result) return result.error();
     }
     editor.EndEdit();
     return {};
   }
-  if (command == "undo") {
-    editor.Undo();
+  if (command == "undo") return dispatch(ui::IntentType::kUndo);
+  if (command == "redo") return dispatch(ui::IntentType::kRedo);
+  if (command == "save") return dispatch(ui::IntentType::kSave, w.size() > 1 ? w[1] : std::string());
+  if (command == "expect-unsaved") {  // whether the unsaved-changes question waits for answer-unsaved
+    if (editor.UnsavedQuestion() != (w[1] == "true")) {
+      return std::string("expected the unsaved-changes question ") + (w[1] == "true" ? "asked" : "not asked");
+    }
     return {};
   }
-  if (command == "redo") {
-    editor.Redo();
-    return {};
-  }
-  if (command == "save") return editor.Save(w.size() > 1 ? w[1] : std::string());
   if (command == "expect") {
     const core::FieldDescriptor* field = core::FindField(w[1]);
     if (field == nullptr) return w[1] + ": no such field";
@@ -412,20 +414,23 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   // No path: as F12, named by the time in the preset's folder, with its .shot.json sidecar.
-  if (command == "screenshot") return editor.Screenshot(w.size() > 1 ? w[1] : std::string());
-  if (command == "measure-accuracy") return editor.MeasureAccuracy();
-  if (command == "apply-cheapest") return editor.ApplyCheapest(*Percent(w[1]) / 100.0);
+  if (command == "screenshot") return dispatch(ui::IntentType::kScreenshot, w.size() > 1 ? w[1] : std::string());
+  if (command == "measure-accuracy") return editor.MeasureAccuracy().error();
+  if (command == "apply-cheapest") return editor.ApplyCheapest(*Percent(w[1]) / 100.0).error();
   if (command == "window-screenshot") {
-    if (std::string error = editor.WindowScreenshot(w[1]); !error.empty()) return error;
+    if (const core::Result result = editor.WindowScreenshot(w[1]); !result) return result.error();
     editor.RenderFrames(1);
     return {};
   }
   if (command == "export") {
-    return editor.ExportEnvironment(w[1], *DecimalInRange(w[2], 1, render::kMaxImageDimension),
-                                    *DecimalInRange(w[3], 1, render::kMaxImageDimension));
+    return dispatch(ui::IntentType::kExportEnvironment, w[1], *DecimalInRange(w[2], 1, render::kMaxImageDimension),
+                    *DecimalInRange(w[3], 1, render::kMaxImageDimension));
   }
   if (command == "export-pipeline") {  // export-pipeline cube|sh|unreal PATH [FACE_SIZE], checked above
-    return editor.ExportPipeline(w[1], w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
+    const ui::IntentType type = w[1] == "cube" ? ui::IntentType::kExportCubeMap
+                                : w[1] == "sh" ? ui::IntentType::kExportSh
+                                               : ui::IntentType::kExportUnreal;
+    return dispatch(type, w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
   }
   if (command == "expect-near") {
     const core::FieldDescriptor* field = core::FindField(w[1]);
@@ -437,11 +442,13 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
-  if (command == "save-as") return editor.SaveAs(w[1]);
-  if (command == "answer-overwrite") return editor.AnswerOverwrite(w[1] == "replace");
+  if (command == "save-as") return dispatch(ui::IntentType::kSaveAs, w[1]);
+  if (command == "answer-overwrite") {
+    return dispatch(w[1] == "replace" ? ui::IntentType::kOverwriteReplace : ui::IntentType::kOverwriteCancel);
+  }
   if (command == "reset" || command == "reset-default")
-    return editor.ResetField(w[1], command == "reset-default");
-  if (command == "open-dialog") return editor.OpenDialog(w[1]);
+    return editor.ResetField(w[1], command == "reset-default").error();
+  if (command == "open-dialog") return editor.OpenDialog(w[1]).error();
   if (command == "expect-dialog-file") {  // the open dialog's file name (no folder), and no listing error
     const ui::FileDialogState& dialog = editor.dialog();
     if (dialog.mode == ui::FileDialogMode::kClosed) return "no file dialog is open";
@@ -490,7 +497,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     editor.WaitForBrowser();
     return {};
   }
-  if (command == "browser-open") return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+  if (command == "browser-open") return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames)).error();
   if (command == "expect-browser") {
     const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
     if (editor.BrowserCardCount() != expected) {
@@ -498,7 +505,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
-  if (command == "section") return editor.SetSectionOpen(w[1], w[2] == "true");
+  if (command == "section") return editor.SetSectionOpen(w[1], w[2] == "true").error();
   if (command == "expect-section-open") {
     if (editor.SectionOpen(w[1]) != (w[2] == "true")) {
       return "expected the " + w[1] + " section " + (w[2] == "true" ? "open" : "closed");
@@ -519,11 +526,15 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
-  if (command == "answer-unsaved") return editor.AnswerUnsaved(w[1]);
-  if (command == "snapshot") return editor.TakeSnapshot(w[1]);
-  if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]);
-  if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]);
-  if (command == "compare") return editor.Compare(w[1], w.size() > 2 ? w[2] : std::string());
+  if (command == "answer-unsaved") {
+    return dispatch(w[1] == "save"      ? ui::IntentType::kUnsavedSave
+                    : w[1] == "discard" ? ui::IntentType::kUnsavedDiscard
+                                        : ui::IntentType::kUnsavedCancel);
+  }
+  if (command == "snapshot") return editor.TakeSnapshot(w[1]).error();
+  if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]).error();
+  if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]).error();
+  if (command == "compare") return editor.Compare(w[1], w.size() > 2 ? w[2] : std::string()).error();
   if (command == "snapshots") {
     editor.ShowSnapshots(w[1] == "true");
     return {};
@@ -535,8 +546,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
-  if (command == "copy-section") return editor.CopySection(w[1]);
-  if (command == "paste-section") return editor.PasteSection(w[1]);
+  if (command == "copy-section") return editor.CopySection(w[1]).error();
+  if (command == "paste-section") return editor.PasteSection(w[1]).error();
   if (command == "set-clipboard") {  // the words joined by single blanks
     editor.SetClipboard(Join(w, 1));
     return {};
@@ -560,7 +571,9 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     editor.ShowHistory(w[1] == "true");
     return {};
   }
-  if (command == "history-go") return editor.GoToHistory(*DecimalInRange(w[1], 0, kMaxScriptFrames));
+  if (command == "history-go") {
+    return dispatch(ui::IntentType::kGoToHistory, {}, *DecimalInRange(w[1], 0, kMaxScriptFrames));
+  }
   if (command == "expect-history") {  // the number of steps (the start included) and the current one
     const std::size_t count = editor.document().History().size();
     const std::size_t current = editor.document().HistoryIndex();
@@ -584,7 +597,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     return {};
   }
-  if (command == "time-of-day") return editor.SetTimeOfDay(*NumberInRange(w[1], 0.0, 24.0));
+  if (command == "time-of-day") return editor.SetTimeOfDay(*NumberInRange(w[1], 0.0, 24.0)).error();
   if (command == "expect-time-of-day") {  // within half a minute
     const double expected = *NumberInRange(w[1], 0.0, 24.0);
     const double actual = core::TimeOfDay(editor.document().scene().sun);
@@ -596,8 +609,10 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   if (command == "render-sequence") {
-    return editor.RenderSequence(w[1], w[2], *DecimalInRange(w[3], 1, render::kMaxImageDimension),
-                                 *DecimalInRange(w[4], 1, render::kMaxImageDimension));
+    return editor
+        .RenderSequence(w[1], w[2], *DecimalInRange(w[3], 1, render::kMaxImageDimension),
+                        *DecimalInRange(w[4], 1, render::kMaxImageDimension))
+        .error();
   }
   if (command == "play") {
     editor.PlayTimeOfDay(*NumberInRange(w[1], ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond));

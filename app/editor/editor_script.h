@@ -10,58 +10,55 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/core/result.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
 
 namespace sky::app {
 
-// What the editor does for the menu, the shortcuts and scripts. Each returns an error message,
-// empty on success.
+// What a script reaches in the editor. The menu's actions go through Dispatch: the intents the menu, the
+// shortcuts and the panels send (ui/editor_panels.h) to the editor's one handler, so a script's `open`
+// meets the unsaved-changes question as a click does. `set` goes through ui::SetField as the inspector's
+// controls do. Each fallible action returns a core::Result naming the field or path.
 class EditorActions {
  public:
   virtual ~EditorActions() = default;
-  virtual std::string Open(const std::string& preset) = 0;
-  virtual std::string Save(const std::string& path) = 0;  // empty path: the document's own file
-  // Sets one field (JSON pointer, JSON value) as an inspector edit: validated like a preset file;
-  // consecutive edits with the same non-empty merge key are one undo step.
-  virtual std::string Set(const std::string& pointer, const std::string& value, const std::string& merge_key) = 0;
+  // One intent, carried out as the menu's is: new, open, save, Save As, undo, redo, the answers to the
+  // unsaved-changes and overwrite questions, a history step, screenshot, the exports.
+  virtual core::Result Dispatch(const ui::Intent& intent) = 0;
+  // Whether the unsaved-changes question waits for an answer (kUnsavedSave, kUnsavedDiscard, kUnsavedCancel).
+  virtual bool UnsavedQuestion() const = 0;
+  // Sets one field (JSON pointer, value as JSON; a bare word is a string) as an inspector edit: a number
+  // out of range is clamped with a message, a value of the wrong type is an error naming the field;
+  // consecutive edits with the same non-empty merge key are one undo step. /name and /description are
+  // validated like a preset file.
+  virtual core::Result Set(const std::string& pointer, const std::string& value, const std::string& merge_key) = 0;
   virtual void EndEdit() = 0;
-  virtual void Undo() = 0;
-  virtual void Redo() = 0;
-  virtual void New() = 0;
-  virtual std::string Screenshot(const std::string& path) = 0;
-  virtual std::string ExportEnvironment(const std::string& path, int width, int height) = 0;
-  // File > Export for other pipelines (app/editor/pipeline_export.h): `kind` "cube" (a horizontal cross,
-  // `size` pixels a face), "sh" (JSON) or "unreal" (.py script, else T3D).
-  virtual std::string ExportPipeline(const std::string& kind, const std::string& path, int size) = 0;
   virtual const ui::Document& document() const = 0;
   virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command
   // The next frame with its UI, as PNG: an error now for a path that is not .png; a failed write
   // is reported after that frame (the script fails there).
-  virtual std::string WindowScreenshot(const std::string& path) = 0;
+  virtual core::Result WindowScreenshot(const std::string& path) = 0;
   // The Accuracy panel's Measure (the script waits until it is done) and Apply of the cheapest measured
   // setting under `budget` (a fraction).
-  virtual std::string MeasureAccuracy() = 0;
+  virtual core::Result MeasureAccuracy() = 0;
   virtual bool MeasuringAccuracy() const = 0;
-  virtual std::string ApplyCheapest(double budget) = 0;
+  virtual core::Result ApplyCheapest(double budget) = 0;
   // Time of day (renderer/core/sun_arc.h): the inspector's slider, Play (at hours of the day per
   // second) and Pause.
-  virtual std::string SetTimeOfDay(double hours) = 0;
+  virtual core::Result SetTimeOfDay(double hours) = 0;
   virtual void PlayTimeOfDay(double hours_per_second) = 0;
   virtual void PauseTimeOfDay() = 0;
   // File > Render sequence (app/io/sweep_render.h): `sweep` as `render --sweep` takes it, frames named by
   // `pattern`, one frame per editor frame; the script waits until it is done. Returns a validation error.
-  virtual std::string RenderSequence(const std::string& sweep, const std::string& pattern, int width,
-                                     int height) = 0;
+  virtual core::Result RenderSequence(const std::string& sweep, const std::string& pattern, int width,
+                                      int height) = 0;
   virtual bool RenderingSequence() const = 0;
-  // Save As as the dialog's OK does it: an existing file waits for AnswerOverwrite (replace or not).
-  virtual std::string SaveAs(const std::string& path) = 0;
-  virtual std::string AnswerOverwrite(bool replace) = 0;  // an error when nothing waits
   // The inspector's R (the value as opened) and its "Reset to the default".
-  virtual std::string ResetField(const std::string& pointer, bool to_default) = 0;
+  virtual core::Result ResetField(const std::string& pointer, bool to_default) = 0;
   // Opens a file dialog as the menu does: "open", "save-as", "export-environment", "export-cube",
   // "export-sh", "export-unreal".
-  virtual std::string OpenDialog(const std::string& kind) = 0;
+  virtual core::Result OpenDialog(const std::string& kind) = 0;
   virtual const ui::FileDialogState& dialog() const = 0;
   // Help > Controls and shortcuts, and the first-start hint.
   virtual void ShowHelp(bool show) = 0;
@@ -72,21 +69,20 @@ class EditorActions {
   virtual void ShowExposure(bool show) = 0;
   // The EV the viewport's last frame used (auto exposure as measured there); nullopt before one.
   virtual std::optional<double> ViewportExposureEv() const = 0;
-  // Edit > History: go to step `step` (0: as opened), as a click in the list; show the list.
-  virtual std::string GoToHistory(int step) = 0;
+  // Edit > History: show the list (a click on a step is the kGoToHistory intent).
   virtual void ShowHistory(bool show) = 0;
   // A section's Copy and Paste in the inspector (app/editor/section_clipboard.h): the clipboard is the
   // system's (ImGui's, through GLFW); scripts can set and read it.
-  virtual std::string CopySection(const std::string& section) = 0;
-  virtual std::string PasteSection(const std::string& section) = 0;
+  virtual core::Result CopySection(const std::string& section) = 0;
+  virtual core::Result PasteSection(const std::string& section) = 0;
   virtual void SetClipboard(const std::string& text) = 0;
   virtual std::string Clipboard() const = 0;
   // View > Snapshots (ui/snapshots.h): take, delete, restore (one undo step) a named snapshot, and what
   // the viewport shows: "a" (the current scene), "b" (the snapshot NAME, or the selected one) or "split".
-  virtual std::string TakeSnapshot(const std::string& name) = 0;
-  virtual std::string RemoveSnapshot(const std::string& name) = 0;
-  virtual std::string RestoreSnapshot(const std::string& name) = 0;
-  virtual std::string Compare(const std::string& mode, const std::string& name) = 0;
+  virtual core::Result TakeSnapshot(const std::string& name) = 0;
+  virtual core::Result RemoveSnapshot(const std::string& name) = 0;
+  virtual core::Result RestoreSnapshot(const std::string& name) = 0;
+  virtual core::Result Compare(const std::string& mode, const std::string& name) = 0;
   virtual void ShowSnapshots(bool show) = 0;
   virtual std::size_t SnapshotCount() const = 0;
   // File > Preset browser (app/editor/thumbnail_cache.h): show it (listing the built-ins and recent
@@ -94,13 +90,11 @@ class EditorActions {
   // first built-in) through the unsaved-changes question, as a click.
   virtual void ShowBrowser(bool show) = 0;
   virtual void WaitForBrowser() = 0;
-  virtual std::string OpenBrowserCard(int index) = 0;
+  virtual core::Result OpenBrowserCard(int index) = 0;
   virtual std::size_t BrowserCardCount() const = 0;
-  // The unsaved-changes question's answers ("save", "discard", "cancel"); an error when none waits.
-  virtual std::string AnswerUnsaved(const std::string& answer) = 0;
   // The inspector: open or close a section as a click on its header; whether one is open; move and
   // size its window (in points) as a drag of its title bar and corner would; its rectangle last frame.
-  virtual std::string SetSectionOpen(const std::string& section, bool open) = 0;
+  virtual core::Result SetSectionOpen(const std::string& section, bool open) = 0;
   virtual bool SectionOpen(const std::string& section) const = 0;
   virtual void MoveInspector(int x, int y, int width, int height) = 0;
   virtual std::array<int, 4> InspectorRect() const = 0;

@@ -359,4 +359,13 @@ std::string FieldReferenceMarkdown() {
   return out;
 }
 
+std::string_view MethodText(Method method) { return kMethodChoices[static_cast<std::size_t>(method)]; }
+
+std::optional<Method> MethodFromText(std::string_view name) {
+  for (std::size_t i = 0; i < kMethodChoices.size(); ++i) {
+    if (kMethodChoices[i] == name) return static_cast<Method>(i);
+  }
+  return std::nullopt;
+}
+
 }  // namespace sky::core

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -46,6 +47,11 @@ std::span<const FieldDescriptor> SceneFields();
 // The section names in file order: planet, rayleigh, mie, ozone, sun, camera, terrain, render.
 std::span<const std::string_view> SceneSections();
 const FieldDescriptor* FindField(std::string_view pointer);
+
+// The render method's text in presets, the CLI and reports ("raymarch", "lut"): the field table's
+// choices for /render/method, the one place the names are spelled. MethodFromText is nullopt for others.
+std::string_view MethodText(Method method);
+std::optional<Method> MethodFromText(std::string_view name);
 
 // Numbers as messages and docs print them: integers without a fraction ("1000000"), others in the
 // shortest form that reads back exactly ("0.999", "1e-07").

@@ -7,6 +7,7 @@ sky_add_gtest(app_tests app
   accuracy_test.cpp
   config_store_test.cpp
   cube_map_test.cpp
+  document_files_test.cpp
   editor_script_test.cpp
   frame_timing_test.cpp
   image_compare_test.cpp

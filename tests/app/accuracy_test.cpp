@@ -112,7 +112,7 @@ TEST(AccuracySweeps, RaymarchHasEveryPairOnce) {
   std::set<std::pair<int, int>> pairs;
   std::set<std::string> labels;
   for (const AccuracyConfiguration& configuration : sweep) {
-    EXPECT_EQ(configuration.method, "raymarch");
+    EXPECT_EQ(configuration.method, core::Method::kRaymarch);
     EXPECT_EQ(configuration.lut_scale, 1.0);
     pairs.insert({configuration.view_samples, configuration.light_samples});
     labels.insert(configuration.label);
@@ -132,7 +132,7 @@ TEST(AccuracySweeps, LutSamplesAtDefaultSizesThenScalesAtDefaultSamples) {
   ASSERT_EQ(sweep.size(), 4u);
   std::set<std::string> labels;
   for (const AccuracyConfiguration& configuration : sweep) {
-    EXPECT_EQ(configuration.method, "lut");
+    EXPECT_EQ(configuration.method, core::Method::kLut);
     EXPECT_EQ(configuration.light_samples, 0);
     labels.insert(configuration.label);
   }
@@ -175,7 +175,7 @@ TEST(AccuracyMeasurement, TheReferenceFollowsTheMultipleScatteringOption) {
 
 TEST(AccuracyPlot, PixelsMatchTheReportedSize) {
   ReportRow row;
-  row.method = "raymarch";
+  row.method = core::Method::kRaymarch;
   row.label = "raymarch 4x0";
   row.frame_ms = 2.0;
   row.error.rmse = 0.03;

@@ -95,59 +95,70 @@ TEST(ParseEditorScript, ReportsTheLineOfTheFirstBadCommand) {
 // Records the calls; Set throws on request to show that an escaping exception fails only the script.
 class FakeEditor : public EditorActions {
  public:
-  std::string Open(const std::string&) override { return "cannot open"; }
-  std::string Save(const std::string&) override { return {}; }
-  std::string Set(const std::string& pointer, const std::string&, const std::string&) override {
+  // The menu's intents: open fails, the others record what they carry.
+  core::Result Dispatch(const ui::Intent& intent) override {
+    intents.push_back(intent.type);
+    switch (intent.type) {
+      case ui::IntentType::kOpen:
+        return core::Result::Error("cannot open " + intent.path);
+      case ui::IntentType::kExportEnvironment:
+        exported_width = intent.width;
+        exported_height = intent.height;
+        return {};
+      case ui::IntentType::kExportCubeMap:
+        pipeline_size = intent.width;
+        return {};
+      case ui::IntentType::kSaveAs:
+        saved_as = intent.path;
+        return {};
+      case ui::IntentType::kOverwriteCancel:
+        return core::Result::Error("nothing waits");
+      case ui::IntentType::kGoToHistory:
+        history_step = intent.width;
+        return {};
+      case ui::IntentType::kUnsavedDiscard:
+        question = false;
+        return {};
+      default:
+        return {};
+    }
+  }
+  bool UnsavedQuestion() const override { return question; }
+  std::vector<ui::IntentType> intents;
+  bool question = true;
+  core::Result Set(const std::string& pointer, const std::string&, const std::string&) override {
     if (pointer == "/throw") throw std::runtime_error("boom");
     return {};
   }
   void EndEdit() override {}
-  void Undo() override {}
-  void Redo() override {}
-  void New() override {}
-  std::string Screenshot(const std::string&) override { return {}; }
-  std::string ExportEnvironment(const std::string&, int width, int height) override {
-    exported_width = width;
-    exported_height = height;
-    return {};
-  }
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override { frames += count; }
-  std::string WindowScreenshot(const std::string& path) override {
-    return path.ends_with(".png") ? "" : "not png";
+  core::Result WindowScreenshot(const std::string& path) override {
+    return path.ends_with(".png") ? core::Result::Ok() : core::Result::Error("not png");
   }
-  std::string MeasureAccuracy() override { return {}; }
+  core::Result MeasureAccuracy() override { return {}; }
   bool MeasuringAccuracy() const override { return false; }
-  std::string ApplyCheapest(double budget) override {
+  core::Result ApplyCheapest(double budget) override {
     budget_ = budget;
     return {};
   }
-  std::string ExportPipeline(const std::string&, const std::string&, int size) override {
-    pipeline_size = size;
-    return {};
-  }
-  std::string SetTimeOfDay(double hours) override {
+  core::Result SetTimeOfDay(double hours) override {
     time_of_day = hours;
     return {};
   }
   void PlayTimeOfDay(double hours_per_second) override { speed = hours_per_second; }
   void PauseTimeOfDay() override { speed = 0.0; }
-  std::string RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
+  core::Result RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
                              int height) override {
     sweep = sweep_text + " " + pattern + " " + std::to_string(width) + "x" + std::to_string(height);
     return {};
   }
   bool RenderingSequence() const override { return false; }
-  std::string SaveAs(const std::string& path) override {
-    saved_as = path;
-    return {};
-  }
-  std::string AnswerOverwrite(bool replace) override { return replace ? "" : "nothing waits"; }
-  std::string ResetField(const std::string& pointer, bool to_default) override {
+  core::Result ResetField(const std::string& pointer, bool to_default) override {
     reset = pointer + (to_default ? " default" : " opened");
     return {};
   }
-  std::string OpenDialog(const std::string& kind) override {
+  core::Result OpenDialog(const std::string& kind) override {
     dialog_.Open(ui::FileDialogMode::kExportEnvironment, "/d", "/d/" + kind + ".exr");
     return {};
   }
@@ -158,41 +169,36 @@ class FakeEditor : public EditorActions {
   void ShowOverlay(bool show) override { overlay = show; }
   void ShowExposure(bool show) override { exposure_panel = show; }
   std::optional<double> ViewportExposureEv() const override { return viewport_ev; }
-  std::string GoToHistory(int step) override {
-    history_step = step;
-    return {};
-  }
   void ShowHistory(bool show) override { history = show; }
-  std::string CopySection(const std::string& section) override {
+  core::Result CopySection(const std::string& section) override {
     clipboard = "{\"" + section + "\": {\"g\": 0.5}}";
     return {};
   }
-  std::string PasteSection(const std::string& section) override {
+  core::Result PasteSection(const std::string& section) override {
     pasted = section + " " + clipboard;
     return {};
   }
   void SetClipboard(const std::string& text) override { clipboard = text; }
   std::string Clipboard() const override { return clipboard; }
-  std::string TakeSnapshot(const std::string& name) override {
+  core::Result TakeSnapshot(const std::string& name) override {
     snapshot = name;
     return {};
   }
-  std::string RemoveSnapshot(const std::string&) override { return {}; }
-  std::string RestoreSnapshot(const std::string&) override { return {}; }
-  std::string Compare(const std::string& mode, const std::string& name) override {
+  core::Result RemoveSnapshot(const std::string&) override { return {}; }
+  core::Result RestoreSnapshot(const std::string&) override { return {}; }
+  core::Result Compare(const std::string& mode, const std::string& name) override {
     compare = mode + " " + name;
     return {};
   }
   void ShowSnapshots(bool) override {}
   void ShowBrowser(bool) override {}
   void WaitForBrowser() override {}
-  std::string OpenBrowserCard(int) override { return {}; }
+  core::Result OpenBrowserCard(int) override { return {}; }
   std::size_t BrowserCardCount() const override { return 0; }
-  std::string SetSectionOpen(const std::string&, bool) override { return {}; }
+  core::Result SetSectionOpen(const std::string&, bool) override { return {}; }
   bool SectionOpen(const std::string&) const override { return false; }
   void MoveInspector(int, int, int, int) override {}
   std::array<int, 4> InspectorRect() const override { return {}; }
-  std::string AnswerUnsaved(const std::string&) override { return {}; }
   std::size_t SnapshotCount() const override { return snapshot.empty() ? 0 : 1; }
   std::string snapshot;
   std::string compare;
@@ -242,6 +248,30 @@ TEST(EditorScript, RunsCheckedCommandsAndTurnsExceptionsIntoFailures) {
   EXPECT_EQ(script->Where(), "s.txt:5");
   EXPECT_EQ(script->Step(editor), "s.txt:6: failed: boom");
   EXPECT_TRUE(script->Done());
+}
+
+// The menu's actions reach the editor as the menu's intents (EditorActions::Dispatch), the answers too.
+TEST(EditorScript, MenuActionsGoThroughTheIntents) {
+  std::string error;
+  auto script = ParseEditorScript("s.txt",
+                                  "new\nopen a.json\nsave\nsave b.json\nundo\nredo\nscreenshot\n"
+                                  "export-pipeline cube c.png 64\nexpect-unsaved true\nanswer-unsaved discard\n"
+                                  "expect-unsaved true\nanswer-overwrite replace\n",
+                                  &error);
+  ASSERT_NE(script, nullptr) << error;
+  FakeEditor editor;
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "s.txt:2: cannot open a.json");
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(editor.pipeline_size, 64);
+  EXPECT_EQ(script->Step(editor), "");  // the question waits
+  EXPECT_EQ(script->Step(editor), "");
+  EXPECT_EQ(script->Step(editor), "s.txt:11: expected the unsaved-changes question asked");
+  EXPECT_EQ(script->Step(editor), "");
+  using T = ui::IntentType;
+  EXPECT_EQ(editor.intents, (std::vector<T>{T::kNew, T::kOpen, T::kSave, T::kSave, T::kUndo, T::kRedo, T::kScreenshot,
+                                            T::kExportCubeMap, T::kUnsavedDiscard, T::kOverwriteReplace}));
+  EXPECT_EQ(CheckScriptCommand({"expect-unsaved", "maybe"}), "expect-unsaved: expected true or false, got \"maybe\"");
 }
 
 TEST(CheckScriptCommand, TimeOfDayArgumentsAreChecked) {

@@ -36,7 +36,7 @@ TEST(Report, FloorAndNonFinite) {
 
 ReportRow Row(const std::string& label, double ms, double rmse) {
   ReportRow row;
-  row.method = "raymarch";
+  row.method = core::Method::kRaymarch;
   row.label = label;
   row.frame_ms = ms;
   row.error.rmse = rmse;

@@ -76,35 +76,39 @@ inline std::string CheckOverrideText(std::string_view data) {
 // An editor whose actions all succeed and do nothing but check their arguments' range.
 class NullEditor : public app::EditorActions {
  public:
-  std::string Open(const std::string&) override { return "not opened"; }
-  std::string Save(const std::string&) override { return {}; }
-  std::string Set(const std::string&, const std::string&, const std::string&) override { return {}; }
-  void EndEdit() override {}
-  void Undo() override {}
-  void Redo() override {}
-  void New() override {}
-  std::string Screenshot(const std::string&) override { return {}; }
-  std::string ExportEnvironment(const std::string&, int width, int height) override {
-    if (width < 1 || height < 1 || width > 16384 || height > 16384) problem = "export size out of range";
-    return {};
+  core::Result Dispatch(const ui::Intent& intent) override {
+    switch (intent.type) {
+      case ui::IntentType::kOpen:
+        return core::Result::Error("not opened");
+      case ui::IntentType::kExportEnvironment:
+        if (intent.width < 1 || intent.height < 1 || intent.width > 16384 || intent.height > 16384)
+          problem = "export size out of range";
+        return {};
+      case ui::IntentType::kExportCubeMap:
+        if (intent.width < 1 || intent.width > 16384) problem = "export-pipeline size out of range";
+        return {};
+      case ui::IntentType::kGoToHistory:
+        if (intent.width < 0) problem = "history-go step out of range";
+        return {};
+      default:
+        return {};
+    }
   }
+  bool UnsavedQuestion() const override { return false; }
+  core::Result Set(const std::string&, const std::string&, const std::string&) override { return {}; }
+  void EndEdit() override {}
   const ui::Document& document() const override { return document_; }
   void RenderFrames(int count) override {
     if (count < 1 || count > app::kMaxScriptFrames) problem = "frames out of range";
   }
-  std::string WindowScreenshot(const std::string&) override { return {}; }
-  std::string MeasureAccuracy() override { return {}; }
+  core::Result WindowScreenshot(const std::string&) override { return {}; }
+  core::Result MeasureAccuracy() override { return {}; }
   bool MeasuringAccuracy() const override { return false; }
-  std::string ApplyCheapest(double budget) override {
+  core::Result ApplyCheapest(double budget) override {
     if (!(budget > 0.0 && budget <= 1.0)) problem = "apply-cheapest budget out of range";
     return {};
   }
-  std::string ExportPipeline(const std::string& kind, const std::string&, int size) override {
-    if (kind != "cube" && kind != "sh" && kind != "unreal") problem = "export-pipeline kind not checked";
-    if (size < 1 || size > 16384) problem = "export-pipeline size out of range";
-    return {};
-  }
-  std::string SetTimeOfDay(double hours) override {
+  core::Result SetTimeOfDay(double hours) override {
     if (!(hours >= 0.0 && hours <= 24.0)) problem = "time-of-day hours out of range";
     return {};
   }
@@ -112,16 +116,14 @@ class NullEditor : public app::EditorActions {
     if (!(hours_per_second >= 0.01 && hours_per_second <= 24.0)) problem = "play speed out of range";
   }
   void PauseTimeOfDay() override {}
-  std::string RenderSequence(const std::string&, const std::string&, int width, int height) override {
+  core::Result RenderSequence(const std::string&, const std::string&, int width, int height) override {
     if (width < 1 || width > 16384 || height < 1 || height > 16384)
       problem = "render-sequence size out of range";
     return {};
   }
   bool RenderingSequence() const override { return false; }
-  std::string SaveAs(const std::string&) override { return {}; }
-  std::string AnswerOverwrite(bool) override { return {}; }
-  std::string ResetField(const std::string&, bool) override { return {}; }
-  std::string OpenDialog(const std::string& kind) override {
+  core::Result ResetField(const std::string&, bool) override { return {}; }
+  core::Result OpenDialog(const std::string& kind) override {
     if (kind != "open" && kind != "save-as" && !kind.starts_with("export-"))
       problem = "open-dialog kind not checked";
     return {};
@@ -133,39 +135,31 @@ class NullEditor : public app::EditorActions {
   void ShowOverlay(bool) override {}
   void ShowExposure(bool) override {}
   std::optional<double> ViewportExposureEv() const override { return 1.0; }
-  std::string GoToHistory(int step) override {
-    if (step < 0) problem = "history-go step out of range";
-    return {};
-  }
   void ShowHistory(bool) override {}
-  std::string CopySection(const std::string&) override { return {}; }
-  std::string PasteSection(const std::string&) override { return {}; }
+  core::Result CopySection(const std::string&) override { return {}; }
+  core::Result PasteSection(const std::string&) override { return {}; }
   void SetClipboard(const std::string& text) override { clipboard_ = text; }
   std::string Clipboard() const override { return clipboard_; }
   std::string clipboard_;
-  std::string TakeSnapshot(const std::string&) override { return {}; }
-  std::string RemoveSnapshot(const std::string&) override { return {}; }
-  std::string RestoreSnapshot(const std::string&) override { return {}; }
-  std::string Compare(const std::string& mode, const std::string&) override {
+  core::Result TakeSnapshot(const std::string&) override { return {}; }
+  core::Result RemoveSnapshot(const std::string&) override { return {}; }
+  core::Result RestoreSnapshot(const std::string&) override { return {}; }
+  core::Result Compare(const std::string& mode, const std::string&) override {
     if (mode != "a" && mode != "b" && mode != "split") problem = "compare mode not checked";
     return {};
   }
   void ShowSnapshots(bool) override {}
   void ShowBrowser(bool) override {}
   void WaitForBrowser() override {}
-  std::string OpenBrowserCard(int index) override {
+  core::Result OpenBrowserCard(int index) override {
     if (index < 0) problem = "browser-open index out of range";
     return {};
   }
   std::size_t BrowserCardCount() const override { return 0; }
-  std::string SetSectionOpen(const std::string&, bool) override { return {}; }
+  core::Result SetSectionOpen(const std::string&, bool) override { return {}; }
   bool SectionOpen(const std::string&) const override { return false; }
   void MoveInspector(int, int, int, int) override {}
   std::array<int, 4> InspectorRect() const override { return {}; }
-  std::string AnswerUnsaved(const std::string& answer) override {
-    if (answer != "save" && answer != "discard" && answer != "cancel") problem = "answer-unsaved not checked";
-    return {};
-  }
   std::size_t SnapshotCount() const override { return 0; }
   ui::FileDialogState dialog_;
   std::string problem;

@@ -371,5 +371,25 @@ TEST(SceneFields, DocsTableMatchesTheDescriptors) {
   }
 }
 
+// The render method's text (reports, the overlay, the CLI) is the field table's choice for its enumerator,
+// and reads back; the preset file writes the same text.
+TEST(SceneFields, MethodTextIsTheFieldTablesChoice) {
+  const FieldDescriptor* field = FindField("/render/method");
+  ASSERT_NE(field, nullptr);
+  ASSERT_EQ(field->choices.size(), 2u);
+  for (const core::Method method : {core::Method::kRaymarch, core::Method::kLut}) {
+    core::Scene scene;
+    scene.render.method = method;
+    EXPECT_EQ(core::MethodText(method), field->choices[static_cast<std::size_t>(field->get_integer(scene))]);
+    EXPECT_EQ(core::MethodFromText(core::MethodText(method)), method);
+    std::string quoted(1, '"');  // FormatValue prints a choice as a JSON string
+    quoted.append(core::MethodText(method)).push_back('"');
+    EXPECT_EQ(core::FormatValue(*field, scene), quoted);
+  }
+  EXPECT_EQ(core::MethodText(core::Method::kLut), "lut");
+  EXPECT_FALSE(core::MethodFromText("fast"));
+  EXPECT_FALSE(core::MethodFromText("LUT"));
+}
+
 }  // namespace
 }  // namespace sky::presets

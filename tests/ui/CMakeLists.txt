@@ -1,6 +1,7 @@
 sky_add_gtest(ui_tests ui
   accuracy_panel_test.cpp
   camera_control_test.cpp
+  camera_input_test.cpp
   coefficient_color_test.cpp
   document_test.cpp
   field_edit_test.cpp

@@ -11,10 +11,10 @@ namespace sky::ui {
 namespace {
 
 std::vector<AccuracyRow> Rows() {
-  return {{"raymarch 8x0", "raymarch", 8, 0, 2.0, 0.30},
-          {"raymarch 16x8", "raymarch", 16, 8, 20.0, 0.009},
-          {"raymarch 64x16", "raymarch", 64, 16, 150.0, 0.001},
-          {"broken", "raymarch", 1, 1, 0.5, std::numeric_limits<double>::infinity()}};
+  return {{"raymarch 8x0", core::Method::kRaymarch, 8, 0, 2.0, 0.30},
+          {"raymarch 16x8", core::Method::kRaymarch, 16, 8, 20.0, 0.009},
+          {"raymarch 64x16", core::Method::kRaymarch, 64, 16, 150.0, 0.001},
+          {"broken", core::Method::kRaymarch, 1, 1, 0.5, std::numeric_limits<double>::infinity()}};
 }
 
 TEST(AccuracyPanel, CheapestRowUnderABudget) {
@@ -30,11 +30,11 @@ TEST(AccuracyPanel, CheapestRowUnderABudget) {
 TEST(AccuracyPanel, ApplySetsTheRowsMethodSamplesAndLutScale) {
   core::Scene scene;
   scene.render.method = core::Method::kRaymarch;
-  ApplyRow({"lut 32 (LUTs x0.5)", "lut", 32, 0, 3.0, 0.004, 0.5}, scene);
+  ApplyRow({"lut 32 (LUTs x0.5)", core::Method::kLut, 32, 0, 3.0, 0.004, 0.5}, scene);
   EXPECT_EQ(scene.render.method, core::Method::kLut);
   EXPECT_EQ(scene.render.view_samples, 32);
   EXPECT_EQ(scene.render.lut_scale, 0.5);
-  ApplyRow({"raymarch 16x8", "raymarch", 16, 8, 20.0, 0.009}, scene);
+  ApplyRow({"raymarch 16x8", core::Method::kRaymarch, 16, 8, 20.0, 0.009}, scene);
   EXPECT_EQ(scene.render.method, core::Method::kRaymarch);
   EXPECT_EQ(scene.render.view_samples, 16);
   EXPECT_EQ(scene.render.light_samples, 8);

@@ -47,3 +47,52 @@ TEST(ClampToField, IntegersAreRounded) {
 
 }  // namespace
 }  // namespace sky::ui
+
+namespace sky::ui {
+namespace {
+
+// ui::SetField, the inspector's and a script's one way into the scene: clamps, rounds, refuses.
+TEST(SetField, NumbersAreClampedIntoTheSceneWithTheClampsMessage) {
+  core::Scene scene;
+  FieldValue value;
+  value.number = 1.5;
+  const FieldEdit edit = SetField(*core::FindField("/mie/g"), scene, value);
+  EXPECT_TRUE(edit.changed);
+  EXPECT_EQ(scene.atmosphere.mie.g, 0.999);
+  ASSERT_EQ(edit.messages.size(), 1u);
+  EXPECT_EQ(edit.messages[0], "/mie/g: 1.5 is outside [-0.999, 0.999], set to 0.999");
+
+  value.number = std::numeric_limits<double>::quiet_NaN();
+  const FieldEdit nan = SetField(*core::FindField("/mie/g"), scene, value);
+  EXPECT_FALSE(nan.changed);
+  EXPECT_EQ(scene.atmosphere.mie.g, 0.999);
+  EXPECT_EQ(nan.messages.size(), 1u);
+}
+
+TEST(SetField, IntegersRoundVectorsClampPerChannelChoicesOutsideAreRefused) {
+  core::Scene scene;
+  FieldValue samples;
+  samples.number = 12.6;
+  EXPECT_TRUE(SetField(*core::FindField("/render/view_samples"), scene, samples).changed);
+  EXPECT_EQ(scene.render.view_samples, 13);
+
+  FieldValue albedo;
+  albedo.vector = {0.5, 2.0, -1.0};
+  const FieldEdit edit = SetField(*core::FindField("/planet/ground_albedo"), scene, albedo);
+  EXPECT_EQ(scene.atmosphere.planet.ground_albedo, glm::dvec3(0.5, 1.0, 0.0));
+  EXPECT_EQ(edit.messages.size(), 2u);  // two channels clamped
+
+  const core::Scene before = scene;
+  FieldValue method;
+  method.choice = 7;
+  const FieldEdit refused = SetField(*core::FindField("/render/method"), scene, method);
+  EXPECT_FALSE(refused.changed);
+  EXPECT_EQ(refused.messages.size(), 1u);
+  EXPECT_EQ(scene, before);
+  method.choice = 0;  // "raymarch"
+  EXPECT_TRUE(SetField(*core::FindField("/render/method"), scene, method).changed);
+  EXPECT_EQ(scene.render.method, core::Method::kRaymarch);
+}
+
+}  // namespace
+}  // namespace sky::ui
