@@ -52,8 +52,10 @@ add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui sky::sweep PRIVATE nlohmann_json::nlohmann_json)
 
-# sky::editor — the interactive editor: the GLFW window, the main loop, input, captures and exports.
-add_library(sky_editor editor/editor.cpp editor/pipeline_export.cpp)
+# sky::editor — the interactive editor: the window and ImGui (editor_window), the viewport (viewport), the
+# Accuracy panel's run (accuracy_run), the main loop, input, captures and exports (editor).
+add_library(sky_editor editor/accuracy_run.cpp editor/editor.cpp editor/editor_window.cpp editor/pipeline_export.cpp
+                       editor/viewport.cpp)
 add_library(sky::editor ALIAS sky_editor)
 target_include_directories(sky_editor PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor PUBLIC sky::renderer

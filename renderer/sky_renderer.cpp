@@ -11,9 +11,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "renderer/core/scene_fields.h"
 #include "renderer/core/exposure.h"
 #include "renderer/core/geometry.h"
+#include "renderer/core/scene_fields.h"
 #include "renderer/gl/embedded_shaders.h"
 #include "renderer/gl/readback.h"
 #include "renderer/render_size.h"

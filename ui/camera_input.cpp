@@ -8,7 +8,8 @@
 
 namespace sky::ui {
 
-CameraInputChange StepCameraInput(CameraInputState& state, const ViewportInput& input, const core::Scene& scene) {
+CameraInputChange StepCameraInput(CameraInputState& state, const ViewportInput& input,
+                                  const core::Scene& scene) {
   CameraInputChange change;
   const double dt = std::clamp(std::isfinite(input.dt_s) ? input.dt_s : 0.0, 0.0, kMaxInputDtS);
 
@@ -30,8 +31,8 @@ CameraInputChange StepCameraInput(CameraInputState& state, const ViewportInput& 
     // The viewport in window points (the mouse's coordinates).
     const double scale = input.pixels_per_point > 0.0 ? input.pixels_per_point : 1.0;
     const PixelRect& rect = input.viewport;
-    sun = SunThroughPixel(scene.sun, scene.camera, input.mouse_x - rect.x / scale, input.mouse_y - rect.y / scale,
-                          std::max(1, static_cast<int>(rect.width / scale)),
+    sun = SunThroughPixel(scene.sun, scene.camera, input.mouse_x - rect.x / scale,
+                          input.mouse_y - rect.y / scale, std::max(1, static_cast<int>(rect.width / scale)),
                           std::max(1, static_cast<int>(rect.height / scale)));
     change.sun = sun;
   }

@@ -49,11 +49,11 @@ struct CameraInputState {
 
 // What one frame of input changes. The app applies it in this order: drag_ended, sun, camera, flight_ended.
 struct CameraInputChange {
-  bool drag_ended = false;            // the sun drag was released: its undo step is complete
-  std::optional<core::Sun> sun;       // the sun under the cursor (an edit merged under "/sun/drag")
+  bool drag_ended = false;             // the sun drag was released: its undo step is complete
+  std::optional<core::Sun> sun;        // the sun under the cursor (an edit merged under "/sun/drag")
   std::optional<core::Camera> camera;  // the camera flown or turned (merged under "/camera/fly")
-  bool flight_ended = false;          // the keys and the look were released: the flight's step is complete
-  std::optional<double> speed_scale;  // the wheel changed the flying speed scale to this
+  bool flight_ended = false;           // the keys and the look were released: the flight's step is complete
+  std::optional<double> speed_scale;   // the wheel changed the flying speed scale to this
 };
 
 // The merge keys of the input's edits (one undo step per drag or flight).
@@ -61,6 +61,7 @@ inline constexpr const char* kSunDragMergeKey = "/sun/drag";
 inline constexpr const char* kCameraFlyMergeKey = "/camera/fly";
 
 // Advances `state` by one frame of `input` for `scene` (the document before this frame's input edits).
-CameraInputChange StepCameraInput(CameraInputState& state, const ViewportInput& input, const core::Scene& scene);
+CameraInputChange StepCameraInput(CameraInputState& state, const ViewportInput& input,
+                                  const core::Scene& scene);
 
 }  // namespace sky::ui

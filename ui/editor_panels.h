@@ -1,6 +1,7 @@
 // The editor's panels besides the inspector: the main menu, the file dialog (a path field and a
 // directory listing the app supplies), the unsaved-changes dialog, the environment-map export
-// dialog, the overlay and the status line. They draw and return intents; the app carries them out.
+// dialog, the overlay and the status line. They draw and return intents; the app carries them out in one
+// handler, which a script's menu commands reach too (app/editor/editor_script.h).
 #pragma once
 
 #include <span>
@@ -16,11 +17,11 @@ enum class IntentType {
   kNew,
   kOpen,         // path
   kOpenBuiltin,  // path holds the built-in's name
-  kSave,
+  kSave,    // path: empty for the document's own file (a script's `save PATH` names one)
   kSaveAs,  // path
   kUndo,
   kRedo,
-  kScreenshot,
+  kScreenshot,  // path: empty for F12's name by the time in the preset's folder, with its sidecar
   kExportEnvironment,  // path, width, height
   kExportCubeMap,      // path, width: the face size
   kExportSh,           // path

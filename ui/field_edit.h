@@ -33,7 +33,7 @@ struct FieldValue {
 };
 
 struct FieldEdit {
-  bool changed = false;  // the scene's field now differs from before
+  bool changed = false;               // the scene's field now differs from before
   std::vector<std::string> messages;  // values clamped or refused, for the status line
 };
 

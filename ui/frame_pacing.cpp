@@ -39,4 +39,18 @@ double PresentedRate::PerSecond(double now_s) const {
   }));
 }
 
+ViewportRedraw NeedsRedraw(const std::optional<ViewportImage>& last, const ViewportImage& now, bool a_settled,
+                           bool b_settled, bool b_full_size) {
+  const bool split = now.b.has_value();
+  const bool display_changed =
+      !last || last->false_colour != now.false_colour || last->measure != now.measure;
+  const bool b_changed = split ? !last || last->b != now.b || !b_settled : last && last->b.has_value();
+  const bool size_changed = !last || last->framebuffer_width != now.framebuffer_width ||
+                            last->framebuffer_height != now.framebuffer_height || last->rect != now.rect;
+  ViewportRedraw redraw;
+  redraw.changed = !last || last->a != now.a || size_changed || display_changed || !a_settled || b_changed;
+  redraw.b_due = split && (b_changed || display_changed || size_changed || !b_full_size);
+  return redraw;
+}
+
 }  // namespace sky::ui

@@ -6,6 +6,9 @@
 #include <deque>
 #include <optional>
 
+#include "renderer/core/scene.h"
+#include "ui/viewport_layout.h"
+
 namespace sky::ui {
 
 // What to do with the viewport this frame.
@@ -47,6 +50,29 @@ struct WaitInputs {
 };
 inline constexpr double kIdleWaitS = 0.5;
 double WaitTimeoutS(const WaitInputs& inputs);
+
+// What the viewport's image was drawn for: the scene (A), the split view's right half (B), the
+// framebuffer and the viewport's rectangle in it, and the display's view mode and histogram.
+struct ViewportImage {
+  core::Scene a;
+  std::optional<core::Scene> b;  // the split view's B; none when the viewport shows one scene
+  int framebuffer_width = 0;
+  int framebuffer_height = 0;
+  PixelRect rect;
+  bool false_colour = false;
+  bool measure = false;  // the exposure pass measures a histogram
+};
+
+struct ViewportRedraw {
+  bool changed = false;  // the image is out of date: render (ProgressiveRender::Next's `changed`)
+  bool b_due = false;    // ... and B with it; an edit of A alone redraws A alone
+};
+
+// Whether the image `now` asks for differs from `last` (none before the first image). Auto exposure
+// still adapting (`a_settled`, `b_settled` false) draws again as a change does; B renders again only when
+// it, the size or the display changed, or its last image was a preview (`b_full_size` false).
+ViewportRedraw NeedsRedraw(const std::optional<ViewportImage>& last, const ViewportImage& now, bool a_settled,
+                           bool b_settled, bool b_full_size);
 
 // Presented frames per second over the last second of wall-clock time (a sliding window of present times).
 class PresentedRate {

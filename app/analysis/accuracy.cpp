@@ -14,10 +14,10 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/path_tracer.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/core/scene_fields.h"
 #include "renderer/core/sun_disk.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_params.h"
-#include "renderer/core/scene_fields.h"
 
 namespace sky::app {
 namespace {
@@ -67,7 +67,8 @@ std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_sa
   std::vector<AccuracyConfiguration> configurations;
   for (const int view : view_samples) {
     for (const int light : light_samples) {
-      configurations.push_back({core::Method::kRaymarch, view, light, "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
+      configurations.push_back({core::Method::kRaymarch, view, light,
+                                "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
     }
   }
   return configurations;
@@ -86,6 +87,19 @@ std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples
     configurations.push_back({core::Method::kLut, default_samples, 0, label.str(), scale});
   }
   return configurations;
+}
+
+std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
+  std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
+  const std::vector<AccuracyConfiguration> lut = LutSweep({4, 8, 16, 32, 64}, {0.5, 2.0});
+  sweep.insert(sweep.end(), lut.begin(), lut.end());
+  const core::Method method = scene.render.method;
+  const std::string label = std::string(core::MethodText(method)) + " " +
+                            std::to_string(scene.render.view_samples) + "x" +
+                            std::to_string(scene.render.light_samples) + " (current)";
+  sweep.push_back({method, scene.render.view_samples, scene.render.light_samples, label,
+                   method == core::Method::kLut ? scene.render.lut_scale : 1.0});
+  return sweep;
 }
 
 AccuracyMeasurement::AccuracyMeasurement(const core::Scene& scene, std::vector<AccuracyConfiguration> configurations,

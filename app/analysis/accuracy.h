@@ -52,6 +52,10 @@ std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_sa
 // The LUT method at each of `view_samples` (the sky-view LUT's march) with the default LUT sizes, and at
 // the default samples with every LUT at each of `lut_scales` (reduced and raised resolutions).
 std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples, const std::vector<double>& lut_scales);
+// The editor's Accuracy panel's sweep: the raymarch at counts whose frames stay short at the panel's size
+// (a slice is one configuration), the LUT method's, and last the scene's own settings (labelled
+// "METHOD VxL (current)"), so the plot can mark them.
+std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene);
 
 struct AccuracyOptions {
   int width = 320;

@@ -107,10 +107,10 @@ std::string ReportCsv(const std::vector<ReportRow>& rows) {
          "max_rel,non_finite_probes,non_finite_pixels\n";
   csv.precision(9);
   for (const ReportRow& row : rows) {
-    csv << '"' << row.label << "\"," << core::MethodText(row.method) << ',' << row.view_samples << ',' << row.light_samples << ",\""
-        << row.settings << "\"," << row.frame_ms << ',' << row.wall_ms << ',' << row.error.probes << ','
-        << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ',' << row.error.max << ','
-        << row.error.non_finite << ',' << row.non_finite_pixels << '\n';
+    csv << '"' << row.label << "\"," << core::MethodText(row.method) << ',' << row.view_samples << ','
+        << row.light_samples << ",\"" << row.settings << "\"," << row.frame_ms << ',' << row.wall_ms << ','
+        << row.error.probes << ',' << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ','
+        << row.error.max << ',' << row.error.non_finite << ',' << row.non_finite_pixels << '\n';
   }
   return csv.str();
 }

@@ -18,8 +18,8 @@
 #include "app/cli/scene_options.h"
 #include "app/io/image_io.h"
 #include "presets/atomic_file.h"
-#include "renderer/sky_renderer.h"
 #include "renderer/core/scene_fields.h"
+#include "renderer/sky_renderer.h"
 
 #ifndef SKY_VERSION
 #error "SKY_VERSION must be defined by the build (app/CMakeLists.txt)"
@@ -114,10 +114,10 @@ int RunStability(const ReportOptions& options, const CommandContext& context, gl
       const std::string status =
           StabilityStatus(stability_case, row.error.rmse, row.non_finite_pixels + row.error.non_finite);
       const bool ok = status == "ok";
-      csv << stability_case.name << ',' << core::MethodText(row.method) << ",\"" << row.label << "\"," << row.frame_ms << ','
-          << row.error.probes << ',' << row.error.rmse << ',' << row.error.median << ',' << row.error.p95 << ','
-          << row.error.max << ',' << row.non_finite_pixels << ',' << stability_case.max_rmse << ','
-          << stability_case.limitation_rmse << ',' << status << '\n';
+      csv << stability_case.name << ',' << core::MethodText(row.method) << ",\"" << row.label << "\","
+          << row.frame_ms << ',' << row.error.probes << ',' << row.error.rmse << ',' << row.error.median
+          << ',' << row.error.p95 << ',' << row.error.max << ',' << row.non_finite_pixels << ','
+          << stability_case.max_rmse << ',' << stability_case.limitation_rmse << ',' << status << '\n';
       std::ostringstream line;
       line << std::setprecision(3) << "| " << stability_case.name << " | " << row.label << " | " << std::fixed
            << std::setprecision(2) << row.frame_ms << " | " << row.non_finite_pixels << " | " << std::setprecision(3)

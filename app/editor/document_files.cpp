@@ -80,9 +80,9 @@ core::Result DocumentFiles::Handle(const ui::Intent& intent) {
       }
       return RunGuarded(guard_.Request(ui::GuardedAction::kOpen, intent.path, dirty), guard_.argument());
     case ui::IntentType::kOpenBuiltin:
-      return RunGuarded(
-          guard_.Request(ui::GuardedAction::kOpenBuiltin, std::string(presets::kBuiltinPrefix) + intent.path, dirty),
-          guard_.argument());
+      return RunGuarded(guard_.Request(ui::GuardedAction::kOpenBuiltin,
+                                       std::string(presets::kBuiltinPrefix) + intent.path, dirty),
+                        guard_.argument());
     case ui::IntentType::kSave:
       return Save(intent.path);
     case ui::IntentType::kSaveAs:
@@ -158,7 +158,8 @@ core::Result DocumentFiles::Open(const std::string& preset) {
   if (!loaded.Ok()) {
     load_errors_.clear();
     for (const presets::Diagnostic& diagnostic : loaded.diagnostics) {
-      load_errors_.push_back(std::string(presets::SeverityName(diagnostic.severity)) + ": " + diagnostic.ToString());
+      load_errors_.push_back(std::string(presets::SeverityName(diagnostic.severity)) + ": " +
+                             diagnostic.ToString());
     }
     load_errors_title_ = preset;
     return Fail(preset + ": not loaded, the current scene is kept: " +
@@ -309,9 +310,11 @@ core::Result DocumentFiles::SetField(const std::string& pointer, const std::stri
       break;
     case core::FieldType::kEnum: {
       std::string choices;
-      for (const std::string_view choice : field->choices) choices += (choices.empty() ? "" : ", ") + std::string(choice);
-      const auto found = json.is_string() ? std::find(field->choices.begin(), field->choices.end(), json.get<std::string>())
-                                          : field->choices.end();
+      for (const std::string_view choice : field->choices)
+        choices += (choices.empty() ? "" : ", ") + std::string(choice);
+      const auto found =
+          json.is_string() ? std::find(field->choices.begin(), field->choices.end(), json.get<std::string>())
+                           : field->choices.end();
       if (found == field->choices.end()) return wrong("one of " + choices);
       typed.choice = found - field->choices.begin();
       break;
@@ -343,7 +346,8 @@ core::Result DocumentFiles::SetFromJson(const std::string& pointer, const std::s
   if (!result.Ok()) return Fail("not set: " + JoinDiagnostics(result.diagnostics, presets::Severity::kError));
   // One override changes one of them; each is an undo step that makes the document dirty.
   if (result.preset->name != document_.name()) document_.Rename(result.preset->name, merge_key);
-  if (result.preset->description != document_.description()) document_.Describe(result.preset->description, merge_key);
+  if (result.preset->description != document_.description())
+    document_.Describe(result.preset->description, merge_key);
   Commit(result.preset->scene, merge_key);
   return {};
 }
@@ -409,8 +413,9 @@ void DocumentFiles::ListDialogDirectory() {
 // An unknown key to the preset format ("capture"), kept by load and save.
 core::Result DocumentFiles::WriteCaptureSidecar(const std::string& path, const CaptureInfo& capture) const {
   presets::Preset sidecar = CurrentPreset();
-  nlohmann::json extra = sidecar.unknown_json.empty() ? nlohmann::json::object()
-                                                      : nlohmann::json::parse(sidecar.unknown_json, nullptr, false);
+  nlohmann::json extra = sidecar.unknown_json.empty()
+                             ? nlohmann::json::object()
+                             : nlohmann::json::parse(sidecar.unknown_json, nullptr, false);
   if (!extra.is_object()) extra = nlohmann::json::object();
   extra["capture"] = {{"exposure_ev", capture.exposure_ev},
                       {"exposure_mode", capture.auto_exposure ? "auto" : "manual"},

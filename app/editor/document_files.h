@@ -50,7 +50,7 @@ class DocumentFiles {
 
   // The actions themselves, unguarded: Open is start-up's and the guard's continuation.
   core::Result Open(const std::string& preset);
-  core::Result Save(const std::string& path);  // empty: the document's own file, else the Save As dialog
+  core::Result Save(const std::string& path);    // empty: the document's own file, else the Save As dialog
   core::Result SaveAs(const std::string& path);  // an existing file waits for AnswerOverwrite
   core::Result AnswerOverwrite(bool replace);
   void New();
@@ -64,7 +64,8 @@ class DocumentFiles {
   // have is an error naming the field, and nothing changes. /name and /description go to SetFromJson.
   core::Result SetField(const std::string& pointer, const std::string& value, const std::string& merge_key);
   // One field (a JSON pointer) as a preset file gives it (`value` JSON), validated like one.
-  core::Result SetFromJson(const std::string& pointer, const std::string& value, const std::string& merge_key);
+  core::Result SetFromJson(const std::string& pointer, const std::string& value,
+                           const std::string& merge_key);
   // An edit of the scene: the sun stays on its time-of-day arc (renderer/core/sun_arc.h); the step is
   // labelled `label`, or by what changed (ui/undo_label.h).
   void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {});
@@ -83,7 +84,7 @@ class DocumentFiles {
   // The sidecar of an F12 capture: the document as it is, and under "capture" what the image used.
   core::Result WriteCaptureSidecar(const std::string& path, const CaptureInfo& capture) const;
 
-  presets::Preset CurrentPreset() const;  // the document with the open preset's unknown keys
+  presets::Preset CurrentPreset() const;     // the document with the open preset's unknown keys
   std::string DefaultSaveDirectory() const;  // the preset's folder, else the working directory
   const ui::Document& document() const { return document_; }
   ui::Document& document() { return document_; }

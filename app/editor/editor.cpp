@@ -1,12 +1,12 @@
-// The editor's main loop and wiring (app/editor/editor.h): window, input, panels, document, captures.
+// The editor's main loop and wiring (app/editor/editor.h): it reads the input, draws the panels, sends
+// their intents to one handler and carries out what is not the document's (captures, exports, the
+// browser). The parts it wires: EditorWindow, Viewport, DocumentFiles, AccuracyRun, ui::StepCameraInput.
 #include "app/editor/editor.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy, without its own GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
@@ -17,41 +17,36 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "app/analysis/accuracy.h"
+#include "app/editor/accuracy_run.h"
 #include "app/editor/config_store.h"
 #include "app/editor/document_files.h"
 #include "app/editor/editor_script.h"
+#include "app/editor/editor_window.h"
 #include "app/editor/pipeline_export.h"
 #include "app/editor/section_clipboard.h"
 #include "app/editor/thumbnail_cache.h"
+#include "app/editor/viewport.h"
 #include "app/io/capture.h"
 #include "app/io/image_io.h"
 #include "app/io/sweep_render.h"
 #include "presets/atomic_file.h"
 #include "presets/builtin_presets.h"
-#include "presets/file_reader.h"
-#include "presets/overrides.h"
 #include "presets/preset.h"
 #include "renderer/core/scene_fields.h"
 #include "renderer/core/sun_arc.h"
 #include "renderer/gl/framebuffer.h"
-#include "renderer/gl/query.h"
-#include "renderer/gl/readback.h"
 #include "renderer/gl/texture.h"
 #include "renderer/render_size.h"
 #include "renderer/sky_renderer.h"
-#include "ui/accuracy_panel.h"
 #include "ui/camera_input.h"
 #include "ui/document.h"
 #include "ui/editor_panels.h"
@@ -70,53 +65,6 @@ namespace {
 
 constexpr float kInspectorWidth = 430.0f;
 constexpr float kStatusHeight = 28.0f;
-constexpr std::size_t kMaxLayoutBytes = 1u << 20;  // imgui.ini larger than this is ignored unread
-
-// GPU time of each rendered scene frame from a GL_TIMESTAMP pair (the same bracket as `bench`, which
-// also counts llvmpipe's deferred rasterization), read a few frames later without stalling.
-class FrameTimestamps {
- public:
-  void Begin() {
-    Slot& slot = slots_[next_];
-    if (slot.pending) Read(slot, true);
-    if (!slot.begin) {
-      slot.begin = gl::Query::Create("editor frame begin", GL_TIMESTAMP);
-      slot.end = gl::Query::Create("editor frame end", GL_TIMESTAMP);
-    }
-    glQueryCounter(slot.begin.id(), GL_TIMESTAMP);
-    glFlush();  // llvmpipe stamps it now, not when its threads reach the frame (docs/performance.md)
-  }
-  void End() {
-    Slot& slot = slots_[next_];
-    glQueryCounter(slot.end.id(), GL_TIMESTAMP);
-    glFlush();
-    slot.pending = true;
-    next_ = (next_ + 1) % slots_.size();
-  }
-  void Poll() {
-    for (Slot& slot : slots_) {
-      if (slot.pending) Read(slot, false);
-    }
-  }
-  double latest_ms() const { return latest_ms_; }
-
- private:
-  struct Slot {
-    gl::Query begin;
-    gl::Query end;
-    bool pending = false;
-  };
-  void Read(Slot& slot, bool wait) {
-    if (!wait && !slot.end.ResultAvailable()) return;
-    const std::uint64_t begin = slot.begin.Result();
-    const std::uint64_t end = slot.end.Result();
-    latest_ms_ = end > begin ? static_cast<double>(end - begin) * 1e-6 : 0.0;
-    slot.pending = false;
-  }
-  std::array<Slot, 4> slots_;
-  std::size_t next_ = 0;
-  double latest_ms_ = 0.0;
-};
 
 std::string Timestamp() {
   const std::time_t now = std::time(nullptr);
@@ -149,7 +97,8 @@ class Editor final : public EditorActions {
   // EditorActions: what scripts reach; the menu's actions through Dispatch, as the menu sends them.
   core::Result Dispatch(const ui::Intent& intent) override { return HandleOne(intent); }
   bool UnsavedQuestion() const override { return files_.guard().Waiting(); }
-  core::Result Set(const std::string& pointer, const std::string& value, const std::string& merge_key) override {
+  core::Result Set(const std::string& pointer, const std::string& value,
+                   const std::string& merge_key) override {
     return files_.SetField(pointer, value, merge_key);
   }
   void EndEdit() override { document_.EndEdit(); }
@@ -157,7 +106,7 @@ class Editor final : public EditorActions {
   void RenderFrames(int count) override { pending_frames_ += std::max(count, 0); }
   core::Result WindowScreenshot(const std::string& path) override;
   core::Result MeasureAccuracy() override;
-  bool MeasuringAccuracy() const override { return accuracy_ != nullptr; }
+  bool MeasuringAccuracy() const override { return accuracy_.running(); }
   core::Result ApplyCheapest(double budget) override;
   core::Result SetTimeOfDay(double hours) override;
   void PlayTimeOfDay(double hours_per_second) override;
@@ -201,7 +150,7 @@ class Editor final : public EditorActions {
   std::size_t SnapshotCount() const override { return snapshots_.all().size(); }
   void SetClipboard(const std::string& text) override { ImGui::SetClipboardText(text.c_str()); }
   std::string Clipboard() const override {
-    const char* text = imgui_ready_ ? ImGui::GetClipboardText() : nullptr;
+    const char* text = window_ ? ImGui::GetClipboardText() : nullptr;
     return text != nullptr ? text : "";
   }
 
@@ -211,8 +160,19 @@ class Editor final : public EditorActions {
   void SequenceFrame();
   void Start();
   void Shutdown();
-  void SaveLayout();  // ImGui's window layout to imgui.ini in the settings folder
   void Frame();
+  void WaitForInput();
+  std::vector<ui::Intent> DrawMenu();
+  void DrawInspectorWindow(std::vector<ui::Intent>& intents);
+  void LayOutViewport(int fb_width, int fb_height);
+  void DrawExposureWindow();
+  void DrawSequenceWindow();
+  std::vector<ui::Intent> DrawFileDialogs(std::vector<ui::Intent>& intents);
+  void DrawBrowserWindow();
+  void DrawHistoryWindow(std::vector<ui::Intent>& intents);
+  void DrawLoadErrors();
+  void DrawOverlayAndStatus();
+  void Present(int fb_width, int fb_height, std::chrono::steady_clock::time_point frame_begin);
   void HandleViewportInput();
   void HandleShortcuts();
   void Handle(const std::vector<ui::Intent>& intents);
@@ -222,30 +182,23 @@ class Editor final : public EditorActions {
   core::Result ExportEnvironment(const std::string& path, int width, int height);
   core::Result ExportPipeline(const std::string& kind, const std::string& path, int size);
   void Status(const std::string& message, bool error = false);
-  void RenderScene(int fb_width, int fb_height);
-  void BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const;
+  void DrawViewport(int fb_width, int fb_height);
   void DrawCompareLabels() const;
   void HandleSnapshotAction(const ui::SnapshotAction& action);
   void BrowserFrame();
   render::DisplayOptions ViewportDisplay() const;
   void WriteWindowShot(const std::string& path, int width, int height);
-  render::SkyRenderer& CaptureRenderer();
-  void AccuracyFrame();
-  void FinishAccuracy();
+  render::SkyRenderer& CaptureRenderer() { return viewport_->CaptureRenderer(); }
   void Commit(const core::Scene& scene, const std::string& merge_key, const std::string& label = {}) {
     files_.Commit(scene, merge_key, label);
   }
 
   EditorOptions options_;
   const CommandContext& context_;
-  GLFWwindow* window_ = nullptr;
-  bool imgui_ready_ = false;
-  std::string ini_path_;
-  std::unique_ptr<render::SkyRenderer> renderer_;
-  std::unique_ptr<render::SkyRenderer> capture_renderer_;  // screenshots and exports: CaptureRenderer()
+  std::unique_ptr<EditorWindow> window_;  // the window and ImGui (first: their GL context outlives the rest)
+  std::unique_ptr<Viewport> viewport_;    // the scene's image, A/B, captures (app/editor/viewport.h)
   std::string gl_renderer_;                 // GL_RENDERER, read once
   std::vector<std::string> builtin_names_;  // the menu's built-in presets, listed once (each is parsed)
-  FrameTimestamps frame_time_;
 
   // The document and its files, the unsaved-changes question, recent files, the file dialog.
   DocumentFiles files_{[this](const std::string& message, bool error) { Status(message, error); }};
@@ -256,9 +209,6 @@ class Editor final : public EditorActions {
   ui::Snapshots snapshots_;
   ui::SnapshotPanelState snapshot_panel_;
   bool show_snapshots_ = false;
-  std::unique_ptr<render::SkyRenderer> renderer_b_;
-  std::optional<core::Scene> rendered_b_scene_;  // B as last rendered in the split view, none otherwise
-  bool rendered_b_full_size_ = false;            // ... and not as a preview
 
   // File > Preset browser: a card per built-in and recent file; one thumbnail rendered (or read from
   // the cache) per editor frame.
@@ -287,22 +237,13 @@ class Editor final : public EditorActions {
   bool show_overlay_ = true;
   bool show_exposure_ = false;  // View > Exposure: the histogram (the viewport runs the exposure pass)
   bool false_colour_ = false;   // View > False colour: the clipping view, in the viewport and screenshots
-  ui::PixelRect viewport_;      // where the scene shows (ui/viewport_layout.h), from the last frame's layout
-  std::optional<double> last_render_s_;  // Now() of the last scene render (auto exposure's adaptation step)
+  ui::PixelRect viewport_rect_;  // where the scene shows (ui/viewport_layout.h), from the last frame's layout
   bool show_inspector_ = true;
-  float render_scale_ = 0.5f;
   ui::CameraInputState camera_input_;  // look, fly and sun drag in progress (ui/camera_input.h)
   bool was_playing_ = false;
   double frame_dt_s_ = 0.0;  // the last frame's duration (at most 0.1 s): flying and playing
 
-  std::optional<core::Scene> rendered_scene_;
-  std::optional<render::DisplayOptions> rendered_display_;
-  ui::PixelRect rendered_viewport_;
-  int rendered_width_ = 0;
-  int rendered_height_ = 0;
-  ui::ProgressiveRender pacing_;  // preview while changing, full size once still for 0.2 s
-  ui::PresentedRate presented_;   // frames per second on screen, from the wall clock
-  bool idle_ = false;
+  ui::PresentedRate presented_;  // frames per second on screen, from the wall clock
   int settle_frames_ = 0;  // frames to run without waiting after a wait (ImGui settles hover and popups)
   std::chrono::steady_clock::time_point start_time_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
@@ -311,16 +252,9 @@ class Editor final : public EditorActions {
   double Now() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time_).count();
   }
-  std::string title_;
 
   // The Accuracy panel: a measurement in progress (one slice per frame) on its own renderer, its plot.
-  std::unique_ptr<AccuracyMeasurement> accuracy_;
-  std::unique_ptr<render::SkyRenderer> accuracy_renderer_;
-  core::Scene accuracy_scene_;
-  gl::Texture accuracy_plot_;
-  ui::AccuracyView accuracy_view_;
-  ui::AccuracyPanelState accuracy_state_;
-  bool show_accuracy_ = false;
+  AccuracyRun accuracy_{[this](const std::string& message, bool error) { Status(message, error); }};
 
   // File > Render sequence: the sweep in progress (one frame per editor frame) and its window.
   std::unique_ptr<SweepRender> sequence_;
@@ -336,89 +270,28 @@ class Editor final : public EditorActions {
   int exit_code_ = kExitOk;
 };
 
+// The window and ImGui (app/editor/editor_window.h), then what needs their GL context and settings folder.
 void Editor::Start() {
-  glfwSetErrorCallback(nullptr);
-  if (glfwInit() != GLFW_TRUE) {
-    const char* description = nullptr;
-    glfwGetError(&description);
-    throw std::runtime_error(std::string("cannot open a window: ") + (description ? description : "glfwInit failed") +
-                             " (no display? run under xvfb-run, or use the headless commands: skyeditor --help)");
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  window_ = glfwCreateWindow(options_.width, options_.height, "skyeditor", nullptr, nullptr);
-  if (window_ == nullptr) {
-    const char* description = nullptr;
-    glfwGetError(&description);
-    throw std::runtime_error(std::string("cannot create an OpenGL 3.3 core window: ") +
-                             (description ? description : "unknown GLFW error"));
-  }
-  glfwMakeContextCurrent(window_);
-  glfwSwapInterval(1);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
   const std::filesystem::path config = ConfigDirectory();
-  if (!config.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(config, error);
-    ini_path_ = (config / "imgui.ini").string();
-  }
-  // ImGui's own ini reader would fopen a FIFO and block: the layout goes through the guarded reader
-  // and the atomic writer instead (SaveLayout), and ImGui never touches the file itself.
-  ImGui::GetIO().IniFilename = nullptr;
-  if (!ini_path_.empty()) {
-    const presets::ReadResult layout = presets::ReadRegularFile(ini_path_, kMaxLayoutBytes, "an ImGui layout file");
-    if (layout.Ok()) ImGui::LoadIniSettingsFromMemory(layout.text.data(), layout.text.size());
-    std::error_code error;
-    show_hint_ = !std::filesystem::exists(ini_path_, error);  // the first start with this settings folder
-  }
+  window_ = std::make_unique<EditorWindow>(options_.width, options_.height, config);
+  show_hint_ = window_->first_start();
   files_.UseRecentFiles(config.empty() ? std::filesystem::path() : config / "recent.json");
   sections_path_ = config.empty() ? std::filesystem::path() : config / "inspector.json";
   if (const std::optional<std::set<std::string>> open = ReadOpenSections(sections_path_)) {
     inspector_state_.open_sections = *open;
     inspector_state_.apply_sections = true;
   }
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window_, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  imgui_ready_ = true;
-  renderer_ = std::make_unique<render::SkyRenderer>();
+  viewport_ = std::make_unique<Viewport>();
   gl_renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) builtin_names_.push_back(info.name);
 }
 
-void Editor::SaveLayout() {
-  ImGuiIO& io = ImGui::GetIO();
-  io.WantSaveIniSettings = false;
-  if (ini_path_.empty()) return;
-  std::size_t size = 0;
-  const char* text = ImGui::SaveIniSettingsToMemory(&size);
-  presets::WriteFileAtomically(ini_path_, std::string_view(text, size));  // best effort, as ImGui's own
-}
-
+// The GL objects before the context they live in.
 void Editor::Shutdown() {
-  if (imgui_ready_) {
-    SaveLayout();
-    renderer_.reset();
-    renderer_b_.reset();
-    browser_.clear();
-    capture_renderer_.reset();
-    accuracy_renderer_.reset();
-    accuracy_plot_ = gl::Texture();
-    frame_time_ = FrameTimestamps();
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-    imgui_ready_ = false;
-  }
-  if (window_ != nullptr) {
-    glfwDestroyWindow(window_);
-    window_ = nullptr;
-    glfwTerminate();
-  }
+  viewport_.reset();
+  browser_.clear();
+  accuracy_.ReleaseGl();
+  window_.reset();
 }
 
 void Editor::Status(const std::string& message, bool error) {
@@ -447,7 +320,7 @@ void Editor::PauseTimeOfDay() {
 }
 
 core::Result Editor::RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
-                                   int height) {
+                                    int height) {
   const auto fail = [this](const std::string& message) {
     Status("sequence not started: " + message, true);
     return core::Result::Error(message);
@@ -510,15 +383,15 @@ void Editor::PlayFrame() {
 }
 
 std::optional<double> Editor::ViewportExposureEv() const {
-  if (!renderer_ || !rendered_scene_) return std::nullopt;
-  return renderer_->exposure().ev;
+  if (!viewport_) return std::nullopt;
+  return viewport_->ExposureEv();
 }
 
 // The viewport as framed on screen: its rectangle's size, the viewport's exposure (auto exposure as
 // adapted there, fixed for the capture) and view mode; a named capture's sidecar states the EV used.
 core::Result Editor::Screenshot(const std::string& path) {
-  const int width = viewport_.width;
-  const int height = viewport_.height;
+  const int width = viewport_rect_.width;
+  const int height = viewport_rect_.height;
   if (width <= 0 || height <= 0) return core::Result::Error("the window has no size");
   core::Scene scene = snapshots_.Viewed(document_.scene());  // B when the viewport shows a snapshot
   const double exposure_ev = ViewportExposureEv().value_or(scene.camera.exposure_ev);
@@ -546,26 +419,17 @@ core::Result Editor::Screenshot(const std::string& path) {
   }
   const double used_ev = capture.exposure().ev;
   std::string message = "screenshot " + target + " (" + std::to_string(width) + "x" + std::to_string(height) +
-                        " at " + std::to_string(viewport_.x) + "," + std::to_string(viewport_.y) + ", " +
-                        core::FormatNumber(std::round(used_ev * 100.0) / 100.0) + " EV" +
+                        " at " + std::to_string(viewport_rect_.x) + "," + std::to_string(viewport_rect_.y) +
+                        ", " + core::FormatNumber(std::round(used_ev * 100.0) / 100.0) + " EV" +
                         (auto_exposure ? " auto" : "") + (false_colour_ ? ", false colour" : "") + ")";
   if (!preset_copy.empty()) {
     // The document as it is, and under "capture" what this image used.
-    const core::Result written = files_.WriteCaptureSidecar(
-        preset_copy, {used_ev, auto_exposure, false_colour_, width, height});
+    const core::Result written =
+        files_.WriteCaptureSidecar(preset_copy, {used_ev, auto_exposure, false_colour_, width, height});
     message += written ? ", preset " + preset_copy : ", preset copy failed: " + written.error();
   }
   Status(message);
   return {};
-}
-
-// Captures render on their own renderer, so the viewport's targets and LUTs stay as they are; each use
-// starts from the headless display options (a false-colour screenshot must not leave an export after it in
-// false colour), and sets its own.
-render::SkyRenderer& Editor::CaptureRenderer() {
-  if (!capture_renderer_) capture_renderer_ = std::make_unique<render::SkyRenderer>();
-  capture_renderer_->set_display(render::DisplayOptions{});
-  return *capture_renderer_;
 }
 
 core::Result Editor::ExportEnvironment(const std::string& path, int width, int height) {
@@ -584,7 +448,8 @@ core::Result Editor::ExportPipeline(const std::string& kind, const std::string& 
   const std::map<std::string, PipelineExport> kinds = {
       {"cube", PipelineExport::kCubeMap}, {"sh", PipelineExport::kSh}, {"unreal", PipelineExport::kUnreal}};
   const auto found = kinds.find(kind);
-  if (found == kinds.end()) return core::Result::Error("export-pipeline: unknown kind " + kind + " (cube, sh, unreal)");
+  if (found == kinds.end())
+    return core::Result::Error("export-pipeline: unknown kind " + kind + " (cube, sh, unreal)");
   if (size < 1 || size > 8192) return core::Result::Error("export-pipeline: the face size must be 1 to 8192");
   const PipelineExportResult result =
       ExportForPipeline(CaptureRenderer(), document_.scene(), document_.name(), found->second, path, size);
@@ -665,7 +530,7 @@ void Editor::HandleViewportInput() {
   input.left_clicked = ImGui::IsMouseClicked(ImGuiMouseButton_Left);
   input.left_down = ImGui::IsMouseDown(ImGuiMouseButton_Left);
   input.wheel = io.MouseWheel;
-  const auto down = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
+  const auto down = [&](int key) { return window_->KeyDown(key); };
   input.w = down(GLFW_KEY_W);
   input.a = down(GLFW_KEY_A);
   input.s = down(GLFW_KEY_S);
@@ -676,7 +541,7 @@ void Editor::HandleViewportInput() {
   input.mouse_dy = io.MouseDelta.y;
   input.mouse_x = io.MousePos.x;
   input.mouse_y = io.MousePos.y;
-  input.viewport = viewport_;
+  input.viewport = viewport_rect_;
   input.pixels_per_point = io.DisplayFramebufferScale.x;
   input.dt_s = dt;
 
@@ -702,109 +567,28 @@ render::DisplayOptions Editor::ViewportDisplay() const {
   display.view = false_colour_ ? render::ViewMode::kFalseColour : render::ViewMode::kImage;
   display.measure = show_exposure_;
   const bool interactive = options_.frames == 0 && !script_;
-  if (interactive) display.adapt_dt_s = last_render_s_ ? std::min(Now() - *last_render_s_, 0.25) : 0.0;
+  const std::optional<double> last = viewport_->last_render_s();
+  if (interactive) display.adapt_dt_s = last ? std::min(Now() - *last, 0.25) : 0.0;
   return display;
 }
 
-// The scene into the visible viewport (viewport_, top-left origin), the rest of the window cleared. With
-// View > Snapshots it is the snapshot instead (B), or both: A on the left half, B on the right, each
-// rendered at the viewport's full size with the same camera (so the halves join) and each exposed on
-// its own, as it would be alone.
-void Editor::RenderScene(int fb_width, int fb_height) {
+// The scene into the visible viewport (viewport_rect_, top-left origin): with View > Snapshots it is the
+// snapshot instead (B), or both, A left and B right (app/editor/viewport.h).
+void Editor::DrawViewport(int fb_width, int fb_height) {
   const core::Scene scene = snapshots_.Viewed(document_.scene());
   const bool split = snapshots_.mode() == ui::CompareMode::kSplit;
   const core::Scene b = snapshots_.B(document_.scene());
-  const core::Scene* scene_b = split ? &b : nullptr;
-  if (split && !renderer_b_) renderer_b_ = std::make_unique<render::SkyRenderer>();
-  render::DisplayOptions display = ViewportDisplay();
-  const bool display_changed = !rendered_display_ || rendered_display_->view != display.view ||
-                               rendered_display_->measure != display.measure;
-  const bool b_changed =
-      split ? !rendered_b_scene_ || *rendered_b_scene_ != *scene_b || !renderer_b_->exposure().Settled()
-            : rendered_b_scene_.has_value();
-  // Auto exposure still adapting draws again, as a change does.
-  const bool changed = !rendered_scene_ || *rendered_scene_ != scene || fb_width != rendered_width_ ||
-                       fb_height != rendered_height_ || viewport_ != rendered_viewport_ || display_changed ||
-                       !renderer_->exposure().Settled() || b_changed;
-  // B renders again only when it, its size or the display changed, or it was a preview: an edit of A
-  // redraws A alone.
-  const bool b_due =
-      split && (b_changed || display_changed || fb_width != rendered_width_ ||
-                fb_height != rendered_height_ || viewport_ != rendered_viewport_ || !rendered_b_full_size_);
   const bool interactive = options_.frames == 0 && !script_;
-  const ui::PixelRect rect = viewport_;
-  rendered_viewport_ = rect;
-  if (rect.width != fb_width || rect.height != fb_height) {
-    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
-  const ui::ViewportAction action = pacing_.Next(changed, Now(), interactive && render_scale_ < 1.0f);
-  if (action == ui::ViewportAction::kShowLast) {
-    idle_ = true;
-    BlitViewport(rect, fb_height, split);
-    return;
-  }
-  idle_ = false;
-  const float scale = action == ui::ViewportAction::kRenderPreview ? render_scale_ : 1.0f;
-  int width = std::max(1, static_cast<int>(static_cast<float>(rect.width) * scale));
-  int height = std::max(1, static_cast<int>(static_cast<float>(rect.height) * scale));
-  // A framebuffer beyond the image limits (a huge or HiDPI window) renders smaller and is scaled up.
-  while (!render::CheckRenderSize(width, height).empty() && (width > 1 || height > 1)) {
-    width = std::max(1, width / 2);
-    height = std::max(1, height / 2);
-  }
-  frame_time_.Begin();
-  try {
-    renderer_->set_display(display);
-    last_render_s_ = Now();
-    rendered_display_ = display;
-    renderer_->Render(scene, width, height, render::Projection::kPerspective);
-    if (b_due) {
-      renderer_b_->set_display(display);
-      renderer_b_->Render(*scene_b, width, height, render::Projection::kPerspective);
-      rendered_b_full_size_ = scale == 1.0f;
-    }
-  } catch (const std::exception& error) {  // keep the editor and the document; say why nothing shows
-    while (glGetError() != GL_NO_ERROR) {
-    }
-    gl::Framebuffer::BindDefault();
-    frame_time_.End();
-    rendered_scene_ = scene;
-    rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
-    rendered_width_ = fb_width;
-    rendered_height_ = fb_height;
-    Status(std::string("rendering failed: ") + error.what(), true);
-    return;
-  }
-  frame_time_.End();
-  rendered_scene_ = scene;
-  rendered_b_scene_ = split ? std::optional<core::Scene>(*scene_b) : std::nullopt;
-  rendered_width_ = fb_width;
-  rendered_height_ = fb_height;
-  BlitViewport(rect, fb_height, split);
-}
-
-// The viewport's image into `rect`; split: A's left half and B's right half (the blits scissored to
-// each part, ui::SplitViewport) and the divider between them.
-void Editor::BlitViewport(const ui::PixelRect& rect, int fb_height, bool split) const {
-  const int y = rect.bottom_up_y(fb_height);
-  if (!split || !renderer_b_) {
-    renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
-    return;
-  }
-  const ui::SplitRects parts = ui::SplitViewport(rect);
-  const auto scissor = [fb_height](const ui::PixelRect& part) {
-    glScissor(part.x, part.bottom_up_y(fb_height), part.width, part.height);
-  };
-  glEnable(GL_SCISSOR_TEST);
-  scissor(parts.left);
-  renderer_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
-  scissor(parts.right);
-  renderer_b_->BlitDisplayToDefault(rect.x, y, rect.width, rect.height);
-  scissor(parts.divider);
-  glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
+  Viewport::Request request;
+  request.a = &scene;
+  request.b = split ? &b : nullptr;
+  request.display = ViewportDisplay();
+  request.preview = interactive && *viewport_->render_scale() < 1.0f;
+  request.now_s = Now();
+  request.framebuffer_width = fb_width;
+  request.framebuffer_height = fb_height;
+  request.rect = viewport_rect_;
+  if (const core::Result drawn = viewport_->Draw(request); !drawn) Status(drawn.error(), true);
 }
 
 // "A: current" and "B: NAME" at the bottom of their halves (with the overlay, F1).
@@ -824,9 +608,9 @@ void Editor::DrawCompareLabels() const {
   };
   const std::string b = "B: " + snapshots_.selected()->name;
   if (mode == ui::CompareMode::kSnapshot) {
-    label(viewport_, b + " (the inspector edits A)");
+    label(viewport_rect_, b + " (the inspector edits A)");
   } else {
-    const ui::SplitRects parts = ui::SplitViewport(viewport_);
+    const ui::SplitRects parts = ui::SplitViewport(viewport_rect_);
     label(parts.left, "A: current");
     label(parts.right, b);
   }
@@ -928,8 +712,8 @@ void Editor::BrowserFrame() {
 // A card's click: as File > Open (or a built-in from the menu), through the unsaved-changes question.
 core::Result Editor::OpenBrowserCard(int index) {
   if (index < 0 || static_cast<std::size_t>(index) >= browser_.size()) {
-    return core::Result::Error("the browser has no preset " + std::to_string(index) + " (" + std::to_string(browser_.size()) +
-           " listed)");
+    return core::Result::Error("the browser has no preset " + std::to_string(index) + " (" +
+                               std::to_string(browser_.size()) + " listed)");
   }
   const BrowserEntry& entry = browser_[static_cast<std::size_t>(index)];
   if (!entry.card.loadable) return core::Result::Error(entry.card.source + ": " + entry.card.description);
@@ -942,7 +726,6 @@ core::Result Editor::OpenBrowserCard(int index) {
   return {};
 }
 
-
 // A section's Copy: its fields as preset JSON on the clipboard (app/editor/section_clipboard.h).
 core::Result Editor::CopySection(const std::string& section) {
   const std::string text = files_.CopySection(section);
@@ -953,11 +736,11 @@ core::Result Editor::CopySection(const std::string& section) {
   return {};
 }
 
-
 core::Result Editor::SetSectionOpen(const std::string& section, bool open) {
   const auto sections = core::SceneSections();
   if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
-    return core::Result::Error(section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)");
+    return core::Result::Error(
+        section + ": no such section (planet, rayleigh, mie, ozone, sun, camera, terrain, render)");
   }
   if (open) {
     inspector_state_.open_sections.insert(section);
@@ -998,7 +781,8 @@ core::Result Editor::Compare(const std::string& mode, const std::string& name) {
   if (mode == "a") {
     snapshots_.set_mode(ui::CompareMode::kCurrent);
   } else if (mode == "b" || mode == "split") {
-    if (snapshots_.selected() == nullptr) return core::Result::Error("no snapshot to compare with: take one first");
+    if (snapshots_.selected() == nullptr)
+      return core::Result::Error("no snapshot to compare with: take one first");
     snapshots_.set_mode(mode == "b" ? ui::CompareMode::kSnapshot : ui::CompareMode::kSplit);
   } else {
     return core::Result::Error("compare: expected a, b or split, got " + mode);
@@ -1035,163 +819,104 @@ void Editor::HandleSnapshotAction(const ui::SnapshotAction& action) {
   }
 }
 
-// The sweep the panel measures: the raymarch at counts whose frames stay short at the panel's size (a
-// slice is one configuration), and the scene's own settings, so the plot can mark them.
-std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
-  std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
-  const std::vector<AccuracyConfiguration> lut = LutSweep({4, 8, 16, 32, 64}, {0.5, 2.0});
-  sweep.insert(sweep.end(), lut.begin(), lut.end());
-  const core::Method method = scene.render.method;
-  const std::string label = std::string(core::MethodText(method)) + " " + std::to_string(scene.render.view_samples) + "x" +
-                            std::to_string(scene.render.light_samples) + " (current)";
-  sweep.push_back({method, scene.render.view_samples, scene.render.light_samples, label,
-                   scene.render.method == core::Method::kLut ? scene.render.lut_scale : 1.0});
-  return sweep;
-}
-
 core::Result Editor::MeasureAccuracy() {
-  AccuracyOptions options;
-  options.width = 160;
-  options.height = 90;
-  options.frames = 2;
-  options.warmup = 1;
-  options.probes_per_step = 6;
-  accuracy_scene_ = document_.scene();
-  accuracy_ = std::make_unique<AccuracyMeasurement>(accuracy_scene_, PanelSweep(accuracy_scene_), options);
-  if (!accuracy_renderer_) accuracy_renderer_ = std::make_unique<render::SkyRenderer>();
-  accuracy_view_.running = true;
-  accuracy_view_.rows.clear();
-  accuracy_view_.current_row = -1;
-  show_accuracy_ = true;
-  Status("measuring accuracy: " + std::to_string(accuracy_->configurations().size()) + " settings at 160x90");
+  accuracy_.Measure(document_.scene());
   return {};
 }
 
-void Editor::AccuracyFrame() {
-  if (!accuracy_) return;
-  // Slices until ~30 ms have passed, at least one: a slice is a few reference probes or one setting.
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    do {
-      if (accuracy_->Step(*accuracy_renderer_)) break;
-    } while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(30));
-  } catch (const std::exception& error) {
-    accuracy_.reset();
-    accuracy_view_.running = false;
-    Status(std::string("accuracy measurement failed: ") + error.what(), true);
-    return;
-  }
-  accuracy_view_.progress = accuracy_->Progress();
-  accuracy_view_.stage = accuracy_->Stage();
-  if (accuracy_->Done()) FinishAccuracy();
-}
-
-void Editor::FinishAccuracy() {
-  const std::vector<ReportRow>& rows = accuracy_->rows();
-  accuracy_view_.rows.clear();
-  std::optional<std::pair<double, double>> current;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const ReportRow& row = rows[i];
-    accuracy_view_.rows.push_back({row.label, row.method, row.view_samples, row.light_samples, row.frame_ms,
-                                   RankError(row), row.lut_scale});
-    if (i + 1 == rows.size()) {  // PanelSweep puts the current settings last
-      accuracy_view_.current_row = static_cast<int>(i);
-      current = std::make_pair(row.frame_ms, RankError(row));
-    }
-  }
-  const PlotImage plot = ErrorTimePlot(rows, document_.name() + ", 160x90", current, 720, 480);
-  std::vector<float> texels(plot.rgba.size());
-  // The image's top row first: texture coordinate v = 0, which ImGui::Image draws at the top.
-  for (std::size_t i = 0; i < plot.rgba.size(); ++i) texels[i] = static_cast<float>(plot.rgba[i]) / 255.0f;
-  accuracy_plot_ = gl::Texture::Create2D("accuracy plot", plot.width, plot.height, gl::TextureFormat::kRGBA8);
-  accuracy_plot_.Upload(texels);
-  accuracy_plot_.SetFilter(GL_LINEAR);
-  accuracy_view_.plot_texture = accuracy_plot_.id();
-  accuracy_view_.plot_width = plot.width;
-  accuracy_view_.plot_height = plot.height;
-  accuracy_view_.note = std::to_string(accuracy_->probe_count()) + " probes at 160x90; reference: " +
-                        (accuracy_->options().multiple_scattering ? "path tracer" : "deterministic single scattering") +
-                        "; timings on this machine (GL_TIMESTAMP)";
-  accuracy_view_.running = false;
-  Status("accuracy measured: " + std::to_string(rows.size()) + " settings");
-  accuracy_.reset();
-}
-
 core::Result Editor::ApplyCheapest(double budget) {
-  const std::optional<int> best = ui::CheapestRowUnder(accuracy_view_.rows, budget);
-  if (!best) return core::Result::Error("no measured setting reaches " + std::to_string(100.0 * budget) + " %");
-  const ui::AccuracyRow& row = accuracy_view_.rows[static_cast<std::size_t>(*best)];
   core::Scene scene = document_.scene();
-  ui::ApplyRow(row, scene);
-  Commit(scene, {}, "Accuracy: apply " + row.label);
-  Status("applied " + row.label);
+  std::string label;
+  if (core::Result applied = accuracy_.ApplyCheapest(budget, scene, label); !applied) return applied;
+  Commit(scene, {}, "Accuracy: apply " + label);
+  Status("applied " + label);
   return {};
 }
 
 core::Result Editor::WindowScreenshot(const std::string& path) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(path);
-  if (format != ImageFormat::kPng) return core::Result::Error(path + ": a window screenshot is a PNG; use a .png path");
+  if (format != ImageFormat::kPng)
+    return core::Result::Error(path + ": a window screenshot is a PNG; use a .png path");
   window_shot_ = path;
   window_shot_error_.clear();
   return {};
 }
 
 void Editor::WriteWindowShot(const std::string& path, int width, int height) {
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-  gl::FlipRows(pixels, static_cast<std::size_t>(width) * 4, height);
-  for (std::size_t i = 3; i < pixels.size(); i += 4) pixels[i] = 255;
-  const EncodedImage image = EncodePng(pixels, width, height);
-  const presets::WriteResult written =
-      image.Ok() ? presets::WriteFileAtomically(path, image.bytes) : presets::WriteResult{path + ": " + image.error};
-  if (written.Ok()) {
-    Status("window screenshot " + path);
-  } else {
-    window_shot_error_ = "window screenshot failed: " + written.error;
+  if (const core::Result written = window_->SaveScreenshot(path, width, height); !written) {
+    window_shot_error_ = "window screenshot failed: " + written.error();
     Status(window_shot_error_, true);
+  } else {
+    Status("window screenshot " + path);
   }
 }
 
+// One editor frame: wait for input (or not), read it, draw the panels, carry out their intents through
+// one handler, draw the viewport and the UI, present.
 void Editor::Frame() {
-  // An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
-  const bool interactive = options_.frames == 0 && !script_;
-  const bool held =
-      ImGui::IsAnyMouseDown() || camera_input_.flying || camera_input_.looking || camera_input_.dragging_sun || inspector_state_.playing;
-  const double wait_s = ui::WaitTimeoutS(
-      {.busy = !interactive || !idle_ || held || accuracy_ || sequence_ || settle_frames_ > 0,
-       .full_size_pending = pacing_.full_size_pending(),
-       .seconds_until_full = pacing_.SecondsUntilFull(Now())});
-  if (wait_s > 0.0) {
-    glfwWaitEventsTimeout(wait_s);
-    settle_frames_ = 2;
-  } else {
-    glfwPollEvents();
-    if (settle_frames_ > 0) --settle_frames_;
-  }
+  WaitForInput();
   const auto frame_begin = std::chrono::steady_clock::now();
-  if (glfwWindowShouldClose(window_)) {
-    glfwSetWindowShouldClose(window_, GLFW_FALSE);
+  if (window_->TakeCloseRequest()) {
     if (options_.frames > 0 || script_) {
       quit_ = true;
     } else {
       Handle({{ui::IntentType::kQuit, {}}});
     }
   }
-  int fb_width = 0;
-  int fb_height = 0;
-  glfwGetFramebufferSize(window_, &fb_width, &fb_height);
-
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
+  const auto [fb_width, fb_height] = window_->FramebufferSize();
+  window_->NewFrame();
 
   HandleShortcuts();
   HandleViewportInput();
   PlayFrame();
 
-  std::vector<ui::Intent> intents;
+  std::vector<ui::Intent> intents = DrawMenu();
+  DrawInspectorWindow(intents);
+  LayOutViewport(fb_width, fb_height);
+  DrawExposureWindow();
+  accuracy_.Frame(document_.name());
+  accuracy_.DrawPanel(document_.scene(), [this](double budget) { ApplyCheapest(budget); });
+  SequenceFrame();
+  DrawSequenceWindow();
+  const std::vector<ui::Intent> unsaved_intents = DrawFileDialogs(intents);
+  ui::DrawHelpWindow(&show_help_);
+  HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
+  BrowserFrame();
+  DrawBrowserWindow();
+  DrawCompareLabels();
+  DrawHistoryWindow(intents);
+  if (show_hint_ && (ui::DrawFirstStartHint() || camera_input_.looking || camera_input_.flying ||
+                     camera_input_.dragging_sun)) {
+    show_hint_ = false;
+  }
+  intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
+  DrawLoadErrors();
+  DrawOverlayAndStatus();
+
+  Handle(intents);
+  window_->SetTitle(document_.Title());
+  Present(fb_width, fb_height, frame_begin);
+}
+
+// An idle editor sleeps until input arrives (or the full-size image is due), instead of spinning.
+void Editor::WaitForInput() {
+  const bool interactive = options_.frames == 0 && !script_;
+  const bool held = ImGui::IsAnyMouseDown() || camera_input_.flying || camera_input_.looking ||
+                    camera_input_.dragging_sun || inspector_state_.playing;
+  const double wait_s = ui::WaitTimeoutS({.busy = !interactive || !viewport_->idle() || held ||
+                                                  accuracy_.running() || sequence_ || settle_frames_ > 0,
+                                          .full_size_pending = viewport_->pacing().full_size_pending(),
+                                          .seconds_until_full = viewport_->pacing().SecondsUntilFull(Now())});
+  window_->WaitEvents(wait_s);
+  if (wait_s > 0.0) {
+    settle_frames_ = 2;
+  } else if (settle_frames_ > 0) {
+    --settle_frames_;
+  }
+}
+
+// The main menu bar (ui::DrawMainMenu): its intents, and the View toggles it sets in place.
+std::vector<ui::Intent> Editor::DrawMenu() {
   ui::MenuState menu;
   menu.can_undo = document_.CanUndo();
   menu.can_redo = document_.CanRedo();
@@ -1205,133 +930,129 @@ void Editor::Frame() {
   if (files_.recent() != nullptr) menu.recent = files_.recent()->paths();
   menu.show_overlay = &show_overlay_;
   menu.show_inspector = &show_inspector_;
-  menu.render_scale = &render_scale_;
-  menu.show_accuracy = &show_accuracy_;
+  menu.render_scale = viewport_->render_scale();
+  menu.show_accuracy = accuracy_.shown();
   menu.show_sequence = &show_sequence_;
   menu.show_help = &show_help_;
   menu.show_exposure = &show_exposure_;
   menu.false_colour = &false_colour_;
   menu.directory = files_.DefaultSaveDirectory();
   menu.name = document_.name();
-  const std::vector<ui::Intent> menu_intents = ui::DrawMainMenu(menu, files_.dialog());
-  intents.insert(intents.end(), menu_intents.begin(), menu_intents.end());
-  if (show_inspector_) {
-    // Movable and resizable; imgui.ini keeps where it was. At the window's left edge it is a column the
-    // viewport starts right of; moved away from it, it floats over the scene.
-    const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    if (move_inspector_) {
-      const std::array<int, 4>& r = *move_inspector_;
-      ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r[0]), static_cast<float>(r[1])));
-      ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r[2]), static_cast<float>(r[3])));
-      move_inspector_.reset();
-    } else {
-      // Below the main menu bar (one frame height): on the first frame the viewport's work area does not
-      // know the menu bar yet (it learns it at the frame's end), and a first position at its top would put
-      // the inspector over the File, Edit and View menus for good (imgui.ini keeps it).
-      const float menu_height = ImGui::GetFrameHeight();
-      ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + menu_height), ImGuiCond_FirstUseEver);
-      ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->Size.y - menu_height - kStatusHeight),
-                               ImGuiCond_FirstUseEver);
-    }
-    ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f, 120.0f), ImVec2(FLT_MAX, FLT_MAX));
-    const bool inspector_open = ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse);
-    const ImVec2 inspector_pos = ImGui::GetWindowPos();
-    const ImVec2 inspector_size = ImGui::GetWindowSize();
-    inspector_rect_ = {
-        static_cast<int>(std::lround(inspector_pos.x)), static_cast<int>(std::lround(inspector_pos.y)),
-        static_cast<int>(std::lround(inspector_size.x)), static_cast<int>(std::lround(inspector_size.y))};
-    inspector_docked_ = inspector_pos.x <= viewport->WorkPos.x + 1.0f;
-    if (inspector_open) {
-      ImGui::PushItemWidth(-150.0f);
-      // Name and description: validated and undone like a script's `set /name ...` (one step per field).
-      const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
-      if (text.name_changed)
-        Set("/name", nlohmann::json(text.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-            "/name");
-      if (text.description_changed)
-        Set("/description",
-            nlohmann::json(text.description).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-            "/description");
-      if (text.finished) document_.EndEdit();
-      core::Scene edited = document_.scene();
-      const ui::InspectorResult result =
-          ui::DrawInspector(edited, files_.opened_scene(), core::Scene{}, inspector_state_);
-      ImGui::PopItemWidth();
-      if (result.changed) Commit(edited, result.merge_key);
-      if (result.edit_finished) document_.EndEdit();
-      if (!result.messages.empty()) Status(result.messages.back());
-      if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
-      if (!result.copy_section.empty()) CopySection(result.copy_section);
-      if (!result.paste_section.empty()) PasteSection(result.paste_section);
-      if (inspector_state_.sections_changed) {  // remembered across runs (best effort)
-        inspector_state_.sections_changed = false;
-        WriteOpenSections(sections_path_, inspector_state_.open_sections);
-      }
-    }
-    ImGui::End();
-  }
-  {
-    const ImGuiIO& io = ImGui::GetIO();
-    const ImGuiViewport* main = ImGui::GetMainViewport();
-    ui::ViewportLayout layout;
-    layout.framebuffer_width = fb_width;
-    layout.framebuffer_height = fb_height;
-    layout.pixels_per_point = io.DisplayFramebufferScale.x;
-    layout.top_points = main->WorkPos.y - main->Pos.y;
-    layout.left_points = show_inspector_ && inspector_docked_ ? static_cast<float>(inspector_rect_[2]) : 0.0f;
-    layout.bottom_points = kStatusHeight;
-    viewport_ = ui::VisibleViewport(layout);
-  }
+  return ui::DrawMainMenu(menu, files_.dialog());
+}
 
-  if (show_exposure_) {
-    ImGui::SetNextWindowSize(ImVec2(360.0f, 190.0f), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Exposure", &show_exposure_)) {
-      const render::ExposureInfo& exposure = renderer_->exposure();
-      ui::ExposureView view;
-      view.auto_exposure = exposure.mode == core::ExposureMode::kAuto;
-      view.ev = exposure.ev;
-      view.target_ev = exposure.target_ev;
-      view.measured = exposure.measured;
-      view.histogram = exposure.histogram;
-      ui::DrawExposurePanel(view, &false_colour_);
-    }
-    ImGui::End();
+// The inspector's window: the name, the description and every field (ui::DrawInspector), committed as
+// edits; its Preset camera is an intent.
+void Editor::DrawInspectorWindow(std::vector<ui::Intent>& intents) {
+  if (!show_inspector_) return;
+  // Movable and resizable; imgui.ini keeps where it was. At the window's left edge it is a column the
+  // viewport starts right of; moved away from it, it floats over the scene.
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  if (move_inspector_) {
+    const std::array<int, 4>& r = *move_inspector_;
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r[0]), static_cast<float>(r[1])));
+    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r[2]), static_cast<float>(r[3])));
+    move_inspector_.reset();
+  } else {
+    // Below the main menu bar (one frame height): on the first frame the viewport's work area does not
+    // know the menu bar yet (it learns it at the frame's end), and a first position at its top would put
+    // the inspector over the File, Edit and View menus for good (imgui.ini keeps it).
+    const float menu_height = ImGui::GetFrameHeight();
+    ImGui::SetNextWindowPos(ImVec2(viewport->Pos.x, viewport->Pos.y + menu_height), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kInspectorWidth, viewport->Size.y - menu_height - kStatusHeight),
+                             ImGuiCond_FirstUseEver);
   }
-
-  AccuracyFrame();
-  if (show_accuracy_) {
-    ImGui::SetNextWindowSize(ImVec2(560.0f, 560.0f), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Accuracy", &show_accuracy_)) {
-      const ui::AccuracyAction action = ui::DrawAccuracyPanel(accuracy_view_, accuracy_state_);
-      if (action.type == ui::AccuracyActionType::kMeasure) MeasureAccuracy();
-      if (action.type == ui::AccuracyActionType::kCancel) {
-        accuracy_.reset();
-        accuracy_view_.running = false;
-        Status("accuracy measurement cancelled");
-      }
-      if (action.type == ui::AccuracyActionType::kApply) ApplyCheapest(accuracy_state_.budget_percent / 100.0);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(260.0f, 120.0f), ImVec2(FLT_MAX, FLT_MAX));
+  const bool inspector_open = ImGui::Begin("Inspector", nullptr, ImGuiWindowFlags_NoCollapse);
+  const ImVec2 inspector_pos = ImGui::GetWindowPos();
+  const ImVec2 inspector_size = ImGui::GetWindowSize();
+  inspector_rect_ = {
+      static_cast<int>(std::lround(inspector_pos.x)), static_cast<int>(std::lround(inspector_pos.y)),
+      static_cast<int>(std::lround(inspector_size.x)), static_cast<int>(std::lround(inspector_size.y))};
+  inspector_docked_ = inspector_pos.x <= viewport->WorkPos.x + 1.0f;
+  if (inspector_open) {
+    ImGui::PushItemWidth(-150.0f);
+    // Name and description: validated and undone like a script's `set /name ...` (one step per field).
+    const ui::PresetTextEdit text = ui::DrawPresetText(document_.name(), document_.description());
+    if (text.name_changed)
+      Set("/name", nlohmann::json(text.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+          "/name");
+    if (text.description_changed)
+      Set("/description",
+          nlohmann::json(text.description).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+          "/description");
+    if (text.finished) document_.EndEdit();
+    core::Scene edited = document_.scene();
+    const ui::InspectorResult result =
+        ui::DrawInspector(edited, files_.opened_scene(), core::Scene{}, inspector_state_);
+    ImGui::PopItemWidth();
+    if (result.changed) Commit(edited, result.merge_key);
+    if (result.edit_finished) document_.EndEdit();
+    if (!result.messages.empty()) Status(result.messages.back());
+    if (result.reset_camera) intents.push_back({ui::IntentType::kResetCamera, {}});
+    if (!result.copy_section.empty()) CopySection(result.copy_section);
+    if (!result.paste_section.empty()) PasteSection(result.paste_section);
+    if (inspector_state_.sections_changed) {  // remembered across runs (best effort)
+      inspector_state_.sections_changed = false;
+      WriteOpenSections(sections_path_, inspector_state_.open_sections);
     }
-    ImGui::End();
   }
+  ImGui::End();
+}
 
-  SequenceFrame();
-  if (show_sequence_) {
-    ImGui::SetNextWindowSize(ImVec2(460.0f, 300.0f), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Render sequence", &show_sequence_)) {
-      const ui::SequenceAction action = ui::DrawSequencePanel(sequence_state_, sequence_view_);
-      if (action == ui::SequenceAction::kRender) {
-        RenderSequence(ui::SweepText(sequence_state_), sequence_state_.pattern, sequence_state_.width,
-                       sequence_state_.height);
-      }
-      if (action == ui::SequenceAction::kCancel && sequence_) {
-        Status("sequence cancelled after " + std::to_string(sequence_->done()) + " frames");
-        sequence_.reset();
-        sequence_view_.running = false;
-      }
+// Where the scene shows this frame: the window less the menu bar, the docked inspector and the status line.
+void Editor::LayOutViewport(int fb_width, int fb_height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const ImGuiViewport* main = ImGui::GetMainViewport();
+  ui::ViewportLayout layout;
+  layout.framebuffer_width = fb_width;
+  layout.framebuffer_height = fb_height;
+  layout.pixels_per_point = io.DisplayFramebufferScale.x;
+  layout.top_points = main->WorkPos.y - main->Pos.y;
+  layout.left_points = show_inspector_ && inspector_docked_ ? static_cast<float>(inspector_rect_[2]) : 0.0f;
+  layout.bottom_points = kStatusHeight;
+  viewport_rect_ = ui::VisibleViewport(layout);
+}
+
+// View > Exposure: the viewport's exposure and histogram.
+void Editor::DrawExposureWindow() {
+  if (!show_exposure_) return;
+  ImGui::SetNextWindowSize(ImVec2(360.0f, 190.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Exposure", &show_exposure_)) {
+    const render::ExposureInfo& exposure = viewport_->renderer().exposure();
+    ui::ExposureView view;
+    view.auto_exposure = exposure.mode == core::ExposureMode::kAuto;
+    view.ev = exposure.ev;
+    view.target_ev = exposure.target_ev;
+    view.measured = exposure.measured;
+    view.histogram = exposure.histogram;
+    ui::DrawExposurePanel(view, &false_colour_);
+  }
+  ImGui::End();
+}
+
+// File > Render sequence's window: its settings, progress and Cancel.
+void Editor::DrawSequenceWindow() {
+  if (!show_sequence_) return;
+  ImGui::SetNextWindowSize(ImVec2(460.0f, 300.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Render sequence", &show_sequence_)) {
+    const ui::SequenceAction action = ui::DrawSequencePanel(sequence_state_, sequence_view_);
+    if (action == ui::SequenceAction::kRender) {
+      RenderSequence(ui::SweepText(sequence_state_), sequence_state_.pattern, sequence_state_.width,
+                     sequence_state_.height);
     }
-    ImGui::End();
+    if (action == ui::SequenceAction::kCancel && sequence_) {
+      Status("sequence cancelled after " + std::to_string(sequence_->done()) + " frames");
+      sequence_.reset();
+      sequence_view_.running = false;
+    }
   }
+  ImGui::End();
+}
 
+// The file dialog (listed when it asks) and the overwrite question, their intents into `intents`; the
+// unsaved-changes question's intents returned (they go last).
+std::vector<ui::Intent> Editor::DrawFileDialogs(std::vector<ui::Intent>& intents) {
   files_.ListDialogDirectory();
   const std::vector<ui::Intent> dialog_intents = ui::DrawFileDialog(files_.dialog());
   intents.insert(intents.end(), dialog_intents.begin(), dialog_intents.end());
@@ -1340,66 +1061,68 @@ void Editor::Frame() {
   const std::vector<ui::Intent> unsaved_intents = ui::DrawUnsavedDialog(ask, document_.name());
   const std::vector<ui::Intent> overwrite_intents = ui::DrawOverwriteDialog(files_.overwrite_path());
   intents.insert(intents.end(), overwrite_intents.begin(), overwrite_intents.end());
-  ui::DrawHelpWindow(&show_help_);
-  HandleSnapshotAction(ui::DrawSnapshotPanel(&show_snapshots_, snapshots_, snapshot_panel_));
-  BrowserFrame();
-  if (show_browser_) {
-    std::vector<ui::BrowserCard> cards;
-    for (const BrowserEntry& entry : browser_) cards.push_back(entry.card);
-    if (const std::optional<std::size_t> clicked = ui::DrawPresetBrowser(&show_browser_, cards)) {
-      OpenBrowserCard(static_cast<int>(*clicked));
-    }
-  }
-  DrawCompareLabels();
-  if (show_history_) {
-    const std::vector<ui::Intent> history_intents =
-        ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());
-    intents.insert(intents.end(), history_intents.begin(), history_intents.end());
-  }
-  if (show_hint_ && (ui::DrawFirstStartHint() || camera_input_.looking || camera_input_.flying ||
-                     camera_input_.dragging_sun)) show_hint_ = false;
-  intents.insert(intents.end(), unsaved_intents.begin(), unsaved_intents.end());
+  return unsaved_intents;
+}
 
-  if (!files_.load_errors().empty()) {
-    bool open = true;
-    ImGui::SetNextWindowSize(ImVec2(560.0f, 220.0f), ImGuiCond_Appearing);
-    if (ImGui::Begin(("Not loaded: " + files_.load_errors_title() + "###load errors").c_str(), &open)) {
-      ImGui::TextUnformatted("The preset has errors; the current scene is unchanged.");
-      for (const std::string& line : files_.load_errors()) ImGui::BulletText("%s", line.c_str());
-    }
-    ImGui::End();
-    if (!open) files_.ClearLoadErrors();
+// File > Preset browser's window: a click on a card opens it (OpenBrowserCard).
+void Editor::DrawBrowserWindow() {
+  if (!show_browser_) return;
+  std::vector<ui::BrowserCard> cards;
+  for (const BrowserEntry& entry : browser_) cards.push_back(entry.card);
+  if (const std::optional<std::size_t> clicked = ui::DrawPresetBrowser(&show_browser_, cards)) {
+    OpenBrowserCard(static_cast<int>(*clicked));
   }
+}
 
-  frame_time_.Poll();
+// Edit > History's window: a click on a step is an intent.
+void Editor::DrawHistoryWindow(std::vector<ui::Intent>& intents) {
+  if (!show_history_) return;
+  const std::vector<ui::Intent> history_intents =
+      ui::DrawHistoryWindow(&show_history_, document_.History(), document_.HistoryIndex());
+  intents.insert(intents.end(), history_intents.begin(), history_intents.end());
+}
+
+// The last preset that did not load: its diagnostics, until the window is closed.
+void Editor::DrawLoadErrors() {
+  if (files_.load_errors().empty()) return;
+  bool open = true;
+  ImGui::SetNextWindowSize(ImVec2(560.0f, 220.0f), ImGuiCond_Appearing);
+  if (ImGui::Begin(("Not loaded: " + files_.load_errors_title() + "###load errors").c_str(), &open)) {
+    ImGui::TextUnformatted("The preset has errors; the current scene is unchanged.");
+    for (const std::string& line : files_.load_errors()) ImGui::BulletText("%s", line.c_str());
+  }
+  ImGui::End();
+  if (!open) files_.ClearLoadErrors();
+}
+
+// The overlay (F1: GPU and CPU time, passes, size, method) and the status line.
+void Editor::DrawOverlayAndStatus() {
+  viewport_->frame_time().Poll();
   if (show_overlay_) {
     ui::OverlayInfo overlay;
-    overlay.frame_ms = frame_time_.latest_ms();
+    overlay.frame_ms = viewport_->frame_time().latest_ms();
     overlay.cpu_frame_ms = cpu_frame_ms_;
     overlay.presented_fps = presented_.PerSecond(Now());
-    for (const auto& [pass, ms] : renderer_->timer().LatestMsByPass()) overlay.passes.emplace_back(pass, ms);
-    overlay.width = renderer_->info().width;
-    overlay.height = renderer_->info().height;
+    const render::SkyRenderer& renderer = viewport_->renderer();
+    for (const auto& [pass, ms] : renderer.timer().LatestMsByPass()) overlay.passes.emplace_back(pass, ms);
+    overlay.width = renderer.info().width;
+    overlay.height = renderer.info().height;
     overlay.method = document_.scene().render.method;
     overlay.renderer = gl_renderer_;
-    overlay.rendering_idle = idle_;
+    overlay.rendering_idle = viewport_->idle();
     ui::DrawOverlay(overlay);
   }
   ui::DrawStatusLine(status_, status_error_, kStatusHeight);
+}
 
-  Handle(intents);
-
-  if (const std::string title = document_.Title(); title != title_) {
-    title_ = title;
-    glfwSetWindowTitle(window_, title_.c_str());
-  }
-
+// The viewport under the UI, the window screenshot a script asked for, the swap; the frame's CPU time.
+void Editor::Present(int fb_width, int fb_height, std::chrono::steady_clock::time_point frame_begin) {
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb_width, fb_height);
   if (fb_width > 0 && fb_height > 0) {
     try {
-      RenderScene(fb_width, fb_height);
+      DrawViewport(fb_width, fb_height);
     } catch (const std::exception& error) {  // e.g. a GL error in the blit: report it, keep the document
       while (glGetError() != GL_NO_ERROR) {
       }
@@ -1407,18 +1130,18 @@ void Editor::Frame() {
       Status(std::string("drawing the viewport failed: ") + error.what(), true);
     }
   }
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  window_->DrawUi();
   if (!window_shot_.empty()) {
     WriteWindowShot(window_shot_, fb_width, fb_height);
     window_shot_.clear();
   }
-  glfwSwapBuffers(window_);
+  window_->Present();
   presented_.Presented(Now());
   cpu_frame_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_begin).count();
-  if (ImGui::GetIO().WantSaveIniSettings) SaveLayout();
+  window_->SaveLayoutIfAsked();
   ++frames_done_;
-  renderer_->timer().Poll();
+  viewport_->renderer().timer().Poll();
 }
 
 int Editor::Run() {
@@ -1452,7 +1175,7 @@ int Editor::Run() {
       exit_code_ = kExitFailure;
       break;
     }
-    if (script_ && pending_frames_ == 0 && !accuracy_ && !sequence_ && !browser_wait_) {
+    if (script_ && pending_frames_ == 0 && !accuracy_.running() && !sequence_ && !browser_wait_) {
       if (script_->Done()) break;
       const std::string error = script_->Step(*this);
       if (!error.empty()) {

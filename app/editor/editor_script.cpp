@@ -414,7 +414,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   // No path: as F12, named by the time in the preset's folder, with its .shot.json sidecar.
-  if (command == "screenshot") return dispatch(ui::IntentType::kScreenshot, w.size() > 1 ? w[1] : std::string());
+  if (command == "screenshot")
+    return dispatch(ui::IntentType::kScreenshot, w.size() > 1 ? w[1] : std::string());
   if (command == "measure-accuracy") return editor.MeasureAccuracy().error();
   if (command == "apply-cheapest") return editor.ApplyCheapest(*Percent(w[1]) / 100.0).error();
   if (command == "window-screenshot") {
@@ -423,7 +424,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     return {};
   }
   if (command == "export") {
-    return dispatch(ui::IntentType::kExportEnvironment, w[1], *DecimalInRange(w[2], 1, render::kMaxImageDimension),
+    return dispatch(ui::IntentType::kExportEnvironment, w[1],
+                    *DecimalInRange(w[2], 1, render::kMaxImageDimension),
                     *DecimalInRange(w[3], 1, render::kMaxImageDimension));
   }
   if (command == "export-pipeline") {  // export-pipeline cube|sh|unreal PATH [FACE_SIZE], checked above
@@ -497,7 +499,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     editor.WaitForBrowser();
     return {};
   }
-  if (command == "browser-open") return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames)).error();
+  if (command == "browser-open")
+    return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames)).error();
   if (command == "expect-browser") {
     const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
     if (editor.BrowserCardCount() != expected) {

@@ -32,7 +32,8 @@ class EditorActions {
   // out of range is clamped with a message, a value of the wrong type is an error naming the field;
   // consecutive edits with the same non-empty merge key are one undo step. /name and /description are
   // validated like a preset file.
-  virtual core::Result Set(const std::string& pointer, const std::string& value, const std::string& merge_key) = 0;
+  virtual core::Result Set(const std::string& pointer, const std::string& value,
+                           const std::string& merge_key) = 0;
   virtual void EndEdit() = 0;
   virtual const ui::Document& document() const = 0;
   virtual void RenderFrames(int count) = 0;  // let `count` frames pass before the next command

@@ -187,5 +187,32 @@ TEST(AccuracyPlot, PixelsMatchTheReportedSize) {
   }
 }
 
+// The Accuracy panel's sweep ends with the scene's own settings, so the panel can mark and apply them; a LUT
+// scale only where the method has LUTs; every label unique.
+TEST(AccuracySweeps, ThePanelsSweepEndsWithTheScenesOwnSettings) {
+  core::Scene scene;
+  scene.render.method = core::Method::kRaymarch;
+  scene.render.view_samples = 24;
+  scene.render.light_samples = 6;
+  scene.render.lut_scale = 2.0;
+  const std::vector<AccuracyConfiguration> raymarch = PanelSweep(scene);
+  ASSERT_FALSE(raymarch.empty());
+  const AccuracyConfiguration& current = raymarch.back();
+  EXPECT_EQ(current.method, core::Method::kRaymarch);
+  EXPECT_EQ(current.view_samples, 24);
+  EXPECT_EQ(current.light_samples, 6);
+  EXPECT_EQ(current.lut_scale, 1.0);  // the raymarch has no LUTs to scale
+  EXPECT_EQ(current.label, "raymarch 24x6 (current)");
+  std::set<std::string> labels;
+  for (const AccuracyConfiguration& configuration : raymarch) labels.insert(configuration.label);
+  EXPECT_EQ(labels.size(), raymarch.size());
+
+  scene.render.method = core::Method::kLut;
+  const AccuracyConfiguration lut = PanelSweep(scene).back();
+  EXPECT_EQ(lut.method, core::Method::kLut);
+  EXPECT_EQ(lut.lut_scale, 2.0);
+  EXPECT_EQ(lut.label, "lut 24x6 (current)");
+}
+
 }  // namespace
 }  // namespace sky::app

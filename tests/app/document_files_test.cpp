@@ -18,7 +18,8 @@ namespace {
 class ScratchFolder {
  public:
   ScratchFolder() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "skyeditor-document-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "skyeditor-document-test-XXXXXX").string();
     if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
   }
   ~ScratchFolder() {
@@ -122,7 +123,7 @@ TEST(DocumentFiles, TheQuestionsSaveOfAnUnsavedDocumentGoesThroughSaveAsThenCont
   const std::string path = folder.File("mine.json");
   EXPECT_TRUE(files.Handle({ui::IntentType::kSaveAs, path}));
   EXPECT_FALSE(files.guard().Waiting());
-  EXPECT_NE(Read(path).find("0.5"), std::string::npos);  // saved, with the edit
+  EXPECT_NE(Read(path).find("0.5"), std::string::npos);                           // saved, with the edit
   EXPECT_EQ(files.document().name(), presets::LoadPreset(kSunset).preset->name);  // then opened
 }
 

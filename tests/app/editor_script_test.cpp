@@ -149,7 +149,7 @@ class FakeEditor : public EditorActions {
   void PlayTimeOfDay(double hours_per_second) override { speed = hours_per_second; }
   void PauseTimeOfDay() override { speed = 0.0; }
   core::Result RenderSequence(const std::string& sweep_text, const std::string& pattern, int width,
-                             int height) override {
+                              int height) override {
     sweep = sweep_text + " " + pattern + " " + std::to_string(width) + "x" + std::to_string(height);
     return {};
   }
@@ -253,11 +253,12 @@ TEST(EditorScript, RunsCheckedCommandsAndTurnsExceptionsIntoFailures) {
 // The menu's actions reach the editor as the menu's intents (EditorActions::Dispatch), the answers too.
 TEST(EditorScript, MenuActionsGoThroughTheIntents) {
   std::string error;
-  auto script = ParseEditorScript("s.txt",
-                                  "new\nopen a.json\nsave\nsave b.json\nundo\nredo\nscreenshot\n"
-                                  "export-pipeline cube c.png 64\nexpect-unsaved true\nanswer-unsaved discard\n"
-                                  "expect-unsaved true\nanswer-overwrite replace\n",
-                                  &error);
+  auto script =
+      ParseEditorScript("s.txt",
+                        "new\nopen a.json\nsave\nsave b.json\nundo\nredo\nscreenshot\n"
+                        "export-pipeline cube c.png 64\nexpect-unsaved true\nanswer-unsaved discard\n"
+                        "expect-unsaved true\nanswer-overwrite replace\n",
+                        &error);
   ASSERT_NE(script, nullptr) << error;
   FakeEditor editor;
   EXPECT_EQ(script->Step(editor), "");
@@ -269,9 +270,11 @@ TEST(EditorScript, MenuActionsGoThroughTheIntents) {
   EXPECT_EQ(script->Step(editor), "s.txt:11: expected the unsaved-changes question asked");
   EXPECT_EQ(script->Step(editor), "");
   using T = ui::IntentType;
-  EXPECT_EQ(editor.intents, (std::vector<T>{T::kNew, T::kOpen, T::kSave, T::kSave, T::kUndo, T::kRedo, T::kScreenshot,
-                                            T::kExportCubeMap, T::kUnsavedDiscard, T::kOverwriteReplace}));
-  EXPECT_EQ(CheckScriptCommand({"expect-unsaved", "maybe"}), "expect-unsaved: expected true or false, got \"maybe\"");
+  EXPECT_EQ(editor.intents,
+            (std::vector<T>{T::kNew, T::kOpen, T::kSave, T::kSave, T::kUndo, T::kRedo, T::kScreenshot,
+                            T::kExportCubeMap, T::kUnsavedDiscard, T::kOverwriteReplace}));
+  EXPECT_EQ(CheckScriptCommand({"expect-unsaved", "maybe"}),
+            "expect-unsaved: expected true or false, got \"maybe\"");
 }
 
 TEST(CheckScriptCommand, TimeOfDayArgumentsAreChecked) {

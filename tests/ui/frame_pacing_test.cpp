@@ -47,5 +47,56 @@ TEST(PresentedRate, CountsTheFramesOfTheLastSecond) {
   EXPECT_EQ(rate.PerSecond(3.0), 1.0);
 }
 
+ViewportImage Image() {
+  ViewportImage image;
+  image.framebuffer_width = 800;
+  image.framebuffer_height = 600;
+  image.rect = {430, 20, 370, 552};
+  return image;
+}
+
+// The first image, and then only what changed: an edit of A redraws A alone in the split view.
+TEST(NeedsRedraw, TheFirstImageAndEachChangeRedrawStillnessDoesNot) {
+  const ViewportImage now = Image();
+  EXPECT_TRUE(NeedsRedraw(std::nullopt, now, true, true, true).changed);
+  EXPECT_FALSE(NeedsRedraw(now, now, true, true, true).changed);
+  EXPECT_TRUE(NeedsRedraw(now, now, false, true, true).changed);  // auto exposure still adapting
+
+  ViewportImage edited = now;
+  edited.a.atmosphere.mie.g = 0.5;
+  EXPECT_TRUE(NeedsRedraw(now, edited, true, true, true).changed);
+  ViewportImage moved = now;
+  moved.rect.x = 0;  // the inspector floats: the viewport is the whole width
+  EXPECT_TRUE(NeedsRedraw(now, moved, true, true, true).changed);
+  ViewportImage false_colour = now;
+  false_colour.false_colour = true;
+  EXPECT_TRUE(NeedsRedraw(now, false_colour, true, true, true).changed);
+}
+
+TEST(NeedsRedraw, TheSplitViewRedrawsBOnlyWhenBOrTheFrameChangesOrWasAPreview) {
+  ViewportImage split = Image();
+  split.b = core::Scene{};
+  split.b->sun.elevation_deg = 5.0;
+  const ViewportRedraw first = NeedsRedraw(Image(), split, true, true, true);
+  EXPECT_TRUE(first.changed);
+  EXPECT_TRUE(first.b_due);
+
+  ViewportImage a_edited = split;
+  a_edited.a.atmosphere.mie.g = 0.5;
+  const ViewportRedraw a_only = NeedsRedraw(split, a_edited, true, true, true);
+  EXPECT_TRUE(a_only.changed);
+  EXPECT_FALSE(a_only.b_due);
+  EXPECT_TRUE(NeedsRedraw(split, a_edited, true, true, false).b_due);  // B's last image was a preview
+  EXPECT_TRUE(NeedsRedraw(split, split, true, false, true).b_due);     // B's exposure adapting
+
+  ViewportImage resized = split;
+  resized.framebuffer_width = 1024;
+  EXPECT_TRUE(NeedsRedraw(split, resized, true, true, true).b_due);
+
+  const ViewportRedraw back = NeedsRedraw(split, Image(), true, true, true);  // the split view closed
+  EXPECT_TRUE(back.changed);
+  EXPECT_FALSE(back.b_due);
+}
+
 }  // namespace
 }  // namespace sky::ui
