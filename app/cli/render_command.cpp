@@ -88,7 +88,7 @@ int Run(const RenderOptions& options, const CommandContext& context) {
         lut_ms += ", " + FormatMs(renderer.timer(), pass.c_str());
       }
     }
-    if (!IsCube(options)) error = WriteRenderedImage(renderer, *format, options.output);
+    if (!IsCube(options)) error = WriteRenderedImage(renderer, *format, options.output).error();
   } catch (const std::exception& exception) {
     return fail(std::string("rendering failed: ") + exception.what());
   }

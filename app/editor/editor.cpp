@@ -155,7 +155,6 @@ class Editor final : public EditorActions {
   }
 
  private:
-  std::string SaveAndContinue(const std::string& path);
   void PlayFrame();
   void SequenceFrame();
   void Start();
@@ -411,11 +410,11 @@ core::Result Editor::Screenshot(const std::string& path) {
   render::DisplayOptions display;
   display.view = false_colour_ ? render::ViewMode::kFalseColour : render::ViewMode::kImage;
   capture.set_display(display);
-  const std::string error =
+  const core::Result rendered =
       RenderImageFile(capture, scene, width, height, render::Projection::kPerspective, target);
-  if (!error.empty()) {
-    Status("screenshot failed: " + error, true);
-    return core::Result::Error(error);
+  if (!rendered) {
+    Status("screenshot failed: " + rendered.error(), true);
+    return rendered;
   }
   const double used_ev = capture.exposure().ev;
   std::string message = "screenshot " + target + " (" + std::to_string(width) + "x" + std::to_string(height) +
@@ -433,11 +432,11 @@ core::Result Editor::Screenshot(const std::string& path) {
 }
 
 core::Result Editor::ExportEnvironment(const std::string& path, int width, int height) {
-  const std::string error =
-      RenderImageFile(CaptureRenderer(), document_.scene(), width, height, render::Projection::kEquirect, path);
-  if (!error.empty()) {
-    Status("export failed: " + error, true);
-    return core::Result::Error(error);
+  const core::Result rendered = RenderImageFile(CaptureRenderer(), document_.scene(), width, height,
+                                                render::Projection::kEquirect, path);
+  if (!rendered) {
+    Status("export failed: " + rendered.error(), true);
+    return rendered;
   }
   Status("environment map " + path + " (" + std::to_string(width) + "x" + std::to_string(height) +
          " equirect, sky and planet ground, no terrain)");
@@ -453,8 +452,8 @@ core::Result Editor::ExportPipeline(const std::string& kind, const std::string& 
   if (size < 1 || size > 8192) return core::Result::Error("export-pipeline: the face size must be 1 to 8192");
   const PipelineExportResult result =
       ExportForPipeline(CaptureRenderer(), document_.scene(), document_.name(), found->second, path, size);
-  Status(result.error.empty() ? result.status : "export failed: " + result.error, !result.error.empty());
-  return result.error.empty() ? core::Result::Ok() : core::Result::Error(result.error);
+  Status(result.result ? result.status : "export failed: " + result.result.error(), !result.result);
+  return result.result;
 }
 
 void Editor::Handle(const std::vector<ui::Intent>& intents) {

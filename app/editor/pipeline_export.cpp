@@ -18,7 +18,8 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
   switch (kind) {
     case PipelineExport::kCubeMap: {
       std::vector<std::string> written;
-      result.error = RenderCubeMapFiles(renderer, scene, size, CubeLayout::kCross, path, &written);
+      const std::string error = RenderCubeMapFiles(renderer, scene, size, CubeLayout::kCross, path, &written);
+      if (!error.empty()) result.result = core::Result::Error(error);
       result.status = "cube map " + path + " (" + std::to_string(size) +
                       " pixels a face, horizontal cross, " + "OpenGL +X -X +Y -Y +Z -Z)";
       break;
@@ -29,9 +30,9 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
         const ShRgb radiance = RenderShRadiance(renderer, scene, kMapWidth);
         const presets::WriteResult written =
             presets::WriteFileAtomically(path, ShIrradianceJson(name, radiance, kMapWidth, kMapWidth / 2));
-        result.error = written.error;
+        if (!written.Ok()) result.result = core::Result::Error(written.error);
       } catch (const std::exception& error) {
-        result.error = std::string("rendering failed: ") + error.what();
+        result.result = core::Result::Error(std::string("rendering failed: ") + error.what());
       }
       result.status = "SH irradiance " + path + " (order 2, JSON)";
       break;
@@ -41,7 +42,7 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
       const bool python = path.size() >= 3 && path.compare(path.size() - 3, 3, ".py") == 0;
       const presets::WriteResult written = presets::WriteFileAtomically(
           path, python ? FormatUnrealPython(exported.component) : FormatUnrealT3d(exported.component));
-      result.error = written.error;
+      if (!written.Ok()) result.result = core::Result::Error(written.error);
       result.status = "Unreal SkyAtmosphere " + path +
                       (python ? " (editor Python script)" : " (T3D properties)") +
                       (exported.warnings.empty() ? ""

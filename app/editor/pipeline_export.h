@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "renderer/core/result.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {
@@ -16,8 +17,8 @@ enum class PipelineExport {
 };
 
 struct PipelineExportResult {
-  std::string error;   // empty on success, names the path
-  std::string status;  // what was written, for the status line
+  core::Result result;  // the error names the path
+  std::string status;   // what was written, for the status line
 };
 
 // `name` is the document's name for the SH document's "preset" field.

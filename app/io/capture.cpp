@@ -9,7 +9,8 @@
 
 namespace sky::app {
 
-std::string WriteRenderedImage(const render::SkyRenderer& renderer, ImageFormat format, const std::string& path) {
+core::Result WriteRenderedImage(const render::SkyRenderer& renderer, ImageFormat format,
+                                const std::string& path) {
   const int width = renderer.info().width;
   const int height = renderer.info().height;
   EncodedImage image;
@@ -19,19 +20,19 @@ std::string WriteRenderedImage(const render::SkyRenderer& renderer, ImageFormat 
   } else {
     image = EncodePng(renderer.ReadDisplayRgba8(), width, height);
   }
-  if (!image.Ok()) return path + ": " + image.error;
+  if (!image.Ok()) return core::Result::Error(path + ": " + image.error);
   const presets::WriteResult written = presets::WriteFileAtomically(path, image.bytes);
-  return written.Ok() ? std::string() : written.error;
+  return written.Ok() ? core::Result::Ok() : core::Result::Error(written.error);
 }
 
-std::string RenderImageFile(render::SkyRenderer& renderer, const core::Scene& scene, int width, int height,
-                            render::Projection projection, const std::string& path) {
+core::Result RenderImageFile(render::SkyRenderer& renderer, const core::Scene& scene, int width, int height,
+                             render::Projection projection, const std::string& path) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(path);
-  if (!format) return path + ": unknown image extension (use .png, .hdr or .exr)";
+  if (!format) return core::Result::Error(path + ": unknown image extension (use .png, .hdr or .exr)");
   try {
     renderer.Render(scene, width, height, projection);
   } catch (const std::exception& error) {
-    return std::string("rendering failed: ") + error.what();
+    return core::Result::Error(std::string("rendering failed: ") + error.what());
   }
   return WriteRenderedImage(renderer, *format, path);
 }

@@ -6,17 +6,19 @@
 #include <string>
 
 #include "app/io/image_io.h"
+#include "renderer/core/result.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {
 
 // Encodes what `renderer` rendered last in `format` (linear radiance for HDR/EXR, the display image
-// for PNG) and writes it to `path` atomically. Returns an error message, empty on success.
-std::string WriteRenderedImage(const render::SkyRenderer& renderer, ImageFormat format, const std::string& path);
+// for PNG) and writes it to `path` atomically. The error names the path.
+core::Result WriteRenderedImage(const render::SkyRenderer& renderer, ImageFormat format,
+                                const std::string& path);
 
 // Renders `scene` at width x height in `projection` with `renderer` and writes it to `path`, the
-// format from the extension. Returns an error message naming the path, empty on success.
-std::string RenderImageFile(render::SkyRenderer& renderer, const core::Scene& scene, int width, int height,
-                            render::Projection projection, const std::string& path);
+// format from the extension. The error names the path (or says why rendering failed).
+core::Result RenderImageFile(render::SkyRenderer& renderer, const core::Scene& scene, int width, int height,
+                             render::Projection projection, const std::string& path);
 
 }  // namespace sky::app

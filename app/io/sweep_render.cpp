@@ -54,7 +54,8 @@ SweepFrame SweepRender::Step(render::SkyRenderer& renderer) {
       return frame;
     }
   }
-  frame.error = RenderImageFile(renderer, applied.preset->scene, width_, height_, projection_, frame.path);
+  frame.error =
+      RenderImageFile(renderer, applied.preset->scene, width_, height_, projection_, frame.path).error();
   for (const std::string& pass : renderer.report().skipped) {
     if (IsLutPass(pass) && built_.contains(pass)) frame.reused.push_back(pass);
   }
