@@ -173,6 +173,12 @@ std::string Join(const std::vector<std::string>& words, std::size_t from) {
 
 std::string Quoted(const std::string& word) { return "\"" + word + "\""; }
 
+// A menu action as the menu sends it (EditorActions::Dispatch); its error, empty on success.
+std::string Dispatch(EditorActions& editor, ui::IntentType type, std::string path = {}, int width = 0,
+                     int height = 0) {
+  return editor.Dispatch({type, std::move(path), width, height}).error();
+}
+
 std::string CheckForm(const std::string& command, Form form, const std::vector<std::string>& w) {
   switch (form) {
     case Form::kAny:
@@ -356,17 +362,11 @@ std::string EditorScript::Step(EditorActions& editor) {
   return error.empty() ? error : name_ + ":" + std::to_string(line.number) + ": " + error;
 }
 
-std::string EditorScript::Run(const Line& line, EditorActions& editor) {
-  // Checked when the script was read; checked again so that Run never reads past the words.
-  if (std::string error = CheckScriptCommand(line.words); !error.empty()) return error;
-  const std::vector<std::string>& w = line.words;
+// The menu's, the inspector's and the panels' actions: the menu's go as its intents (EditorActions::Dispatch).
+std::optional<std::string> EditorScript::RunAction(const std::vector<std::string>& w, EditorActions& editor) {
   const std::string& command = w[0];
-  // The menu's actions, as the menu sends them (EditorActions::Dispatch).
-  const auto dispatch = [&editor](ui::IntentType type, std::string path = {}, int width = 0, int height = 0) {
-    return editor.Dispatch({type, std::move(path), width, height}).error();
-  };
-  if (command == "open") return dispatch(ui::IntentType::kOpen, w[1]);
-  if (command == "new") return dispatch(ui::IntentType::kNew);
+  if (command == "open") return Dispatch(editor, ui::IntentType::kOpen, w[1]);
+  if (command == "new") return Dispatch(editor, ui::IntentType::kNew);
   if (command == "set") {
     const core::Result result = editor.Set(w[1], w[2], {});
     editor.EndEdit();
@@ -377,54 +377,69 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       if (const core::Result result = editor.Set(w[1], w[i], w[1]); !result) return result.error();
     }
     editor.EndEdit();
-    return {};
+    return std::string();
   }
-  if (command == "undo") return dispatch(ui::IntentType::kUndo);
-  if (command == "redo") return dispatch(ui::IntentType::kRedo);
-  if (command == "save") return dispatch(ui::IntentType::kSave, w.size() > 1 ? w[1] : std::string());
-  if (command == "expect-unsaved") {  // whether the unsaved-changes question waits for answer-unsaved
-    if (editor.UnsavedQuestion() != (w[1] == "true")) {
-      return std::string("expected the unsaved-changes question ") + (w[1] == "true" ? "asked" : "not asked");
-    }
-    return {};
+  if (command == "undo") return Dispatch(editor, ui::IntentType::kUndo);
+  if (command == "redo") return Dispatch(editor, ui::IntentType::kRedo);
+  if (command == "save") return Dispatch(editor, ui::IntentType::kSave, w.size() > 1 ? w[1] : std::string());
+  if (command == "save-as") return Dispatch(editor, ui::IntentType::kSaveAs, w[1]);
+  if (command == "answer-overwrite") {
+    return Dispatch(editor, w[1] == "replace" ? ui::IntentType::kOverwriteReplace : ui::IntentType::kOverwriteCancel);
   }
-  if (command == "expect") {
-    const core::FieldDescriptor* field = core::FindField(w[1]);
-    if (field == nullptr) return w[1] + ": no such field";
-    const std::string actual = core::FormatValue(*field, editor.document().scene());
-    if (actual != w[2]) return "expected " + w[1] + " = " + w[2] + ", got " + actual;
-    return {};
+  if (command == "reset" || command == "reset-default")
+    return editor.ResetField(w[1], command == "reset-default").error();
+  if (command == "open-dialog") return editor.OpenDialog(w[1]).error();
+  if (command == "browser-open")
+    return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames)).error();
+  if (command == "answer-unsaved") {
+    return Dispatch(editor, w[1] == "save"      ? ui::IntentType::kUnsavedSave
+                    : w[1] == "discard" ? ui::IntentType::kUnsavedDiscard
+                                        : ui::IntentType::kUnsavedCancel);
   }
-  if (command == "expect-dirty") {
-    const bool expected = w[1] == "true";  // CheckScriptCommand allows only true and false
-    if (editor.document().Dirty() != expected) return "expected dirty = " + w[1];
-    return {};
+  if (command == "snapshot") return editor.TakeSnapshot(w[1]).error();
+  if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]).error();
+  if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]).error();
+  if (command == "compare") return editor.Compare(w[1], w.size() > 2 ? w[2] : std::string()).error();
+  if (command == "copy-section") return editor.CopySection(w[1]).error();
+  if (command == "paste-section") return editor.PasteSection(w[1]).error();
+  if (command == "set-clipboard") {  // the words joined by single blanks
+    editor.SetClipboard(Join(w, 1));
+    return std::string();
   }
-  if (command == "mark") {
-    marked_ = SceneJson(editor.document());
-    return {};
+  if (command == "history-go") {
+    return Dispatch(editor, ui::IntentType::kGoToHistory, {}, *DecimalInRange(w[1], 0, kMaxScriptFrames));
   }
-  if (command == "expect-marked") {
-    if (marked_.empty()) return "expect-marked without a mark";
-    if (SceneJson(editor.document()) != marked_) return "the scene differs from the marked one";
-    return {};
+  if (command == "time-of-day") return editor.SetTimeOfDay(*NumberInRange(w[1], 0.0, 24.0)).error();
+  if (command == "play") {
+    editor.PlayTimeOfDay(*NumberInRange(w[1], ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond));
+    return std::string();
   }
+  if (command == "pause") {
+    editor.PauseTimeOfDay();
+    return std::string();
+  }
+  return std::nullopt;
+}
+
+// Frames, captures, exports, the Accuracy measurement and sequences.
+std::optional<std::string> EditorScript::RunCapture(const std::vector<std::string>& w, EditorActions& editor) {
+  const std::string& command = w[0];
   if (command == "frames") {
     editor.RenderFrames(*DecimalInRange(w[1], 1, kMaxScriptFrames));
-    return {};
+    return std::string();
   }
   // No path: as F12, named by the time in the preset's folder, with its .shot.json sidecar.
   if (command == "screenshot")
-    return dispatch(ui::IntentType::kScreenshot, w.size() > 1 ? w[1] : std::string());
+    return Dispatch(editor, ui::IntentType::kScreenshot, w.size() > 1 ? w[1] : std::string());
   if (command == "measure-accuracy") return editor.MeasureAccuracy().error();
   if (command == "apply-cheapest") return editor.ApplyCheapest(*Percent(w[1]) / 100.0).error();
   if (command == "window-screenshot") {
     if (const core::Result result = editor.WindowScreenshot(w[1]); !result) return result.error();
     editor.RenderFrames(1);
-    return {};
+    return std::string();
   }
   if (command == "export") {
-    return dispatch(ui::IntentType::kExportEnvironment, w[1],
+    return Dispatch(editor, ui::IntentType::kExportEnvironment, w[1],
                     *DecimalInRange(w[2], 1, render::kMaxImageDimension),
                     *DecimalInRange(w[3], 1, render::kMaxImageDimension));
   }
@@ -432,7 +447,99 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     const ui::IntentType type = w[1] == "cube" ? ui::IntentType::kExportCubeMap
                                 : w[1] == "sh" ? ui::IntentType::kExportSh
                                                : ui::IntentType::kExportUnreal;
-    return dispatch(type, w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
+    return Dispatch(editor, type, w[2], w.size() > 3 ? std::stoi(w[3]) : 512);
+  }
+  if (command == "render-sequence") {
+    return editor
+        .RenderSequence(w[1], w[2], *DecimalInRange(w[3], 1, render::kMaxImageDimension),
+                        *DecimalInRange(w[4], 1, render::kMaxImageDimension))
+        .error();
+  }
+  return std::nullopt;
+}
+
+// What shows: panels, view modes, the inspector's sections and place, snapshots.
+std::optional<std::string> EditorScript::RunView(const std::vector<std::string>& w, EditorActions& editor) {
+  const std::string& command = w[0];
+  if (command == "help") {
+    editor.ShowHelp(w[1] == "true");
+    return std::string();
+  }
+  if (command == "false-colour") {
+    editor.SetFalseColour(w[1] == "true");
+    return std::string();
+  }
+  if (command == "overlay") {
+    editor.ShowOverlay(w[1] == "true");
+    return std::string();
+  }
+  if (command == "exposure-panel") {
+    editor.ShowExposure(w[1] == "true");
+    return std::string();
+  }
+  if (command == "browser") {
+    editor.ShowBrowser(w[1] == "true");
+    return std::string();
+  }
+  if (command == "browser-wait") {
+    editor.WaitForBrowser();
+    return std::string();
+  }
+  if (command == "section") return editor.SetSectionOpen(w[1], w[2] == "true").error();
+  if (command == "move-inspector" || command == "expect-inspector") {
+    std::array<int, 4> rect{};
+    for (std::size_t i = 0; i < 4; ++i) rect[i] = *DecimalInRange(w[i + 1], 0, render::kMaxImageDimension);
+    if (command == "move-inspector") {
+      editor.MoveInspector(rect[0], rect[1], rect[2], rect[3]);
+      return std::string();
+    }
+    const std::array<int, 4> actual = editor.InspectorRect();
+    if (actual != rect) {
+      return "expected the inspector at " + Join(w, 1) + ", got " + std::to_string(actual[0]) + " " +
+             std::to_string(actual[1]) + " " + std::to_string(actual[2]) + " " + std::to_string(actual[3]);
+    }
+    return std::string();
+  }
+  if (command == "snapshots") {
+    editor.ShowSnapshots(w[1] == "true");
+    return std::string();
+  }
+  if (command == "history") {
+    editor.ShowHistory(w[1] == "true");
+    return std::string();
+  }
+  return std::nullopt;
+}
+
+// The checks (expect-*, mark): a failure says what was expected and what was found.
+std::optional<std::string> EditorScript::RunExpectation(const std::vector<std::string>& w, EditorActions& editor) {
+  const std::string& command = w[0];
+  if (command == "expect-unsaved") {  // whether the unsaved-changes question waits for answer-unsaved
+    if (editor.UnsavedQuestion() != (w[1] == "true")) {
+      return std::string("expected the unsaved-changes question ") + (w[1] == "true" ? "asked" : "not asked");
+    }
+    return std::string();
+  }
+  if (command == "expect") {
+    const core::FieldDescriptor* field = core::FindField(w[1]);
+    if (field == nullptr) return w[1] + ": no such field";
+    const std::string actual = core::FormatValue(*field, editor.document().scene());
+    if (actual != w[2]) return "expected " + w[1] + " = " + w[2] + ", got " + actual;
+    return std::string();
+  }
+  if (command == "expect-dirty") {
+    const bool expected = w[1] == "true";  // CheckScriptCommand allows only true and false
+    if (editor.document().Dirty() != expected) return "expected dirty = " + w[1];
+    return std::string();
+  }
+  if (command == "mark") {
+    marked_ = SceneJson(editor.document());
+    return std::string();
+  }
+  if (command == "expect-marked") {
+    if (marked_.empty()) return "expect-marked without a mark";
+    if (SceneJson(editor.document()) != marked_) return "the scene differs from the marked one";
+    return std::string();
   }
   if (command == "expect-near") {
     const core::FieldDescriptor* field = core::FindField(w[1]);
@@ -442,15 +549,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     if (!(std::abs(actual - *NumberInRange(w[2], -1e300, 1e300)) <= *NumberInRange(w[3], 0.0, 1e300))) {
       return "expected " + w[1] + " = " + w[2] + " +- " + w[3] + ", got " + core::FormatNumber(actual);
     }
-    return {};
+    return std::string();
   }
-  if (command == "save-as") return dispatch(ui::IntentType::kSaveAs, w[1]);
-  if (command == "answer-overwrite") {
-    return dispatch(w[1] == "replace" ? ui::IntentType::kOverwriteReplace : ui::IntentType::kOverwriteCancel);
-  }
-  if (command == "reset" || command == "reset-default")
-    return editor.ResetField(w[1], command == "reset-default").error();
-  if (command == "open-dialog") return editor.OpenDialog(w[1]).error();
   if (command == "expect-dialog-file") {  // the open dialog's file name (no folder), and no listing error
     const ui::FileDialogState& dialog = editor.dialog();
     if (dialog.mode == ui::FileDialogMode::kClosed) return "no file dialog is open";
@@ -458,29 +558,13 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     const std::size_t slash = dialog.path.rfind('/');
     const std::string file = slash == std::string::npos ? dialog.path : dialog.path.substr(slash + 1);
     if (file != w[1]) return "expected the dialog's file " + Quoted(w[1]) + ", got " + Quoted(file);
-    return {};
-  }
-  if (command == "help") {
-    editor.ShowHelp(w[1] == "true");
-    return {};
+    return std::string();
   }
   if (command == "expect-hint") {
     if (editor.HintShown() != (w[1] == "true")) {
       return std::string("expected the first-start hint ") + (w[1] == "true" ? "shown" : "hidden");
     }
-    return {};
-  }
-  if (command == "false-colour") {
-    editor.SetFalseColour(w[1] == "true");
-    return {};
-  }
-  if (command == "overlay") {
-    editor.ShowOverlay(w[1] == "true");
-    return {};
-  }
-  if (command == "exposure-panel") {
-    editor.ShowExposure(w[1] == "true");
-    return {};
+    return std::string();
   }
   if (command == "expect-exposure") {  // the EV the viewport's last frame used
     const std::optional<double> ev = editor.ViewportExposureEv();
@@ -489,71 +573,27 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       return "expected the viewport's exposure " + w[1] + " +- " + w[2] + " EV, got " +
              core::FormatNumber(std::round(*ev * 1000.0) / 1000.0) + " EV";
     }
-    return {};
+    return std::string();
   }
-  if (command == "browser") {
-    editor.ShowBrowser(w[1] == "true");
-    return {};
-  }
-  if (command == "browser-wait") {
-    editor.WaitForBrowser();
-    return {};
-  }
-  if (command == "browser-open")
-    return editor.OpenBrowserCard(*DecimalInRange(w[1], 0, kMaxScriptFrames)).error();
   if (command == "expect-browser") {
     const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
     if (editor.BrowserCardCount() != expected) {
       return "expected " + w[1] + " presets in the browser, got " + std::to_string(editor.BrowserCardCount());
     }
-    return {};
+    return std::string();
   }
-  if (command == "section") return editor.SetSectionOpen(w[1], w[2] == "true").error();
   if (command == "expect-section-open") {
     if (editor.SectionOpen(w[1]) != (w[2] == "true")) {
       return "expected the " + w[1] + " section " + (w[2] == "true" ? "open" : "closed");
     }
-    return {};
-  }
-  if (command == "move-inspector" || command == "expect-inspector") {
-    std::array<int, 4> rect{};
-    for (std::size_t i = 0; i < 4; ++i) rect[i] = *DecimalInRange(w[i + 1], 0, render::kMaxImageDimension);
-    if (command == "move-inspector") {
-      editor.MoveInspector(rect[0], rect[1], rect[2], rect[3]);
-      return {};
-    }
-    const std::array<int, 4> actual = editor.InspectorRect();
-    if (actual != rect) {
-      return "expected the inspector at " + Join(w, 1) + ", got " + std::to_string(actual[0]) + " " +
-             std::to_string(actual[1]) + " " + std::to_string(actual[2]) + " " + std::to_string(actual[3]);
-    }
-    return {};
-  }
-  if (command == "answer-unsaved") {
-    return dispatch(w[1] == "save"      ? ui::IntentType::kUnsavedSave
-                    : w[1] == "discard" ? ui::IntentType::kUnsavedDiscard
-                                        : ui::IntentType::kUnsavedCancel);
-  }
-  if (command == "snapshot") return editor.TakeSnapshot(w[1]).error();
-  if (command == "snapshot-delete") return editor.RemoveSnapshot(w[1]).error();
-  if (command == "snapshot-restore") return editor.RestoreSnapshot(w[1]).error();
-  if (command == "compare") return editor.Compare(w[1], w.size() > 2 ? w[2] : std::string()).error();
-  if (command == "snapshots") {
-    editor.ShowSnapshots(w[1] == "true");
-    return {};
+    return std::string();
   }
   if (command == "expect-snapshots") {
     const auto expected = static_cast<std::size_t>(*DecimalInRange(w[1], 0, kMaxScriptFrames));
     if (editor.SnapshotCount() != expected) {
       return "expected " + w[1] + " snapshots, got " + std::to_string(editor.SnapshotCount());
     }
-    return {};
-  }
-  if (command == "copy-section") return editor.CopySection(w[1]).error();
-  if (command == "paste-section") return editor.PasteSection(w[1]).error();
-  if (command == "set-clipboard") {  // the words joined by single blanks
-    editor.SetClipboard(Join(w, 1));
-    return {};
+    return std::string();
   }
   if (command == "expect-clipboard") {  // expect-clipboard POINTER JSON: the clipboard's JSON there
     const nlohmann::json clipboard = nlohmann::json::parse(editor.Clipboard(), nullptr, false);
@@ -568,14 +608,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
     }
     if (actual != expected)
       return "expected the clipboard's " + w[1] + " = " + expected.dump() + ", got " + actual.dump();
-    return {};
-  }
-  if (command == "history") {
-    editor.ShowHistory(w[1] == "true");
-    return {};
-  }
-  if (command == "history-go") {
-    return dispatch(ui::IntentType::kGoToHistory, {}, *DecimalInRange(w[1], 0, kMaxScriptFrames));
+    return std::string();
   }
   if (command == "expect-history") {  // the number of steps (the start included) and the current one
     const std::size_t count = editor.document().History().size();
@@ -585,7 +618,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       return "expected " + w[1] + " history steps at step " + w[2] + ", got " + std::to_string(count) +
              " at step " + std::to_string(current);
     }
-    return {};
+    return std::string();
   }
   if (command == "expect-undo-label" || command == "expect-redo-label") {  // no text: nothing to undo/redo
     const bool undo = command == "expect-undo-label";
@@ -598,9 +631,8 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       return std::string("expected the ") + (undo ? "undo" : "redo") + " label " + Quoted(expected) +
              ", got " + (any ? Quoted(actual) : std::string("nothing"));
     }
-    return {};
+    return std::string();
   }
-  if (command == "time-of-day") return editor.SetTimeOfDay(*NumberInRange(w[1], 0.0, 24.0)).error();
   if (command == "expect-time-of-day") {  // within half a minute
     const double expected = *NumberInRange(w[1], 0.0, 24.0);
     const double actual = core::TimeOfDay(editor.document().scene().sun);
@@ -609,33 +641,31 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
       return "expected time of day " + w[1] + " h, got " +
              core::FormatNumber(std::round(actual * 1e4) / 1e4) + " h";
     }
-    return {};
+    return std::string();
   }
-  if (command == "render-sequence") {
-    return editor
-        .RenderSequence(w[1], w[2], *DecimalInRange(w[3], 1, render::kMaxImageDimension),
-                        *DecimalInRange(w[4], 1, render::kMaxImageDimension))
-        .error();
+  return std::nullopt;
+}
+
+std::string EditorScript::Run(const Line& line, EditorActions& editor) {
+  // Checked when the script was read; checked again so that Run never reads past the words.
+  if (std::string error = CheckScriptCommand(line.words); !error.empty()) return error;
+  const std::vector<std::string>& w = line.words;
+  for (const auto run : {&EditorScript::RunAction, &EditorScript::RunCapture, &EditorScript::RunView,
+                         &EditorScript::RunExpectation}) {
+    if (std::optional<std::string> result = (this->*run)(w, editor)) return *result;
   }
-  if (command == "play") {
-    editor.PlayTimeOfDay(*NumberInRange(w[1], ui::kMinHoursPerSecond, ui::kMaxHoursPerSecond));
-    return {};
-  }
-  if (command == "pause") {
-    editor.PauseTimeOfDay();
-    return {};
-  }
-  if (command == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged
+  if (w[0] == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged
     const std::string before = DocumentJson(editor.document());
     const bool dirty = editor.document().Dirty();
     const Line inner{line.number, std::vector<std::string>(w.begin() + 1, w.end())};
-    if (Run(inner, editor).empty()) return "expected \"" + Join(w, 1) + "\" to fail";
+    const std::string quoted = Quoted(Join(w, 1));
+    if (Run(inner, editor).empty()) return "expected " + quoted + " to fail";
     if (DocumentJson(editor.document()) != before || editor.document().Dirty() != dirty) {
-      return "\"" + Join(w, 1) + "\" failed but changed the scene";
+      return quoted + " failed but changed the scene";
     }
     return {};
   }
-  return "unknown command " + command;
+  return "unknown command " + w[0];
 }
 
 }  // namespace sky::app

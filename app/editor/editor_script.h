@@ -118,6 +118,11 @@ class EditorScript {
 
  private:
   std::string Run(const Line& line, EditorActions& editor);
+  // Run's parts by kind of command; nullopt for a command of another kind, else its error (empty: done).
+  std::optional<std::string> RunAction(const std::vector<std::string>& w, EditorActions& editor);
+  std::optional<std::string> RunCapture(const std::vector<std::string>& w, EditorActions& editor);
+  std::optional<std::string> RunView(const std::vector<std::string>& w, EditorActions& editor);
+  std::optional<std::string> RunExpectation(const std::vector<std::string>& w, EditorActions& editor);
 
   std::string name_;
   std::vector<Line> lines_;
