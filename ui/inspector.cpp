@@ -181,9 +181,8 @@ class FieldEditor {
   // An albedo: a plain colour in [0, 1] plus its numbers.
   bool Albedo(const FieldDescriptor& field) {
     const glm::dvec3 previous = *field.vector(scene_);
-    const glm::dvec3* value = &previous;
-    std::array<float, 3> color{static_cast<float>(value->x), static_cast<float>(value->y),
-                               static_cast<float>(value->z)};
+    std::array<float, 3> color{static_cast<float>(previous.x), static_cast<float>(previous.y),
+                               static_cast<float>(previous.z)};
     ImGui::ColorEdit3(FieldLabel(field).c_str(), color.data(), ImGuiColorEditFlags_Float);
     bool finished = ImGui::IsItemDeactivatedAfterEdit();
     const glm::dvec3 edited(color[0], color[1], color[2]);

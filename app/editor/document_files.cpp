@@ -291,10 +291,16 @@ core::Result DocumentFiles::SetField(const std::string& pointer, const std::stri
     }
   }
   if (field == nullptr) return Fail("not set: " + pointer + ": no such preset field");
-  nlohmann::json json = nlohmann::json::parse(value, nullptr, false);
+  // No field takes more than one level of brackets: deeper text is not parsed (a hostile script's
+  // nesting never reaches the parser) and reads as a string, which every field refuses.
+  const auto brackets = std::count_if(value.begin(), value.end(), [](char c) { return c == '[' || c == '{'; });
+  nlohmann::json json = brackets <= 1 ? nlohmann::json::parse(value, nullptr, false) : nlohmann::json(value);
   if (json.is_discarded()) json = value;  // a bare word is a string, as --set takes it
   const auto wrong = [&](const std::string& expected) {
-    return Fail("not set: " + pointer + ": expected " + expected + ", got " + value);
+    // The value as a JSON string (escaped, valid UTF-8), at most 60 bytes of it.
+    const std::string shown = nlohmann::json(value.substr(0, 60) + (value.size() > 60 ? "..." : ""))
+                                  .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return Fail("not set: " + pointer + ": expected " + expected + ", got " + shown);
   };
   core::Scene scene = document_.scene();
   ui::FieldValue typed;

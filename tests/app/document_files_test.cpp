@@ -198,5 +198,39 @@ TEST(DocumentFiles, TheDialogStartsInThePresetsFolderAndListsFoldersFirst) {
   EXPECT_FALSE(files.OpenDialog("nope"));
 }
 
+// A script's `set` goes through ui::SetField as the inspector does: out of range is clamped with the
+// inspector's message; a wrong type, an unknown choice or deep nesting is an error naming the field, and
+// nothing changes; one channel of a vector; the name as a preset file gives it.
+TEST(DocumentFiles, SetClampsAsTheInspectorAndRefusesWrongTypesNamingTheField) {
+  Messages messages;
+  DocumentFiles files(messages.Sink());
+  ASSERT_TRUE(files.Open(kClear));
+  EXPECT_TRUE(files.SetField("/mie/g", "1.5", {}));
+  EXPECT_EQ(files.document().scene().atmosphere.mie.g, 0.999);
+  EXPECT_EQ(messages.lines.back(), "/mie/g: 1.5 is outside [-0.999, 0.999], set to 0.999");
+  EXPECT_EQ(files.document().History().size(), 2u);
+
+  const core::Scene before = files.document().scene();
+  for (const char* bad : {"high", "true", "[1, 2, 3]", "[[[[[[[[0.5]]]]]]]]"}) {
+    const core::Result result = files.SetField("/mie/g", bad, {});
+    ASSERT_FALSE(result) << bad;
+    EXPECT_NE(result.error().find("/mie/g: expected a number"), std::string::npos) << result.error();
+  }
+  const core::Result method = files.SetField("/render/method", "fast", {});
+  ASSERT_FALSE(method);
+  EXPECT_NE(method.error().find("expected one of raymarch, lut"), std::string::npos) << method.error();
+  EXPECT_FALSE(files.SetField("/mie/gg", "0.5", {}));
+  EXPECT_FALSE(files.SetField("/sun/irradiance/3", "1", {}));
+  EXPECT_EQ(files.document().scene(), before);
+
+  EXPECT_TRUE(files.SetField("/render/method", "raymarch", {}));
+  EXPECT_EQ(files.document().scene().render.method, core::Method::kRaymarch);
+  EXPECT_TRUE(files.SetField("/sun/irradiance/1", "2", {}));
+  EXPECT_EQ(files.document().scene().sun.irradiance.y, 2.0);
+  EXPECT_EQ(files.document().scene().sun.irradiance.x, before.sun.irradiance.x);
+  EXPECT_TRUE(files.SetField("/name", "Dawn", {}));
+  EXPECT_EQ(files.document().name(), "Dawn");
+}
+
 }  // namespace
 }  // namespace sky::app
