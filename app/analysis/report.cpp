@@ -1,6 +1,5 @@
 // Error statistics, Pareto front and tables of the report (app/analysis/report.h).
 #include "app/analysis/report.h"
-#include "renderer/core/scene_fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,8 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+
+#include "renderer/core/scene_fields.h"
 
 namespace sky::app {
 namespace {

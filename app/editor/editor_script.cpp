@@ -511,8 +511,10 @@ std::optional<std::string> EditorScript::RunView(const std::vector<std::string>&
   return std::nullopt;
 }
 
-// The checks (expect-*, mark): a failure says what was expected and what was found.
-std::optional<std::string> EditorScript::RunExpectation(const std::vector<std::string>& w, EditorActions& editor) {
+// The checks of the document (expect, expect-dirty, mark, the history, the time of day): a failure says
+// what was expected and what was found.
+std::optional<std::string> EditorScript::RunDocumentExpectation(const std::vector<std::string>& w,
+                                                                 EditorActions& editor) {
   const std::string& command = w[0];
   if (command == "expect-unsaved") {  // whether the unsaved-changes question waits for answer-unsaved
     if (editor.UnsavedQuestion() != (w[1] == "true")) {
@@ -551,6 +553,47 @@ std::optional<std::string> EditorScript::RunExpectation(const std::vector<std::s
     }
     return std::string();
   }
+  if (command == "expect-history") {  // the number of steps (the start included) and the current one
+    const std::size_t count = editor.document().History().size();
+    const std::size_t current = editor.document().HistoryIndex();
+    if (count != static_cast<std::size_t>(*DecimalInRange(w[1], 1, kMaxScriptFrames)) ||
+        current != static_cast<std::size_t>(*DecimalInRange(w[2], 0, kMaxScriptFrames))) {
+      return "expected " + w[1] + " history steps at step " + w[2] + ", got " + std::to_string(count) +
+             " at step " + std::to_string(current);
+    }
+    return std::string();
+  }
+  if (command == "expect-undo-label" || command == "expect-redo-label") {  // no text: nothing to undo/redo
+    const bool undo = command == "expect-undo-label";
+    const ui::Document& document = editor.document();
+    const std::string actual = undo ? (document.CanUndo() ? document.UndoLabel() : std::string())
+                                    : (document.CanRedo() ? document.RedoLabel() : std::string());
+    const std::string expected = Join(w, 1);
+    if (actual != expected) {
+      const bool any = undo ? document.CanUndo() : document.CanRedo();
+      return std::string("expected the ") + (undo ? "undo" : "redo") + " label " + Quoted(expected) +
+             ", got " + (any ? Quoted(actual) : std::string("nothing"));
+    }
+    return std::string();
+  }
+  if (command == "expect-time-of-day") {  // within half a minute
+    const double expected = *NumberInRange(w[1], 0.0, 24.0);
+    const double actual = core::TimeOfDay(editor.document().scene().sun);
+    const double difference = std::abs(std::remainder(actual - expected, 24.0));
+    if (difference > 0.5 / 60.0) {
+      return "expected time of day " + w[1] + " h, got " +
+             core::FormatNumber(std::round(actual * 1e4) / 1e4) + " h";
+    }
+    return std::string();
+  }
+  return std::nullopt;
+}
+
+// The checks of what shows: the dialog, the hint, the exposure, the browser, the inspector, snapshots, the
+// clipboard.
+std::optional<std::string> EditorScript::RunViewExpectation(const std::vector<std::string>& w,
+                                                             EditorActions& editor) {
+  const std::string& command = w[0];
   if (command == "expect-dialog-file") {  // the open dialog's file name (no folder), and no listing error
     const ui::FileDialogState& dialog = editor.dialog();
     if (dialog.mode == ui::FileDialogMode::kClosed) return "no file dialog is open";
@@ -610,39 +653,6 @@ std::optional<std::string> EditorScript::RunExpectation(const std::vector<std::s
       return "expected the clipboard's " + w[1] + " = " + expected.dump() + ", got " + actual.dump();
     return std::string();
   }
-  if (command == "expect-history") {  // the number of steps (the start included) and the current one
-    const std::size_t count = editor.document().History().size();
-    const std::size_t current = editor.document().HistoryIndex();
-    if (count != static_cast<std::size_t>(*DecimalInRange(w[1], 1, kMaxScriptFrames)) ||
-        current != static_cast<std::size_t>(*DecimalInRange(w[2], 0, kMaxScriptFrames))) {
-      return "expected " + w[1] + " history steps at step " + w[2] + ", got " + std::to_string(count) +
-             " at step " + std::to_string(current);
-    }
-    return std::string();
-  }
-  if (command == "expect-undo-label" || command == "expect-redo-label") {  // no text: nothing to undo/redo
-    const bool undo = command == "expect-undo-label";
-    const ui::Document& document = editor.document();
-    const std::string actual = undo ? (document.CanUndo() ? document.UndoLabel() : std::string())
-                                    : (document.CanRedo() ? document.RedoLabel() : std::string());
-    const std::string expected = Join(w, 1);
-    if (actual != expected) {
-      const bool any = undo ? document.CanUndo() : document.CanRedo();
-      return std::string("expected the ") + (undo ? "undo" : "redo") + " label " + Quoted(expected) +
-             ", got " + (any ? Quoted(actual) : std::string("nothing"));
-    }
-    return std::string();
-  }
-  if (command == "expect-time-of-day") {  // within half a minute
-    const double expected = *NumberInRange(w[1], 0.0, 24.0);
-    const double actual = core::TimeOfDay(editor.document().scene().sun);
-    const double difference = std::abs(std::remainder(actual - expected, 24.0));
-    if (difference > 0.5 / 60.0) {
-      return "expected time of day " + w[1] + " h, got " +
-             core::FormatNumber(std::round(actual * 1e4) / 1e4) + " h";
-    }
-    return std::string();
-  }
   return std::nullopt;
 }
 
@@ -651,7 +661,7 @@ std::string EditorScript::Run(const Line& line, EditorActions& editor) {
   if (std::string error = CheckScriptCommand(line.words); !error.empty()) return error;
   const std::vector<std::string>& w = line.words;
   for (const auto run : {&EditorScript::RunAction, &EditorScript::RunCapture, &EditorScript::RunView,
-                         &EditorScript::RunExpectation}) {
+                         &EditorScript::RunDocumentExpectation, &EditorScript::RunViewExpectation}) {
     if (std::optional<std::string> result = (this->*run)(w, editor)) return *result;
   }
   if (w[0] == "expect-fail") {  // expect-fail COMMAND ARGS...: the command must fail, state unchanged

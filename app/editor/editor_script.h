@@ -122,7 +122,8 @@ class EditorScript {
   std::optional<std::string> RunAction(const std::vector<std::string>& w, EditorActions& editor);
   std::optional<std::string> RunCapture(const std::vector<std::string>& w, EditorActions& editor);
   std::optional<std::string> RunView(const std::vector<std::string>& w, EditorActions& editor);
-  std::optional<std::string> RunExpectation(const std::vector<std::string>& w, EditorActions& editor);
+  std::optional<std::string> RunDocumentExpectation(const std::vector<std::string>& w, EditorActions& editor);
+  std::optional<std::string> RunViewExpectation(const std::vector<std::string>& w, EditorActions& editor);
 
   std::string name_;
   std::vector<Line> lines_;
