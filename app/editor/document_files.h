@@ -45,7 +45,7 @@ class DocumentFiles {
   static bool Handles(ui::IntentType type);
   // Carries out one of them. New, open and quit ask the unsaved-changes question when the document is
   // dirty (the action then waits for an answer intent); the result is the action's, or success while
-  // it waits.
+  // it waits. An answer intent when no question waits is an error.
   core::Result Handle(const ui::Intent& intent);
 
   // The actions themselves, unguarded: Open is start-up's and the guard's continuation.
