@@ -43,15 +43,19 @@ add_library(sky::sweep ALIAS sky_sweep)
 target_include_directories(sky_sweep PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_sweep PUBLIC sky::presets)
 
-# sky::editor_script — the editor's script parser and settings store, without a window (tests, fuzz targets).
-add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp editor/section_clipboard.cpp
+# sky::editor_script — the editor's parts without a window (tests, fuzz targets): the script parser, the settings
+# store, the document and its files (the unsaved-changes question, Save As, recent files), the clipboard, thumbnails.
+add_library(sky_editor_script editor/editor_script.cpp editor/config_store.cpp editor/document_files.cpp
+                              editor/section_clipboard.cpp
                               editor/thumbnail_cache.cpp)
 add_library(sky::editor_script ALIAS sky_editor_script)
 target_include_directories(sky_editor_script PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor_script PUBLIC sky::presets sky::ui sky::sweep PRIVATE nlohmann_json::nlohmann_json)
 
-# sky::editor — the interactive editor: the GLFW window, the main loop, input, captures and exports.
-add_library(sky_editor editor/editor.cpp editor/pipeline_export.cpp)
+# sky::editor — the interactive editor: the window and ImGui (editor_window), the viewport (viewport), the
+# Accuracy panel's run (accuracy_run), the main loop, input, captures and exports (editor).
+add_library(sky_editor editor/accuracy_run.cpp editor/editor.cpp editor/editor_window.cpp editor/pipeline_export.cpp
+                       editor/viewport.cpp)
 add_library(sky::editor ALIAS sky_editor)
 target_include_directories(sky_editor PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sky_editor PUBLIC sky::renderer

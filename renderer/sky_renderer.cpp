@@ -14,6 +14,7 @@
 
 #include "renderer/core/exposure.h"
 #include "renderer/core/geometry.h"
+#include "renderer/core/scene_fields.h"
 #include "renderer/core/sky_regions.h"
 #include "renderer/core/sun_disk.h"
 #include "renderer/gl/embedded_shaders.h"
@@ -325,7 +326,7 @@ const char* ProjectionName(Projection projection) {
   return projection == Projection::kEquirect ? "equirect" : "perspective";
 }
 
-const char* MethodName(core::Method method) { return method == core::Method::kLut ? "lut" : "raymarch"; }
+const char* MethodName(core::Method method) { return core::MethodText(method).data(); }
 
 SkyRenderer::SkyRenderer()
     : programs_([](std::string_view path) {

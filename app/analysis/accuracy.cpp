@@ -14,6 +14,7 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/path_tracer.h"
 #include "renderer/core/reference_integrator.h"
+#include "renderer/core/scene_fields.h"
 #include "renderer/core/sun_disk.h"
 #include "renderer/expected_radiance.h"
 #include "renderer/sky_params.h"
@@ -66,7 +67,8 @@ std::vector<AccuracyConfiguration> RaymarchSweep(const std::vector<int>& view_sa
   std::vector<AccuracyConfiguration> configurations;
   for (const int view : view_samples) {
     for (const int light : light_samples) {
-      configurations.push_back({"raymarch", view, light, "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
+      configurations.push_back({core::Method::kRaymarch, view, light,
+                                "raymarch " + std::to_string(view) + "x" + std::to_string(light)});
     }
   }
   return configurations;
@@ -76,15 +78,28 @@ std::vector<AccuracyConfiguration> LutSweep(const std::vector<int>& view_samples
   std::vector<AccuracyConfiguration> configurations;
   const int default_samples = core::RenderSettings{}.view_samples;
   for (const int view : view_samples) {
-    configurations.push_back({"lut", view, 0, "lut " + std::to_string(view), 1.0});
+    configurations.push_back({core::Method::kLut, view, 0, "lut " + std::to_string(view), 1.0});
   }
   for (const double scale : lut_scales) {
     if (scale == 1.0) continue;
     std::ostringstream label;
     label << "lut " << default_samples << " (LUTs x" << scale << ")";
-    configurations.push_back({"lut", default_samples, 0, label.str(), scale});
+    configurations.push_back({core::Method::kLut, default_samples, 0, label.str(), scale});
   }
   return configurations;
+}
+
+std::vector<AccuracyConfiguration> PanelSweep(const core::Scene& scene) {
+  std::vector<AccuracyConfiguration> sweep = RaymarchSweep({8, 16, 32, 64}, {0, 4, 8, 16});
+  const std::vector<AccuracyConfiguration> lut = LutSweep({4, 8, 16, 32, 64}, {0.5, 2.0});
+  sweep.insert(sweep.end(), lut.begin(), lut.end());
+  const core::Method method = scene.render.method;
+  const std::string label = std::string(core::MethodText(method)) + " " +
+                            std::to_string(scene.render.view_samples) + "x" +
+                            std::to_string(scene.render.light_samples) + " (current)";
+  sweep.push_back({method, scene.render.view_samples, scene.render.light_samples, label,
+                   method == core::Method::kLut ? scene.render.lut_scale : 1.0});
+  return sweep;
 }
 
 AccuracyMeasurement::AccuracyMeasurement(const core::Scene& scene, std::vector<AccuracyConfiguration> configurations,
@@ -195,7 +210,7 @@ void AccuracyMeasurement::ReferenceSlice() {
 // the probes with their reference.
 ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const AccuracyConfiguration& configuration) const {
   core::Scene configured = scene_;
-  configured.render.method = configuration.method == "lut" ? core::Method::kLut : core::Method::kRaymarch;
+  configured.render.method = configuration.method;
   configured.render.view_samples = configuration.view_samples;
   configured.render.light_samples = configuration.light_samples;
   configured.render.lut_scale = configuration.lut_scale;  // absolute: the sweep's, not x the scene's
@@ -225,7 +240,7 @@ ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const Accu
   row.view_samples = configuration.view_samples;
   row.light_samples = configuration.light_samples;
   row.lut_scale = configuration.lut_scale;
-  if (configuration.method == "lut") {
+  if (configuration.method == core::Method::kLut) {
     const render::LutSizes sizes = render::LutSizes{}.Scaled(configuration.lut_scale);
     std::ostringstream settings;
     settings << "transmittance " << sizes.transmittance_width << "x" << sizes.transmittance_height << "; multiple scattering "
@@ -276,14 +291,14 @@ PlotImage ErrorTimePlot(const std::vector<ReportRow>& rows, const std::string& t
   spec.width = width;
   spec.height = height;
   int index = 0;
-  for (const std::string method : {"raymarch", "lut"}) {
+  for (const core::Method method : {core::Method::kRaymarch, core::Method::kLut}) {
     PlotSeries series;
     for (const ReportRow& row : rows) {
       if (row.method == method) series.points.emplace_back(row.frame_ms * 1e-3, RankError(row));
     }
     if (series.points.empty()) continue;
     std::sort(series.points.begin(), series.points.end());
-    series.name = method;
+    series.name = core::MethodText(method);
     series.color = DefaultColor(index++);
     series.connect = false;
     spec.series.push_back(series);

@@ -112,7 +112,7 @@ TEST(AccuracySweeps, RaymarchHasEveryPairOnce) {
   std::set<std::pair<int, int>> pairs;
   std::set<std::string> labels;
   for (const AccuracyConfiguration& configuration : sweep) {
-    EXPECT_EQ(configuration.method, "raymarch");
+    EXPECT_EQ(configuration.method, core::Method::kRaymarch);
     EXPECT_EQ(configuration.lut_scale, 1.0);
     pairs.insert({configuration.view_samples, configuration.light_samples});
     labels.insert(configuration.label);
@@ -132,7 +132,7 @@ TEST(AccuracySweeps, LutSamplesAtDefaultSizesThenScalesAtDefaultSamples) {
   ASSERT_EQ(sweep.size(), 4u);
   std::set<std::string> labels;
   for (const AccuracyConfiguration& configuration : sweep) {
-    EXPECT_EQ(configuration.method, "lut");
+    EXPECT_EQ(configuration.method, core::Method::kLut);
     EXPECT_EQ(configuration.light_samples, 0);
     labels.insert(configuration.label);
   }
@@ -175,7 +175,7 @@ TEST(AccuracyMeasurement, TheReferenceFollowsTheMultipleScatteringOption) {
 
 TEST(AccuracyPlot, PixelsMatchTheReportedSize) {
   ReportRow row;
-  row.method = "raymarch";
+  row.method = core::Method::kRaymarch;
   row.label = "raymarch 4x0";
   row.frame_ms = 2.0;
   row.error.rmse = 0.03;
@@ -185,6 +185,33 @@ TEST(AccuracyPlot, PixelsMatchTheReportedSize) {
     EXPECT_EQ(plot.height, height);
     EXPECT_EQ(plot.rgba.size(), static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   }
+}
+
+// The Accuracy panel's sweep ends with the scene's own settings, so the panel can mark and apply them; a LUT
+// scale only where the method has LUTs; every label unique.
+TEST(AccuracySweeps, ThePanelsSweepEndsWithTheScenesOwnSettings) {
+  core::Scene scene;
+  scene.render.method = core::Method::kRaymarch;
+  scene.render.view_samples = 24;
+  scene.render.light_samples = 6;
+  scene.render.lut_scale = 2.0;
+  const std::vector<AccuracyConfiguration> raymarch = PanelSweep(scene);
+  ASSERT_FALSE(raymarch.empty());
+  const AccuracyConfiguration& current = raymarch.back();
+  EXPECT_EQ(current.method, core::Method::kRaymarch);
+  EXPECT_EQ(current.view_samples, 24);
+  EXPECT_EQ(current.light_samples, 6);
+  EXPECT_EQ(current.lut_scale, 1.0);  // the raymarch has no LUTs to scale
+  EXPECT_EQ(current.label, "raymarch 24x6 (current)");
+  std::set<std::string> labels;
+  for (const AccuracyConfiguration& configuration : raymarch) labels.insert(configuration.label);
+  EXPECT_EQ(labels.size(), raymarch.size());
+
+  scene.render.method = core::Method::kLut;
+  const AccuracyConfiguration lut = PanelSweep(scene).back();
+  EXPECT_EQ(lut.method, core::Method::kLut);
+  EXPECT_EQ(lut.lut_scale, 2.0);
+  EXPECT_EQ(lut.label, "lut 24x6 (current)");
 }
 
 }  // namespace
