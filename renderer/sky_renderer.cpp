@@ -366,6 +366,62 @@ glm::ivec2 AtlasCells(int depth) {
   return {columns, depth / columns};
 }
 
+// llvmpipe (Mesa's software rasterizer, this project's reference machine) shades each 64 x 64 tile of a
+// target on one thread: a LUT that fits in one tile (the multiple-scattering LUT's 32 x 32, the sky
+// irradiance LUT's 64 x 16 and its ground row) was drawn by one thread while the others waited (measured
+// with LP_NUM_THREADS 1 and 2: the same time, docs/performance.md). Those two are drawn as kLutBlocks blocks of
+// their rows (of their columns when fewer rows are drawn than blocks), each in its own tile of an atlas,
+// then copied into the texture: the same texels with the same values.
+constexpr int kTileTexels = 64;
+constexpr int kLutBlocks = 4;
+
+// A block of a 2D LUT's texels, [x, x + width) x [y, y + height), drawn at (atlas_x, 0) of its atlas.
+struct LutBlock {
+  int x;
+  int y;
+  int width;
+  int height;
+  int atlas_x;
+};
+
+int TileStride(int width) { return kTileTexels * ((width + kTileTexels - 1) / kTileTexels); }
+
+// The blocks of a `width`-texel-wide LUT's rows [0, rows).
+std::vector<LutBlock> LutBlocks(int width, int rows) {
+  std::vector<LutBlock> blocks;
+  if (rows >= kLutBlocks) {
+    const int step = (rows + kLutBlocks - 1) / kLutBlocks;
+    for (int y = 0; y < rows; y += step) {
+      blocks.push_back({0, y, width, std::min(step, rows - y), static_cast<int>(blocks.size()) * TileStride(width)});
+    }
+  } else {
+    const int step = (width + kLutBlocks - 1) / kLutBlocks;
+    for (int x = 0; x < width; x += step) {
+      blocks.push_back({x, 0, std::min(step, width - x), rows, static_cast<int>(blocks.size()) * TileStride(step)});
+    }
+  }
+  return blocks;
+}
+
+// The atlas that holds every layout of LutBlocks for a width x height LUT.
+glm::ivec2 LutBlockAtlas(int width, int height) {
+  return {kLutBlocks * TileStride(width), std::max((height + kLutBlocks - 1) / kLutBlocks, std::min(height, kLutBlocks - 1))};
+}
+
+bool DrawnInBlocks(std::string_view pass) { return pass == kMultipleScatteringPass || pass == kSkyIrradiancePass; }
+
+// Copies the blocks from the target's atlas (its framebuffer, bound) into its 2D textures.
+void CopyLutBlocks(GLuint framebuffer, const std::vector<gl::Texture>& textures, const std::vector<LutBlock>& blocks) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  for (std::size_t output = 0; output < textures.size(); ++output) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(output));
+    glBindTexture(GL_TEXTURE_2D, textures[output].id());
+    for (const LutBlock& b : blocks) glCopyTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.atlas_x, 0, b.width, b.height);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+}
+
 // Each LUT's texels (width, height, depth) in the pass table's order.
 std::array<glm::ivec3, 5> LutExtents(const LutSizes& sizes) {
   return {glm::ivec3(sizes.transmittance_width, sizes.transmittance_height, 1),
@@ -386,7 +442,13 @@ void SkyRenderer::EnsureLutTargets() {
     for (std::size_t output = 0; output < pass.writes.size(); ++output) {
       const glm::ivec3 e = extents[k];
       const std::string& label = pass.writes[output];
-      if (e.z == 1) {
+      if (e.z == 1 && DrawnInBlocks(pass.name)) {
+        lut.blocks = true;
+        lut.textures.push_back(gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F));
+        const glm::ivec2 atlas = LutBlockAtlas(e.x, e.y);
+        lut.atlas.push_back(gl::Texture::Create2D(label + " blocks", atlas.x, atlas.y, gl::TextureFormat::kRGBA32F));
+        lut.framebuffer.AttachColor(static_cast<int>(output), lut.atlas.back());
+      } else if (e.z == 1) {
         lut.textures.push_back(gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F));
         lut.framebuffer.AttachColor(static_cast<int>(output), lut.textures.back());
       } else {
@@ -456,9 +518,20 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
   const glm::ivec2 cells = depth == 1 ? glm::ivec2(1) : AtlasCells(depth);
   program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
                   static_cast<float>(depth), static_cast<float>(cells.x));
-  glViewport(0, 0, width * cells.x, rows > 0 && depth == 1 ? std::min(rows, height) : height * cells.y);
   target.framebuffer.Bind();
-  gl::DrawFullscreenTriangle(empty_);
+  if (target.blocks) {
+    // One draw a block, each in its own tile (LutBlocks), its fragments offset to their texels.
+    const std::vector<LutBlock> blocks = LutBlocks(width, rows > 0 ? std::min(rows, height) : height);
+    for (const LutBlock& b : blocks) {
+      glViewport(b.atlas_x, 0, b.width, b.height);
+      program.SetVec4("lut_texel_offset", static_cast<float>(b.x - b.atlas_x), static_cast<float>(b.y), 0.0f, 0.0f);
+      gl::DrawFullscreenTriangle(empty_);
+    }
+    CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
+  } else {
+    glViewport(0, 0, width * cells.x, rows > 0 && depth == 1 ? std::min(rows, height) : height * cells.y);
+    gl::DrawFullscreenTriangle(empty_);
+  }
   if (depth > 1) {
     // A 3D LUT: every slice in one draw into the atlas, then each slice copied into the 3D texture. Drawn
     // one slice a draw (one layer attached each), each 32 x 32 slice was a scene of its own for llvmpipe,
@@ -608,11 +681,14 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
 
 void SkyRenderer::ClearLut(LutTarget& lut) {
   // The framebuffer's attachments: a 2D LUT's textures, a 3D LUT's atlas (its volume is only ever read
-  // after a draw has filled the atlas and copied it).
+  // after a draw has filled the atlas and copied it), the atlas of a 2D LUT drawn in blocks (then copied).
   lut.framebuffer.Bind();
   const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (std::size_t output = 0; output < lut.textures.size(); ++output) {
     glClearBufferfv(GL_COLOR, static_cast<GLint>(output), zero);
+  }
+  if (lut.blocks && !lut.textures.empty()) {
+    CopyLutBlocks(lut.framebuffer.id(), lut.textures, LutBlocks(lut.textures[0].width(), lut.textures[0].height()));
   }
   gl::Framebuffer::BindDefault();
 }

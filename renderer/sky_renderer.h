@@ -251,6 +251,7 @@ class SkyRenderer {
   struct LutTarget {
     std::vector<gl::Texture> textures;
     std::vector<gl::Texture> atlas;
+    bool blocks = false;  // a 2D LUT drawn in blocks of its rows, a tile of the atlas each (DrawLutPass)
     gl::Framebuffer framebuffer;
     std::optional<LutKey> built_for;
   };

@@ -12,6 +12,9 @@ uniform sampler3D aerial_shaft_loss;        // rgb: single scattering camera -> 
 // Writer passes: the size (texels: x, y, z) of the LUT they fill; a 3D one is drawn as an atlas of its
 // slices, lut_size.w slices a row (renderer/sky_renderer.cpp, DrawLutPass).
 uniform vec4 lut_size;
+// A 2D LUT drawn in blocks, each in its own tile of an atlas (the multiple-scattering and sky irradiance
+// LUTs, DrawLutPass): the offset (texels, xy) from a fragment's window position to the texel it fills.
+uniform vec4 lut_texel_offset;
 
 // The unit-range value a writer pass's texel holds, the inverse of TextureCoordFromUnitRange
 // (atmosphere_common.glsl): texel centre i of n -> i / (n - 1).

@@ -11,7 +11,7 @@ const int kSteps = 20;             // segments per direction
 const float kMaxTransfer = 0.99;
 
 void main() {
-  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy);
+  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy + lut_texel_offset.xy, lut_size.xy);
   float mu_s = 2.0 * unit.x - 1.0;
   float h = unit.y * planet.y;
   float ground = planet.x;

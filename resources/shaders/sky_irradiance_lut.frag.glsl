@@ -15,7 +15,7 @@ const int kIrradianceSegments = 16;  // view-march segments per direction
 const int kMaxPieces = 8;  // 1 + the 7 candidate edges
 
 void main() {
-  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy);
+  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy + lut_texel_offset.xy, lut_size.xy);
   float mu_s = 2.0 * unit.x - 1.0;
   float h = min(planet.y, kSkyIrradianceTopKm) * unit.y * unit.y;
   float r = planet.x + h;
