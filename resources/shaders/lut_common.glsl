@@ -16,6 +16,18 @@ uniform vec4 lut_size;
 // LUTs, DrawLutPass): the offset (texels, xy) from a fragment's window position to the texel it fills.
 uniform vec4 lut_texel_offset;
 
+// How far (radians) the sun can sink below 90 degrees of zenith angle at a point and still light air that a
+// writer pass's rays from there meet, for `hops` chords: air at radius r is lit while the sun's zenith
+// angle there is below 90 deg + acos(R / r) <= 90 deg + A, A = acos(R / (R + top)), and a ray from a point of
+// the atmosphere leaves it within 2A of arc (a ray that rises from a surface within A). The sky irradiance
+// pass's single scattering is exactly 0 beyond 2A, the multiple-scattering LUT's second order beyond 3A
+// (docs/conventions.md, "Light on the ground"); the passes skip those texels.
+float ShadowReach(float hops) {
+  float top = planet.y;
+  float radius = planet.x;
+  return hops * atan(sqrt(top * (2.0 * radius + top)), radius);
+}
+
 // The unit-range value a writer pass's texel holds, the inverse of TextureCoordFromUnitRange
 // (atmosphere_common.glsl): texel centre i of n -> i / (n - 1).
 vec2 UnitRangeOfTexel(vec2 frag, vec2 n) { return floor(frag) / max(n - 1.0, vec2(1.0)); }

@@ -19,6 +19,12 @@ void main() {
   float r = ground + h;
   vec3 sun = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), mu_s, 0.0);
   const float kIsotropicPhase = 1.0 / (4.0 * kPi);
+  // Every air and ground these rays meet is in the planet's shadow, and the ground's sky light is 0 there
+  // (the sky irradiance pass's own bound, 2 chords from the ground): L_2 = 0.
+  if (acos(clamp(mu_s, -1.0, 1.0)) > 0.5 * kPi + ShadowReach(3.0)) {
+    frag_color = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
 
   vec3 light_sum = vec3(0.0);
   vec3 transfer_sum = vec3(0.0);

@@ -24,6 +24,13 @@ void main() {
   vec3 e1 = sin_s > 1e-6 ? vec3(-mu_s, sin_s, 0.0) : vec3(1.0, 0.0, 0.0);
   vec3 e2 = vec3(0.0, 0.0, 1.0);
   MarchOrigin origin = MarchOrigin(vec3(0.0, r, 0.0), r, h, sun);
+  // All the air the upper hemisphere sees is in the planet's shadow (ShadowReach): no single scattering.
+  // The higher orders left out there (through the multiple-scattering LUT) were at most 9e-11 of the sun's
+  // irradiance, 5e-10 of the noon value, on the default Earth (docs/conventions.md, "Light on the ground").
+  if (acos(clamp(mu_s, -1.0, 1.0)) > 0.5 * kPi + ShadowReach(2.0)) {
+    frag_color = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
 
   // The pieces of gamma: the visible range [first, last], the Mie peak's edges, and the kink of psi_max.
   float theta_s = acos(clamp(mu_s, -1.0, 1.0));
