@@ -60,9 +60,11 @@ const std::vector<PassSpec>& PassTable() {
       {kTransmittancePass, "transmittance_lut.frag.glsl", "transmittance_lut.frag.glsl", {}, {"transmittance_lut"},
        RunsWhen::kAtmosphereChanges, {"TRANSMITTANCE_LUT", "MULTIPLE_SCATTERING", "TERRAIN_SHAFTS"}},
       // Reads the sky irradiance LUT of the round before (zero in the first): the ground's light from the sky.
+      // Its rounds' variant (GROUND_UPDATE) reads the full pass's parts of the sum from its other outputs.
       {kMultipleScatteringPass, "multiple_scattering_lut.frag.glsl", nullptr,
-       {"transmittance_lut", "sky_irradiance_lut"}, {"multiple_scattering_lut"}, RunsWhen::kAtmosphereChanges,
-       {"MULTIPLE_SCATTERING", "TERRAIN_SHAFTS"}},
+       {"transmittance_lut", "sky_irradiance_lut", "multiple_scattering_sun", "multiple_scattering_transfer"},
+       {"multiple_scattering_lut", "multiple_scattering_sun", "multiple_scattering_transfer"},
+       RunsWhen::kAtmosphereChanges, {"MULTIPLE_SCATTERING", "TERRAIN_SHAFTS"}},
       // Both methods (the raymarch's has no higher orders).
       {kSkyIrradiancePass, "sky_irradiance_lut.frag.glsl", "sky_irradiance_lut.frag.glsl",
        {"transmittance_lut", "multiple_scattering_lut"}, {"sky_irradiance_lut"}, RunsWhen::kAtmosphereChanges,
@@ -101,10 +103,11 @@ const std::vector<PassSpec>& PassTable() {
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, the terrain's
 // distance, the terrain's shadow map and the antialias pass's copy of the HDR image.
 // clang-format off
-constexpr std::array<const char*, 11> kSamplerUnits = {
+constexpr std::array<const char*, 13> kSamplerUnits = {
     "hdr_image",          "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter",   "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
-    "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered"};
+    "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered",          "multiple_scattering_sun",
+    "multiple_scattering_transfer"};
 // clang-format on
 
 // The table's LUT rows, in order (UpdateLuts' k): after the shadow map's.
@@ -652,9 +655,16 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     rebuilt[k] = needed[k] && stale;
     if (rebuilt[k]) programs[k] = &programs_.Get(LutPassKey(pass.fragment, key.defines));
   }
-  EnsureLutTargets();
   constexpr std::size_t kMs = 1;
   constexpr std::size_t kIrradiance = 2;
+  // The interreflection's rounds of the multiple-scattering LUT: its ground's sky light alone (GROUND_UPDATE).
+  const gl::Program* ground_update = nullptr;
+  if (programs[kMs] != nullptr && programs[kIrradiance] != nullptr && overrides_.ground_bounce_rounds > 0) {
+    gl::Defines update_defines = keys[kMs].defines;
+    update_defines["GROUND_UPDATE"] = "";
+    ground_update = &programs_.Get(LutPassKey(LutPass(kMs).fragment, update_defines));
+  }
+  EnsureLutTargets();
   const auto draw = [&](std::size_t k, int rows = 0) {
     DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows);
   };
@@ -667,11 +677,12 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     if (k == kMs && programs[kIrradiance] != nullptr) ClearLut(luts_[kIrradiance]);
     // Ground-air interreflection (docs/conventions.md, "Light on the ground"): each round builds the sky
     // irradiance on the ground, the first row (altitude 0: all the multiple-scattering pass reads), then
-    // the multiple-scattering LUT again with its ground lit by it; the last irradiance pass fills every row.
-    if (k == kIrradiance && programs[kMs] != nullptr) {
+    // the multiple-scattering LUT again with its ground lit by it (only the ground's sky light summed anew:
+    // the rest of the sum is the full pass's); the last irradiance pass fills every row.
+    if (k == kIrradiance && ground_update != nullptr) {
       for (int round = 0; round < overrides_.ground_bounce_rounds; ++round) {
         draw(kIrradiance, 1);
-        draw(kMs);
+        DrawLutPass(*ground_update, LutPass(kMs).name, luts_[kMs], extents[kMs].x, extents[kMs].y, 1);
       }
     }
     draw(k);
