@@ -5,12 +5,26 @@
 // MULTIPLE_SCATTERING), weighted by cos(zenith). The directions are those of the CPU table
 // (renderer/core/sky_irradiance.cpp): a frame around the sun (angle gamma from it, azimuth psi about it),
 // so the Mie peak is one smooth variable, pieces of gamma that end where the visible part of a circle around
-// the sun changes form, Gauss–Legendre points on each (4 here, 8 in the CPU table), crowded at the kinks.
+// the sun changes form, Gauss–Legendre points on each (here 4 x 4, 3 x 3 and 2 x 2 on the pieces nearest the
+// sun; 8 x 8 in the CPU table), crowded at the kinks.
 out vec4 frag_color;
 
-const int kRulePoints = 4;
-const float kRuleX[4] = float[4](-0.8611363116, -0.3399810436, 0.3399810436, 0.8611363116);
-const float kRuleW[4] = float[4](0.3478548451, 0.6521451549, 0.6521451549, 0.3478548451);
+// Gauss–Legendre rules on [-1, 1], 2, 3 and 4 points: nodes and weights of rule n at [RuleStart(n), + n).
+const float kRuleX[9] = float[9](-0.5773502692, 0.5773502692, -0.7745966692, 0.0, 0.7745966692, -0.8611363116,
+                                 -0.3399810436, 0.3399810436, 0.8611363116);
+const float kRuleW[9] = float[9](1.0, 1.0, 0.5555555556, 0.8888888889, 0.5555555556, 0.3478548451, 0.6521451549,
+                                 0.6521451549, 0.3478548451);
+int RuleStart(int n) { return n == 2 ? 0 : (n == 3 ? 2 : 5); }
+// Points per piece of gamma and over psi: 2 x 2 on the pieces that end within kSmallPieceEnd of the sun (the
+// Mie peak's two smallest, [0, 0.02] and [0.02, 0.08] rad), 3 x 3 on the next ([0.08, 0.25]), 4 x 4 on the
+// wider ones. Over so small a circle the sky's radiance times cos(zenith) is smooth in gamma and psi; the far
+// pieces hold the horizon, where it is not. Measured against the CPU table's nodes
+// (tests/renderer/sky_irradiance_lut_test.cpp): the same median 0.348 % and max 1.448 % as 4 x 4 on every
+// piece, and mean errors within 0.005 % of it at Mie g 0.8, 0.95 and 0.99; 3 x 3 up to 0.7 rad gave 0.392 % /
+// 1.578 %, 3 points over psi on every piece 0.666 % / 2.094 %, 12 march segments 0.670 % / 2.153 %. From
+// 80-112 directions a texel to 49-81 (docs/performance.md).
+const float kSmallPieceEnd = 0.081;
+const float kMidPieceEnd = 0.26;
 const int kIrradianceSegments = 16;  // view-march segments per direction
 const int kMaxPieces = 8;  // 1 + the 7 candidate edges
 
@@ -65,7 +79,9 @@ void main() {
     // Points crowd at an end where psi_max has a square-root kink (the CPU table's IntegrateCrowded).
     bool crowd_a = (piece == 0 && first > 0.0) || a == kink_a || a == kink_b;
     bool crowd_b = (piece == count - 1 && last < kPi) || b == kink_a || b == kink_b;
-    for (int i = 0; i < kRulePoints; ++i) {
+    int points = b <= kSmallPieceEnd ? 2 : (b <= kMidPieceEnd ? 3 : 4);
+    int start = RuleStart(points);
+    for (int i = start; i < start + points; ++i) {
       float u = 0.5 * (kRuleX[i] + 1.0);
       float w = u;
       float dw = 1.0;
@@ -91,7 +107,7 @@ void main() {
         psi_max = acos(clamp(-cos_g * mu_s / (sin_g * e1_up), -1.0, 1.0));
       }
       vec3 circle = vec3(0.0);
-      for (int j = 0; j < kRulePoints; ++j) {
+      for (int j = start; j < start + points; ++j) {
         float psi = 0.5 * psi_max * (kRuleX[j] + 1.0);
         vec3 d = normalize(cos_g * sun + sin_g * (cos(psi) * e1 + sin(psi) * e2));
         float cos_theta = d.y;
