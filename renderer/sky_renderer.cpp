@@ -682,7 +682,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     if (k == kIrradiance && ground_update != nullptr) {
       for (int round = 0; round < overrides_.ground_bounce_rounds; ++round) {
         draw(kIrradiance, 1);
-        DrawLutPass(*ground_update, LutPass(kMs).name, luts_[kMs], extents[kMs].x, extents[kMs].y, 1);
+        DrawLutPass(overrides_.full_ground_rounds ? *programs[kMs] : *ground_update, LutPass(kMs).name, luts_[kMs],
+                    extents[kMs].x, extents[kMs].y, 1);
       }
     }
     draw(k);

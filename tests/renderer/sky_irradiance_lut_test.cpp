@@ -86,5 +86,66 @@ TEST_F(GlTest, SkyIrradiancePassRunsWhenTheGroundReflects) {
   EXPECT_EQ(count(kMultipleScatteringPass), 0);
 }
 
+// The interreflection's rounds update only the multiple-scattering LUT's ground term (GROUND_UPDATE: the
+// ground's transmittance from the transmittance LUT, the rest of the sum kept from the full pass); marching
+// the whole LUT again in each round (the full pass, its ground transmittance marched) gives the same LUTs but
+// for that transmittance. Checked where the ground's light matters most (Rayleigh x 4, albedo 0.9), against
+// how far the rounds move the LUTs at all (0 rounds).
+TEST_F(GlTest, GroundUpdateMatchesTheFullPass) {
+  core::Scene scene;
+  scene.terrain.enabled = false;
+  scene.atmosphere.rayleigh.scattering_per_km *= 4.0;
+  scene.atmosphere.planet.ground_albedo = core::Rgb(0.9);
+  struct Luts {
+    std::vector<float> ms;
+    std::vector<float> irradiance;
+  };
+  const auto build = [&](RendererOverrides overrides) {
+    SkyRenderer renderer;
+    renderer.set_overrides(overrides);
+    renderer.Render(scene, 8, 8, Projection::kPerspective);
+    int width = 0;
+    int height = 0;
+    Luts luts{renderer.ReadLut("multiple_scattering_lut", &width, &height), {}};
+    luts.irradiance = renderer.ReadLut("sky_irradiance_lut", &width, &height);
+    return luts;
+  };
+  RendererOverrides full;
+  full.full_ground_rounds = true;
+  RendererOverrides none;
+  none.ground_bounce_rounds = 0;
+  const Luts update = build({});
+  const Luts marched = build(full);
+  const Luts without = build(none);
+  // The largest relative difference from `marched` over the texels above 1e-6 of its largest (the night's are
+  // 0 or nearly), RGB.
+  const auto worst = [](const std::vector<float>& value, const std::vector<float>& expected) {
+    EXPECT_EQ(value.size(), expected.size());
+    EXPECT_FALSE(expected.empty());
+    if (value.size() != expected.size() || expected.empty()) return 1.0;
+    const float largest = *std::max_element(expected.begin(), expected.end());
+    double result = 0.0;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (i % 4 == 3 || !(expected[i] > 1e-6f * largest)) continue;
+      result = std::max(result, std::abs(static_cast<double>(value[i]) - expected[i]) / expected[i]);
+    }
+    return result;
+  };
+  const double ms = worst(update.ms, marched.ms);
+  const double irradiance = worst(update.irradiance, marched.irradiance);
+  const double ms_moved = worst(without.ms, marched.ms);
+  const double irradiance_moved = worst(without.irradiance, marched.irradiance);
+  std::printf("ground update vs full rounds: MS LUT max %.3f %%, irradiance LUT max %.3f %%; the rounds move them by "
+              "up to %.1f %% and %.1f %%\n",
+              100.0 * ms, 100.0 * irradiance, 100.0 * ms_moved, 100.0 * irradiance_moved);
+  // Measured: MS LUT 1.04 % (blue, rows above 60 km, where the full pass's 20 midpoint steps down to the
+  // ground overestimate the transmittance through the densest air; the update's transmittance LUT is the
+  // finer integral), irradiance LUT 0.075 %; the rounds move them by 99.9 % and 95.1 %.
+  EXPECT_LT(ms, 0.015);
+  EXPECT_LT(irradiance, 0.002);
+  EXPECT_GT(ms_moved, 0.5);
+  EXPECT_GT(irradiance_moved, 0.1);
+}
+
 }  // namespace
 }  // namespace sky::render
