@@ -10,7 +10,9 @@
 //   of the path tracer: as right as over a black ground (below), within the noise.
 // - black ground: median 3.58 %, p95 5.81 % (noise 2.61 %), lut 0.992: the air's own multiple scattering.
 // - thick and bright (Rayleigh x4, albedo 0.9): median 30.0 -> 3.63 %, p95 35.0 -> 5.24 % (noise 1.80 %), lut
-//   0.713 -> 0.971 (docs/limitations.md has the table over albedo and optical depth, with 32768 paths).
+//   0.713 -> 0.971 (docs/limitations.md has the table over albedo and optical depth, with 32768 paths); with
+//   the rounds as the LUT's ground update (GROUND_UPDATE) 3.64 % / 5.25 %, lut 0.971 (2026-12-15; the black
+//   ground reads 3.60 % / 5.80 %, which that change does not touch).
 #include <gtest/gtest.h>
 
 #include <algorithm>
