@@ -34,7 +34,8 @@ void main() {
   vec3 sun = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), mu_s, 0.0);
   const float kIsotropicPhase = 1.0 / (4.0 * kPi);
   // Every air and ground these rays meet is in the planet's shadow, and the ground's sky light is 0 there
-  // (the sky irradiance pass's own bound, 2 chords from the ground): L_2 = 0.
+  // (the sky irradiance pass's own bound, 2 chords from the ground): L_2 = 0, but for what the LUTs'
+  // bilinear filters carry across their bounds (at most 1e-10 of the sun's irradiance, docs/conventions.md).
   if (acos(clamp(mu_s, -1.0, 1.0)) > 0.5 * kPi + ShadowReach(3.0)) {
     frag_color = vec4(0.0, 0.0, 0.0, 1.0);
     frag_sun = vec4(0.0, 0.0, 0.0, 1.0);

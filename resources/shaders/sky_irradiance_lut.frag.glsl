@@ -17,14 +17,20 @@ const float kRuleW[9] = float[9](1.0, 1.0, 0.5555555556, 0.8888888889, 0.5555555
 int RuleStart(int n) { return n == 2 ? 0 : (n == 3 ? 2 : 5); }
 // Points per piece of gamma and over psi: 2 x 2 on the pieces that end within kSmallPieceEnd of the sun (the
 // Mie peak's two smallest, [0, 0.02] and [0.02, 0.08] rad), 3 x 3 on the next ([0.08, 0.25]), 4 x 4 on the
-// wider ones. Over so small a circle the sky's radiance times cos(zenith) is smooth in gamma and psi; the far
-// pieces hold the horizon, where it is not. Measured against the CPU table's nodes
-// (tests/renderer/sky_irradiance_lut_test.cpp): the same median 0.348 % and max 1.448 % as 4 x 4 on every
-// piece, and mean errors within 0.005 % of it at Mie g 0.8, 0.95 and 0.99; 3 x 3 up to 0.7 rad gave 0.392 % /
-// 1.578 %, 3 points over psi on every piece 0.666 % / 2.094 %, 12 march segments 0.670 % / 2.153 %. From
-// 80-112 directions a texel to 49-81 (docs/performance.md).
+// wider ones, and on any piece narrower than the Mie peak's width 1 - |g| over kPeakWidthsSmall (2 x 2) or
+// kPeakWidthsMid (3 x 3): at the default g 0.8 exactly the three pieces above, at g 0.95 only the first,
+// at g 0.999 (a peak 0.001 rad wide) none. Over so small a circle the sky's radiance times cos(zenith) is
+// smooth in gamma and psi while the phase function is; the far pieces hold the horizon, where it is not.
+// Measured against the CPU table's nodes (tests/renderer/sky_irradiance_lut_test.cpp): the same median
+// 0.348 % and max 1.448 % as 4 x 4 on every piece; 3 x 3 up to 0.7 rad gave 0.392 % / 1.578 %, 3 points over
+// psi on every piece 0.666 % / 2.094 %, 12 march segments 0.670 % / 2.153 %. From 80-112 directions a texel
+// to 49-81 at g 0.8 (docs/performance.md). (Without the peak's bound, the stability suite's g 0.999 case read
+// 0.0695 % RMSE with the raymarch at 128 x 32 against its documented 0.0284 %:
+// tests/cli/data/stability_documented.csv.)
 const float kSmallPieceEnd = 0.081;
 const float kMidPieceEnd = 0.26;
+const float kPeakWidthsSmall = 0.405;  // 0.081 at g 0.8
+const float kPeakWidthsMid = 1.3;      // 0.26 at g 0.8
 const int kIrradianceSegments = 16;  // view-march segments per direction
 const int kMaxPieces = 8;  // 1 + the 7 candidate edges
 
@@ -71,6 +77,13 @@ void main() {
   }
   edges[count] = last;
 
+#ifdef NO_MIE
+  float peak_width = 1.0;
+#else
+  float peak_width = 1.0 - abs(mie_extinction.w);
+#endif
+  float small_end = min(kSmallPieceEnd, kPeakWidthsSmall * peak_width);
+  float mid_end = min(kMidPieceEnd, kPeakWidthsMid * peak_width);
   float e1_up = e1.y;
   vec3 irradiance = vec3(0.0);
   for (int piece = 0; piece < count; ++piece) {
@@ -79,7 +92,7 @@ void main() {
     // Points crowd at an end where psi_max has a square-root kink (the CPU table's IntegrateCrowded).
     bool crowd_a = (piece == 0 && first > 0.0) || a == kink_a || a == kink_b;
     bool crowd_b = (piece == count - 1 && last < kPi) || b == kink_a || b == kink_b;
-    int points = b <= kSmallPieceEnd ? 2 : (b <= kMidPieceEnd ? 3 : 4);
+    int points = b <= small_end ? 2 : (b <= mid_end ? 3 : 4);
     int start = RuleStart(points);
     for (int i = start; i < start + points; ++i) {
       float u = 0.5 * (kRuleX[i] + 1.0);
