@@ -372,8 +372,8 @@ glm::ivec2 AtlasCells(int depth) {
 // llvmpipe (Mesa's software rasterizer, this project's reference machine) shades each 64 x 64 tile of a
 // target on one thread: a LUT that fits in one tile (the multiple-scattering LUT's 32 x 32, the sky
 // irradiance LUT's 64 x 16 and its ground row) was drawn by one thread while the others waited (measured
-// with LP_NUM_THREADS 1 and 2: the same time, docs/performance.md). Those two are drawn as kLutBlocks blocks of
-// their rows (of their columns when fewer rows are drawn than blocks), each in its own tile of an atlas,
+// with LP_NUM_THREADS 1 and 2: the same time, docs/performance.md). Those two are drawn as kLutBlocks blocks
+// of their rows (of their columns when fewer rows are drawn than blocks), each in its own tile of an atlas,
 // then copied into the texture: the same texels with the same values.
 constexpr int kTileTexels = 64;
 constexpr int kLutBlocks = 4;
@@ -395,12 +395,14 @@ std::vector<LutBlock> LutBlocks(int width, int rows) {
   if (rows >= kLutBlocks) {
     const int step = (rows + kLutBlocks - 1) / kLutBlocks;
     for (int y = 0; y < rows; y += step) {
-      blocks.push_back({0, y, width, std::min(step, rows - y), static_cast<int>(blocks.size()) * TileStride(width)});
+      blocks.push_back(
+          {0, y, width, std::min(step, rows - y), static_cast<int>(blocks.size()) * TileStride(width)});
     }
   } else {
     const int step = (width + kLutBlocks - 1) / kLutBlocks;
     for (int x = 0; x < width; x += step) {
-      blocks.push_back({x, 0, std::min(step, width - x), rows, static_cast<int>(blocks.size()) * TileStride(step)});
+      blocks.push_back(
+          {x, 0, std::min(step, width - x), rows, static_cast<int>(blocks.size()) * TileStride(step)});
     }
   }
   return blocks;
@@ -408,18 +410,23 @@ std::vector<LutBlock> LutBlocks(int width, int rows) {
 
 // The atlas that holds every layout of LutBlocks for a width x height LUT.
 glm::ivec2 LutBlockAtlas(int width, int height) {
-  return {kLutBlocks * TileStride(width), std::max((height + kLutBlocks - 1) / kLutBlocks, std::min(height, kLutBlocks - 1))};
+  return {kLutBlocks * TileStride(width),
+          std::max((height + kLutBlocks - 1) / kLutBlocks, std::min(height, kLutBlocks - 1))};
 }
 
-bool DrawnInBlocks(std::string_view pass) { return pass == kMultipleScatteringPass || pass == kSkyIrradiancePass; }
+bool DrawnInBlocks(std::string_view pass) {
+  return pass == kMultipleScatteringPass || pass == kSkyIrradiancePass;
+}
 
 // Copies the blocks from the target's atlas (its framebuffer, bound) into its 2D textures.
-void CopyLutBlocks(GLuint framebuffer, const std::vector<gl::Texture>& textures, const std::vector<LutBlock>& blocks) {
+void CopyLutBlocks(GLuint framebuffer, const std::vector<gl::Texture>& textures,
+                   const std::vector<LutBlock>& blocks) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
   for (std::size_t output = 0; output < textures.size(); ++output) {
     glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(output));
     glBindTexture(GL_TEXTURE_2D, textures[output].id());
-    for (const LutBlock& b : blocks) glCopyTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.atlas_x, 0, b.width, b.height);
+    for (const LutBlock& b : blocks)
+      glCopyTexSubImage2D(GL_TEXTURE_2D, 0, b.x, b.y, b.atlas_x, 0, b.width, b.height);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
@@ -449,7 +456,8 @@ void SkyRenderer::EnsureLutTargets() {
         lut.blocks = true;
         lut.textures.push_back(gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F));
         const glm::ivec2 atlas = LutBlockAtlas(e.x, e.y);
-        lut.atlas.push_back(gl::Texture::Create2D(label + " blocks", atlas.x, atlas.y, gl::TextureFormat::kRGBA32F));
+        lut.atlas.push_back(
+            gl::Texture::Create2D(label + " blocks", atlas.x, atlas.y, gl::TextureFormat::kRGBA32F));
         lut.framebuffer.AttachColor(static_cast<int>(output), lut.atlas.back());
       } else if (e.z == 1) {
         lut.textures.push_back(gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F));
@@ -527,7 +535,8 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
     const std::vector<LutBlock> blocks = LutBlocks(width, rows > 0 ? std::min(rows, height) : height);
     for (const LutBlock& b : blocks) {
       glViewport(b.atlas_x, 0, b.width, b.height);
-      program.SetVec4("lut_texel_offset", static_cast<float>(b.x - b.atlas_x), static_cast<float>(b.y), 0.0f, 0.0f);
+      program.SetVec4("lut_texel_offset", static_cast<float>(b.x - b.atlas_x), static_cast<float>(b.y), 0.0f,
+                      0.0f);
       gl::DrawFullscreenTriangle(empty_);
     }
     CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
@@ -657,7 +666,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   }
   constexpr std::size_t kMs = 1;
   constexpr std::size_t kIrradiance = 2;
-  // The interreflection's rounds of the multiple-scattering LUT: its ground's sky light alone (GROUND_UPDATE).
+  // The interreflection's rounds of the multiple-scattering LUT: its ground's sky light alone
+  // (GROUND_UPDATE).
   const gl::Program* ground_update = nullptr;
   if (programs[kMs] != nullptr && programs[kIrradiance] != nullptr && overrides_.ground_bounce_rounds > 0) {
     gl::Defines update_defines = keys[kMs].defines;
@@ -682,8 +692,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     if (k == kIrradiance && ground_update != nullptr) {
       for (int round = 0; round < overrides_.ground_bounce_rounds; ++round) {
         draw(kIrradiance, 1);
-        DrawLutPass(overrides_.full_ground_rounds ? *programs[kMs] : *ground_update, LutPass(kMs).name, luts_[kMs],
-                    extents[kMs].x, extents[kMs].y, 1);
+        DrawLutPass(overrides_.full_ground_rounds ? *programs[kMs] : *ground_update, LutPass(kMs).name,
+                    luts_[kMs], extents[kMs].x, extents[kMs].y, 1);
       }
     }
     draw(k);
@@ -700,7 +710,8 @@ void SkyRenderer::ClearLut(LutTarget& lut) {
     glClearBufferfv(GL_COLOR, static_cast<GLint>(output), zero);
   }
   if (lut.blocks && !lut.textures.empty()) {
-    CopyLutBlocks(lut.framebuffer.id(), lut.textures, LutBlocks(lut.textures[0].width(), lut.textures[0].height()));
+    CopyLutBlocks(lut.framebuffer.id(), lut.textures,
+                  LutBlocks(lut.textures[0].width(), lut.textures[0].height()));
   }
   gl::Framebuffer::BindDefault();
 }

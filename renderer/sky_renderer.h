@@ -148,7 +148,7 @@ struct RendererOverrides {
   bool log_depth = false;         // the terrain's log-depth fallback even where clip control is offered
   bool no_terrain_culling = false;  // select terrain nodes by distance alone, in view or not
   int ground_bounce_rounds = kGroundBounceRounds;  // interreflection rounds (measurements of 0, 1, 2, ...)
-  bool full_ground_rounds = false;  // each round marches the multiple-scattering LUT anew, not GROUND_UPDATE
+  bool full_ground_rounds = false;   // each round marches the multiple-scattering LUT anew, not GROUND_UPDATE
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
 };
 

@@ -228,9 +228,10 @@ ReportRow AccuracyMeasurement::Measure(render::SkyRenderer& renderer, const Accu
   if (configuration.method == "lut") {
     const render::LutSizes sizes = render::LutSizes{}.Scaled(configuration.lut_scale);
     std::ostringstream settings;
-    settings << "transmittance " << sizes.transmittance_width << "x" << sizes.transmittance_height << "; multiple scattering "
-             << sizes.multiple_scattering << "x" << sizes.multiple_scattering << "; sky view " << sizes.sky_view_width
-             << "x" << sizes.sky_view_height << "; aerial perspective " << sizes.aerial_perspective << "^3"
+    settings << "transmittance " << sizes.transmittance_width << "x" << sizes.transmittance_height
+             << "; multiple scattering " << sizes.multiple_scattering << "x" << sizes.multiple_scattering
+             << "; sky view " << sizes.sky_view_width << "x" << sizes.sky_view_height
+             << "; aerial perspective " << sizes.aerial_perspective << "^3"
              << "; sky irradiance " << sizes.sky_irradiance_width << "x" << sizes.sky_irradiance_height;
     // The ground-air interreflection's rounds (docs/conventions.md, "Light on the ground"), where they run.
     if (scene_.render.multiple_scattering && scene_.atmosphere.planet.ground_albedo != core::Rgb(0.0)) {

@@ -135,9 +135,10 @@ TEST_F(GlTest, GroundUpdateMatchesTheFullPass) {
   const double irradiance = worst(update.irradiance, marched.irradiance);
   const double ms_moved = worst(without.ms, marched.ms);
   const double irradiance_moved = worst(without.irradiance, marched.irradiance);
-  std::printf("ground update vs full rounds: MS LUT max %.3f %%, irradiance LUT max %.3f %%; the rounds move them by "
-              "up to %.1f %% and %.1f %%\n",
-              100.0 * ms, 100.0 * irradiance, 100.0 * ms_moved, 100.0 * irradiance_moved);
+  std::printf(
+      "ground update vs full rounds: MS LUT max %.3f %%, irradiance LUT max %.3f %%; the rounds move them by "
+      "up to %.1f %% and %.1f %%\n",
+      100.0 * ms, 100.0 * irradiance, 100.0 * ms_moved, 100.0 * irradiance_moved);
   // Measured: MS LUT 1.04 % (blue, rows above 60 km, where the full pass's 20 midpoint steps down to the
   // ground overestimate the transmittance through the densest air; the update's transmittance LUT is the
   // finer integral), irradiance LUT 0.075 %; the rounds move them by 99.9 % and 95.1 %.
