@@ -12,6 +12,21 @@ uniform sampler3D aerial_shaft_loss;        // rgb: single scattering camera -> 
 // Writer passes: the size (texels: x, y, z) of the LUT they fill; a 3D one is drawn as an atlas of its
 // slices, lut_size.w slices a row (renderer/sky_renderer.cpp, DrawLutPass).
 uniform vec4 lut_size;
+// A 2D LUT drawn in blocks, each in its own tile of an atlas (the multiple-scattering and sky irradiance
+// LUTs, DrawLutPass): the offset (texels, xy) from a fragment's window position to the texel it fills.
+uniform vec4 lut_texel_offset;
+
+// How far (radians) the sun can sink below 90 degrees of zenith angle at a point and still light air that a
+// writer pass's rays from there meet, for `hops` chords: air at radius r is lit while the sun's zenith
+// angle there is below 90 deg + acos(R / r) <= 90 deg + A, A = acos(R / (R + top)), and a ray from a point of
+// the atmosphere leaves it within 2A of arc (a ray that rises from a surface within A). The sky irradiance
+// pass's single scattering is exactly 0 beyond 2A, the multiple-scattering LUT's second order beyond 3A
+// (docs/conventions.md, "Light on the ground"); the passes skip those texels.
+float ShadowReach(float hops) {
+  float top = planet.y;
+  float radius = planet.x;
+  return hops * atan(sqrt(top * (2.0 * radius + top)), radius);
+}
 
 // The unit-range value a writer pass's texel holds, the inverse of TextureCoordFromUnitRange
 // (atmosphere_common.glsl): texel centre i of n -> i / (n - 1).

@@ -5,17 +5,37 @@
 // MULTIPLE_SCATTERING), weighted by cos(zenith). The directions are those of the CPU table
 // (renderer/core/sky_irradiance.cpp): a frame around the sun (angle gamma from it, azimuth psi about it),
 // so the Mie peak is one smooth variable, pieces of gamma that end where the visible part of a circle around
-// the sun changes form, Gauss–Legendre points on each (4 here, 8 in the CPU table), crowded at the kinks.
+// the sun changes form, Gauss–Legendre points on each (here 4 x 4, 3 x 3 and 2 x 2 on the pieces nearest the
+// sun; 8 x 8 in the CPU table), crowded at the kinks.
 out vec4 frag_color;
 
-const int kRulePoints = 4;
-const float kRuleX[4] = float[4](-0.8611363116, -0.3399810436, 0.3399810436, 0.8611363116);
-const float kRuleW[4] = float[4](0.3478548451, 0.6521451549, 0.6521451549, 0.3478548451);
+// Gauss–Legendre rules on [-1, 1], 2, 3 and 4 points: nodes and weights of rule n at [RuleStart(n), + n).
+const float kRuleX[9] = float[9](-0.5773502692, 0.5773502692, -0.7745966692, 0.0, 0.7745966692, -0.8611363116,
+                                 -0.3399810436, 0.3399810436, 0.8611363116);
+const float kRuleW[9] = float[9](1.0, 1.0, 0.5555555556, 0.8888888889, 0.5555555556, 0.3478548451, 0.6521451549,
+                                 0.6521451549, 0.3478548451);
+int RuleStart(int n) { return n == 2 ? 0 : (n == 3 ? 2 : 5); }
+// Points per piece of gamma and over psi: 2 x 2 on the pieces that end within kSmallPieceEnd of the sun (the
+// Mie peak's two smallest, [0, 0.02] and [0.02, 0.08] rad), 3 x 3 on the next ([0.08, 0.25]), 4 x 4 on the
+// wider ones, and on any piece narrower than the Mie peak's width 1 - |g| over kPeakWidthsSmall (2 x 2) or
+// kPeakWidthsMid (3 x 3): at the default g 0.8 exactly the three pieces above, at g 0.95 only the first,
+// at g 0.999 (a peak 0.001 rad wide) none. Over so small a circle the sky's radiance times cos(zenith) is
+// smooth in gamma and psi while the phase function is; the far pieces hold the horizon, where it is not.
+// Measured against the CPU table's nodes (tests/renderer/sky_irradiance_lut_test.cpp): the same median
+// 0.348 % and max 1.448 % as 4 x 4 on every piece; 3 x 3 up to 0.7 rad gave 0.392 % / 1.578 %, 3 points over
+// psi on every piece 0.666 % / 2.094 %, 12 march segments 0.670 % / 2.153 %. From 80-112 directions a texel
+// to 49-81 at g 0.8 (docs/performance.md). (Without the peak's bound, the stability suite's g 0.999 case read
+// 0.0695 % RMSE with the raymarch at 128 x 32 against its documented 0.0284 %:
+// tests/cli/data/stability_documented.csv.)
+const float kSmallPieceEnd = 0.081;
+const float kMidPieceEnd = 0.26;
+const float kPeakWidthsSmall = 0.405;  // 0.081 at g 0.8
+const float kPeakWidthsMid = 1.3;      // 0.26 at g 0.8
 const int kIrradianceSegments = 16;  // view-march segments per direction
 const int kMaxPieces = 8;  // 1 + the 7 candidate edges
 
 void main() {
-  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy, lut_size.xy);
+  vec2 unit = UnitRangeOfTexel(gl_FragCoord.xy + lut_texel_offset.xy, lut_size.xy);
   float mu_s = 2.0 * unit.x - 1.0;
   float h = min(planet.y, kSkyIrradianceTopKm) * unit.y * unit.y;
   float r = planet.x + h;
@@ -24,6 +44,13 @@ void main() {
   vec3 e1 = sin_s > 1e-6 ? vec3(-mu_s, sin_s, 0.0) : vec3(1.0, 0.0, 0.0);
   vec3 e2 = vec3(0.0, 0.0, 1.0);
   MarchOrigin origin = MarchOrigin(vec3(0.0, r, 0.0), r, h, sun);
+  // All the air the upper hemisphere sees is in the planet's shadow (ShadowReach): no single scattering.
+  // The higher orders left out there (through the multiple-scattering LUT) were at most 9e-11 of the sun's
+  // irradiance, 5e-10 of the noon value, on the default Earth (docs/conventions.md, "Light on the ground").
+  if (acos(clamp(mu_s, -1.0, 1.0)) > 0.5 * kPi + ShadowReach(2.0)) {
+    frag_color = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
 
   // The pieces of gamma: the visible range [first, last], the Mie peak's edges, and the kink of psi_max.
   float theta_s = acos(clamp(mu_s, -1.0, 1.0));
@@ -50,6 +77,13 @@ void main() {
   }
   edges[count] = last;
 
+#ifdef NO_MIE
+  float peak_width = 1.0;
+#else
+  float peak_width = 1.0 - abs(mie_extinction.w);
+#endif
+  float small_end = min(kSmallPieceEnd, kPeakWidthsSmall * peak_width);
+  float mid_end = min(kMidPieceEnd, kPeakWidthsMid * peak_width);
   float e1_up = e1.y;
   vec3 irradiance = vec3(0.0);
   for (int piece = 0; piece < count; ++piece) {
@@ -58,7 +92,9 @@ void main() {
     // Points crowd at an end where psi_max has a square-root kink (the CPU table's IntegrateCrowded).
     bool crowd_a = (piece == 0 && first > 0.0) || a == kink_a || a == kink_b;
     bool crowd_b = (piece == count - 1 && last < kPi) || b == kink_a || b == kink_b;
-    for (int i = 0; i < kRulePoints; ++i) {
+    int points = b <= small_end ? 2 : (b <= mid_end ? 3 : 4);
+    int start = RuleStart(points);
+    for (int i = start; i < start + points; ++i) {
       float u = 0.5 * (kRuleX[i] + 1.0);
       float w = u;
       float dw = 1.0;
@@ -84,7 +120,7 @@ void main() {
         psi_max = acos(clamp(-cos_g * mu_s / (sin_g * e1_up), -1.0, 1.0));
       }
       vec3 circle = vec3(0.0);
-      for (int j = 0; j < kRulePoints; ++j) {
+      for (int j = start; j < start + points; ++j) {
         float psi = 0.5 * psi_max * (kRuleX[j] + 1.0);
         vec3 d = normalize(cos_g * sun + sin_g * (cos(psi) * e1 + sin(psi) * e2));
         float cos_theta = d.y;
