@@ -8,21 +8,21 @@
 
 namespace sky::ui {
 
-std::string Snapshots::Take(const std::string& name, const core::Scene& scene) {
-  if (name.empty()) return "a snapshot needs a name";
+core::Result Snapshots::Take(const std::string& name, const core::Scene& scene) {
+  if (name.empty()) return core::Result::Error("a snapshot needs a name");
   for (std::size_t i = 0; i < snapshots_.size(); ++i) {
     if (snapshots_[i].name == name) {
       snapshots_[i].scene = scene;
       selected_ = i;
-      return {};
+      return core::Result::Ok();
     }
   }
   if (snapshots_.size() >= kMaxSnapshots) {
-    return "at most " + std::to_string(kMaxSnapshots) + " snapshots: delete one first";
+    return core::Result::Error("at most " + std::to_string(kMaxSnapshots) + " snapshots: delete one first");
   }
   snapshots_.push_back({name, scene});
   selected_ = snapshots_.size() - 1;
-  return {};
+  return core::Result::Ok();
 }
 
 bool Snapshots::Remove(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/core/result.h"
 #include "renderer/core/scene.h"
 #include "ui/viewport_layout.h"
 
@@ -32,7 +33,7 @@ class Snapshots {
  public:
   // Keeps `scene` as `name` (a snapshot of that name is replaced) and selects it. An error, and no
   // change, for an empty name or a fifth name (kMaxSnapshots: delete one first).
-  std::string Take(const std::string& name, const core::Scene& scene);
+  core::Result Take(const std::string& name, const core::Scene& scene);
   // Forgets `name`; back to the current scene when it was the one compared. False when there is none.
   bool Remove(const std::string& name);
   // Selects `name` as B. False when there is none.

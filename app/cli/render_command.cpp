@@ -73,7 +73,8 @@ int Run(const RenderOptions& options, const CommandContext& context) {
     if (IsCube(options)) {
       error = RenderCubeMapFiles(renderer, scene, options.width,
                                  options.cube_layout == "faces" ? CubeLayout::kFaces : CubeLayout::kCross,
-                                 options.output, &cube_files);
+                                 options.output, &cube_files)
+                  .error();
     } else {
       renderer.Render(scene, options.width, options.height, projection);
     }

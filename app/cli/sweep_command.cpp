@@ -38,8 +38,8 @@ int RunSweepRender(const std::string& preset_name, const SceneOptions& options, 
     while (!sweep.Done()) {
       const SweepFrame frame = sweep.Step(renderer);
       context.out << sweep.Progress(frame) << std::endl;  // flushed: progress shows while it runs
-      if (!frame.error.empty()) {
-        context.err << "skyeditor render: frame " << frame.index << ": " << frame.error << "; stopped after "
+      if (!frame.result) {
+        context.err << "skyeditor render: frame " << frame.index << ": " << frame.result.error() << "; stopped after "
                     << frame.index << " of " << sweep.count() << " frames\n";
         return kExitFailure;
       }

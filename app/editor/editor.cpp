@@ -349,11 +349,11 @@ void Editor::SequenceFrame() {
   try {
     frame = sequence_->Step(CaptureRenderer());
   } catch (const std::exception& error) {
-    frame.error = error.what();
+    frame.result = core::Result::Error(error.what());
   }
   sequence_view_.done = sequence_->done();
   sequence_view_.last = sequence_->Progress(frame);
-  if (!frame.error.empty()) {
+  if (!frame.result) {
     Status("sequence stopped: " + sequence_view_.last, true);
     sequence_.reset();
     sequence_view_.running = false;
@@ -752,9 +752,9 @@ core::Result Editor::SetSectionOpen(const std::string& section, bool open) {
 }
 
 core::Result Editor::TakeSnapshot(const std::string& name) {
-  if (std::string error = snapshots_.Take(name, document_.scene()); !error.empty()) {
-    Status("no snapshot: " + error, true);
-    return core::Result::Error(error);
+  if (core::Result taken = snapshots_.Take(name, document_.scene()); !taken) {
+    Status("no snapshot: " + taken.error(), true);
+    return taken;
   }
   Status("snapshot " + name + " taken (" + std::to_string(snapshots_.all().size()) + " of " +
          std::to_string(ui::kMaxSnapshots) + ")");

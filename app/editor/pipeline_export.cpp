@@ -18,8 +18,7 @@ PipelineExportResult ExportForPipeline(render::SkyRenderer& renderer, const core
   switch (kind) {
     case PipelineExport::kCubeMap: {
       std::vector<std::string> written;
-      const std::string error = RenderCubeMapFiles(renderer, scene, size, CubeLayout::kCross, path, &written);
-      if (!error.empty()) result.result = core::Result::Error(error);
+      result.result = RenderCubeMapFiles(renderer, scene, size, CubeLayout::kCross, path, &written);
       result.status = "cube map " + path + " (" + std::to_string(size) +
                       " pixels a face, horizontal cross, " + "OpenGL +X -X +Y -Y +Z -Z)";
       break;

@@ -22,11 +22,11 @@ std::vector<std::string> CubeFacePaths(const std::string& path) {
   return paths;
 }
 
-std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
-                               CubeLayout layout, const std::string& path,
-                               std::vector<std::string>* written) {
+core::Result RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
+                                CubeLayout layout, const std::string& path,
+                                std::vector<std::string>* written) {
   const std::optional<ImageFormat> format = ImageFormatFromPath(path);
-  if (!format) return path + ": unknown image extension (use .png, .hdr or .exr)";
+  if (!format) return core::Result::Error(path + ": unknown image extension (use .png, .hdr or .exr)");
   const bool linear = IsLinear(*format);
   std::array<std::vector<float>, 6> linear_faces;
   std::array<std::vector<std::uint8_t>, 6> display_faces;
@@ -48,7 +48,7 @@ std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene&
       }
     }
   } catch (const std::exception& error) {
-    return std::string("rendering failed: ") + error.what();
+    return core::Result::Error(std::string("rendering failed: ") + error.what());
   }
 
   const auto encode = [&](std::span<const float> rgba, std::span<const std::uint8_t> rgba8, int width,
@@ -75,14 +75,14 @@ std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene&
       files.emplace_back(paths[f], encode(linear_faces[f], display_faces[f], size, size));
   }
   for (const auto& [file, image] : files) {
-    if (!image.Ok()) return file + ": " + image.error;
+    if (!image.Ok()) return core::Result::Error(file + ": " + image.error);
   }
   for (const auto& [file, image] : files) {
     const presets::WriteResult result = presets::WriteFileAtomically(file, image.bytes);
-    if (!result.Ok()) return result.error;
+    if (!result.Ok()) return core::Result::Error(result.error);
     written->push_back(file);
   }
-  return {};
+  return core::Result::Ok();
 }
 
 }  // namespace sky::app

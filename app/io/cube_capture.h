@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/io/image_io.h"
+#include "renderer/core/result.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {
@@ -18,9 +19,9 @@ std::vector<std::string> CubeFacePaths(const std::string& path);
 
 // Renders the six faces of `scene` (size x size each, seen from the scene's camera position, 90 degree
 // views; terrain is not drawn, as in equirect images) and writes them to `path` (the cross) or to
-// CubeFacePaths(path). Appends each file written to `written`. Returns an error naming the path, empty on
-// success; a failed write leaves the files already written (each one whole).
-std::string RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
+// CubeFacePaths(path). Appends each file written to `written`. Returns an error naming the path; a failed
+// write leaves the files already written (each one whole).
+core::Result RenderCubeMapFiles(render::SkyRenderer& renderer, const core::Scene& scene, int size,
                                CubeLayout layout, const std::string& path, std::vector<std::string>* written);
 
 }  // namespace sky::app

@@ -42,7 +42,7 @@ SweepFrame SweepRender::Step(render::SkyRenderer& renderer) {
   frame.path = FrameFileName(pattern_, frame.index);
   const presets::LoadResult applied = ApplySweepValue(preset_, sweep_, frame.value);
   if (!applied.Ok()) {
-    frame.error = JoinDiagnostics(applied.diagnostics);
+    frame.result = core::Result::Error(JoinDiagnostics(applied.diagnostics));
     return frame;
   }
   const std::filesystem::path folder = std::filesystem::path(frame.path).parent_path();
@@ -50,12 +50,11 @@ SweepFrame SweepRender::Step(render::SkyRenderer& renderer) {
     std::error_code error;
     std::filesystem::create_directories(folder, error);
     if (error) {
-      frame.error = folder.string() + ": " + error.message();
+      frame.result = core::Result::Error(folder.string() + ": " + error.message());
       return frame;
     }
   }
-  frame.error =
-      RenderImageFile(renderer, applied.preset->scene, width_, height_, projection_, frame.path).error();
+  frame.result = RenderImageFile(renderer, applied.preset->scene, width_, height_, projection_, frame.path);
   for (const std::string& pass : renderer.report().skipped) {
     if (IsLutPass(pass) && built_.contains(pass)) frame.reused.push_back(pass);
   }
@@ -68,7 +67,7 @@ SweepFrame SweepRender::Step(render::SkyRenderer& renderer) {
 std::string SweepRender::Progress(const SweepFrame& frame) const {
   std::string line = "frame " + std::to_string(frame.index + 1) + "/" + std::to_string(sweep_.count) + " " +
                      sweep_.pointer + "=" + core::FormatNumber(frame.value) + " -> " + frame.path;
-  if (!frame.error.empty()) return line + ": " + frame.error;
+  if (!frame.result) return line + ": " + frame.result.error();
   line += " (LUTs reused:";
   for (const std::string& pass : frame.reused) line += " " + pass;
   return line + (frame.reused.empty() ? " none)" : ")");

@@ -10,6 +10,7 @@
 
 #include "app/io/sweep.h"
 #include "presets/preset.h"
+#include "renderer/core/result.h"
 #include "renderer/sky_renderer.h"
 
 namespace sky::app {
@@ -19,7 +20,7 @@ struct SweepFrame {
   double value = 0.0;
   std::string path;
   std::vector<std::string> reused;  // LUT passes built for an earlier frame and kept for this one
-  std::string error;                // empty when the frame was written
+  core::Result result;              // ok when the frame was written; else the error, naming the path
 };
 
 class SweepRender {

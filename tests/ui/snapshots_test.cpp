@@ -15,11 +15,11 @@ core::Scene WithSun(double elevation) {
 TEST(Snapshots, TakeKeepsTheSceneUnderItsNameAndSelectsIt) {
   Snapshots snapshots;
   EXPECT_EQ(snapshots.selected(), nullptr);
-  EXPECT_NE(snapshots.Take("", WithSun(1)), "");
-  EXPECT_EQ(snapshots.Take("a", WithSun(10)), "");
-  EXPECT_EQ(snapshots.Take("b", WithSun(20)), "");
+  EXPECT_FALSE(snapshots.Take("", WithSun(1)).ok());
+  EXPECT_TRUE(snapshots.Take("a", WithSun(10)).ok());
+  EXPECT_TRUE(snapshots.Take("b", WithSun(20)).ok());
   EXPECT_EQ(snapshots.selected()->name, "b");
-  EXPECT_EQ(snapshots.Take("a", WithSun(15)), "");  // the same name replaces
+  EXPECT_TRUE(snapshots.Take("a", WithSun(15)).ok());  // the same name replaces
   EXPECT_EQ(snapshots.all().size(), 2u);
   EXPECT_EQ(snapshots.selected()->name, "a");
   EXPECT_EQ(snapshots.Find("a")->scene.sun.elevation_deg, 15);
@@ -27,8 +27,8 @@ TEST(Snapshots, TakeKeepsTheSceneUnderItsNameAndSelectsIt) {
 
 TEST(Snapshots, AtMostFourAndAFifthChangesNothing) {
   Snapshots snapshots;
-  for (const char* name : {"1", "2", "3", "4"}) EXPECT_EQ(snapshots.Take(name, WithSun(1)), "");
-  EXPECT_NE(snapshots.Take("5", WithSun(5)), "");
+  for (const char* name : {"1", "2", "3", "4"}) EXPECT_TRUE(snapshots.Take(name, WithSun(1)).ok());
+  EXPECT_FALSE(snapshots.Take("5", WithSun(5)).ok());
   EXPECT_EQ(snapshots.all().size(), kMaxSnapshots);
   EXPECT_EQ(snapshots.Find("5"), nullptr);
   EXPECT_EQ(snapshots.selected()->name, "4");
