@@ -24,11 +24,10 @@ using gl::test::GlTest;
 constexpr int kWidth = 240;
 constexpr int kHeight = 136;
 
-std::vector<float> RenderSky(const core::Scene& scene, bool whole, std::vector<std::string>* ran = nullptr) {
-  SkyRenderer renderer;
-  renderer.set_overrides({.whole_sky_pass = whole});
+// One renderer for each way across the scenes: its programs are compiled once (a sanitizer run compiles
+// without Mesa's shader cache), its LUTs rebuilt whenever the scene differs.
+std::vector<float> RenderSky(SkyRenderer& renderer, const core::Scene& scene) {
   renderer.Render(scene, kWidth, kHeight, Projection::kPerspective);
-  if (ran != nullptr) *ran = renderer.report().ran;
   return renderer.ReadLinearRgba();
 }
 
@@ -78,11 +77,13 @@ std::vector<Case> Cases() {
 }
 
 TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
+  SkyRenderer in_regions;
+  SkyRenderer whole_pass;
+  whole_pass.set_overrides({.whole_sky_pass = true});
   for (const Case& c : Cases()) {
     SCOPED_TRACE(c.name);
-    std::vector<std::string> ran;
-    const std::vector<float> regions = RenderSky(c.scene, false, &ran);
-    const std::vector<float> whole = RenderSky(c.scene, true);
+    const std::vector<float> regions = RenderSky(in_regions, c.scene);
+    const std::vector<float> whole = RenderSky(whole_pass, c.scene);
     ASSERT_EQ(regions.size(), whole.size());
     std::size_t differing = 0;
     double worst = 0.0;
