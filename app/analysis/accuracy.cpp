@@ -283,7 +283,8 @@ std::string AccuracyMeasurement::ReferenceDescription() const {
        << 100.0 * Median(sigmas) << " %, max "
        << (sigmas.empty() ? 0.0 : 100.0 * *std::max_element(sigmas.begin(), sigmas.end()))
        << " %; errors below about twice that are the reference's noise. Its ground is Lambertian lit by the "
-          "actual sky; the renderer's ground uses a constant ambient term, which shows as error there";
+          "actual sky; the renderer's higher orders are Hillaire 2020's isotropic approximation, its ground lit "
+          "through the sky irradiance LUT (docs/limitations.md), which shows as error";
   return text.str();
 }
 
