@@ -24,4 +24,14 @@ bool HasErrors(const std::vector<Diagnostic>& diagnostics) {
                      [](const Diagnostic& d) { return d.severity == Severity::kError; });
 }
 
+std::string JoinDiagnostics(const std::vector<Diagnostic>& diagnostics, Severity severity) {
+  std::string text;
+  for (const Diagnostic& diagnostic : diagnostics) {
+    if (diagnostic.severity != severity) continue;
+    if (!text.empty()) text += "; ";
+    text += diagnostic.ToString();
+  }
+  return text;
+}
+
 }  // namespace sky::presets

@@ -25,5 +25,7 @@ struct Diagnostic {
 // "error" or "warning".
 const char* SeverityName(Severity severity);
 bool HasErrors(const std::vector<Diagnostic>& diagnostics);
+// The diagnostics of `severity`, each ToString(), joined with "; " (empty when there are none).
+std::string JoinDiagnostics(const std::vector<Diagnostic>& diagnostics, Severity severity = Severity::kError);
 
 }  // namespace sky::presets

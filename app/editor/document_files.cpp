@@ -19,19 +19,6 @@
 #include "ui/undo_label.h"
 
 namespace sky::app {
-namespace {
-
-std::string JoinDiagnostics(const std::vector<presets::Diagnostic>& diagnostics, presets::Severity severity) {
-  std::string text;
-  for (const presets::Diagnostic& diagnostic : diagnostics) {
-    if (diagnostic.severity != severity) continue;
-    if (!text.empty()) text += "; ";
-    text += diagnostic.ToString();
-  }
-  return text;
-}
-
-}  // namespace
 
 DocumentFiles::DocumentFiles(StatusSink status) : status_(std::move(status)) {}
 
@@ -163,7 +150,7 @@ core::Result DocumentFiles::Open(const std::string& preset) {
     }
     load_errors_title_ = preset;
     return Fail(preset + ": not loaded, the current scene is kept: " +
-                JoinDiagnostics(loaded.diagnostics, presets::Severity::kError));
+                presets::JoinDiagnostics(loaded.diagnostics));
   }
   const bool builtin = preset.starts_with(presets::kBuiltinPrefix);
   meta_ = *loaded.preset;
@@ -171,7 +158,7 @@ core::Result DocumentFiles::Open(const std::string& preset) {
   preset_camera_ = meta_.scene.camera;
   opened_scene_ = meta_.scene;
   std::string message = "opened " + preset;
-  const std::string warnings = JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
+  const std::string warnings = presets::JoinDiagnostics(loaded.diagnostics, presets::Severity::kWarning);
   if (!warnings.empty()) message += " (warnings: " + warnings + ")";
   if (!builtin && recent_) {
     const std::string error = recent_->Add(preset);
@@ -349,7 +336,7 @@ core::Result DocumentFiles::SetFromJson(const std::string& pointer, const std::s
                                         const std::string& merge_key) {
   const presets::Override override_value{pointer, value};
   const presets::LoadResult result = presets::ApplyOverrides(CurrentPreset(), std::span(&override_value, 1));
-  if (!result.Ok()) return Fail("not set: " + JoinDiagnostics(result.diagnostics, presets::Severity::kError));
+  if (!result.Ok()) return Fail("not set: " + presets::JoinDiagnostics(result.diagnostics));
   // One override changes one of them; each is an undo step that makes the document dirty.
   if (result.preset->name != document_.name()) document_.Rename(result.preset->name, merge_key);
   if (result.preset->description != document_.description())

@@ -75,16 +75,6 @@ std::string Timestamp() {
   return text;
 }
 
-std::string JoinDiagnostics(const std::vector<presets::Diagnostic>& diagnostics, presets::Severity severity) {
-  std::string text;
-  for (const presets::Diagnostic& diagnostic : diagnostics) {
-    if (diagnostic.severity != severity) continue;
-    if (!text.empty()) text += "; ";
-    text += diagnostic.ToString();
-  }
-  return text;
-}
-
 class Editor final : public EditorActions {
  public:
   Editor(const EditorOptions& options, const CommandContext& context) : options_(options), context_(context) {}
@@ -640,7 +630,7 @@ void Editor::ShowBrowser(bool show) {
       entry.scene = loaded.preset->scene;
     } else {
       entry.card.title = std::filesystem::path(source).filename().string();
-      entry.card.description = JoinDiagnostics(loaded.diagnostics, presets::Severity::kError);
+      entry.card.description = presets::JoinDiagnostics(loaded.diagnostics);
       entry.card.loadable = false;
       entry.done = true;
     }

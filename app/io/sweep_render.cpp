@@ -15,15 +15,6 @@ bool IsLutPass(const std::string& pass) {
          pass == render::kSkyViewPass || pass == render::kAerialPerspectivePass;
 }
 
-std::string JoinDiagnostics(const std::vector<presets::Diagnostic>& diagnostics) {
-  std::string text;
-  for (const presets::Diagnostic& diagnostic : diagnostics) {
-    if (diagnostic.severity != presets::Severity::kError) continue;
-    text += (text.empty() ? "" : "; ") + diagnostic.ToString();
-  }
-  return text;
-}
-
 }  // namespace
 
 SweepRender::SweepRender(presets::Preset preset, Sweep sweep, std::string pattern, int width, int height,
@@ -42,7 +33,7 @@ SweepFrame SweepRender::Step(render::SkyRenderer& renderer) {
   frame.path = FrameFileName(pattern_, frame.index);
   const presets::LoadResult applied = ApplySweepValue(preset_, sweep_, frame.value);
   if (!applied.Ok()) {
-    frame.result = core::Result::Error(JoinDiagnostics(applied.diagnostics));
+    frame.result = core::Result::Error(presets::JoinDiagnostics(applied.diagnostics));
     return frame;
   }
   const std::filesystem::path folder = std::filesystem::path(frame.path).parent_path();

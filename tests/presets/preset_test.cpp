@@ -331,6 +331,15 @@ namespace {
 
 using testing::ScratchDir;
 
+TEST(Diagnostic, JoinDiagnosticsKeepsOneSeverityInOrder) {
+  const std::vector<Diagnostic> diagnostics = {{Severity::kError, "/mie/g", "too large"},
+                                               {Severity::kWarning, "/terrain/extent_km", "retired"},
+                                               {Severity::kError, "", "trailing comma", 3, 7}};
+  EXPECT_EQ(JoinDiagnostics(diagnostics), "/mie/g: too large; line 3, column 7: trailing comma");
+  EXPECT_EQ(JoinDiagnostics(diagnostics, Severity::kWarning), "/terrain/extent_km: retired");
+  EXPECT_EQ(JoinDiagnostics({}), "");
+}
+
 TEST(Diagnostic, KeysAreEscapedSoTheyCannotForgeOutputLines) {
   const LoadResult result = ParsePreset(PresetText(R"("x\nevil.json: ok\u0007": 1)"));
   ASSERT_EQ(result.diagnostics.size(), 1u) << Dump(result.diagnostics);
