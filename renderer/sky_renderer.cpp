@@ -765,6 +765,47 @@ void SkyRenderer::ClearLut(LutTarget& lut) {
   gl::Framebuffer::BindDefault();
 }
 
+void SkyRenderer::UpdateScreenCones(const core::Scene& scene, const SkyParams& params, int width, int height,
+                                    ScreenConesKey::Wanted wanted) {
+  const ScreenConesKey key{wanted,
+                           params.camera_from_center_km,
+                           params.camera_forward,
+                           params.camera_right,
+                           params.camera_up,
+                           params.sun_direction,
+                           scene.atmosphere.planet.radius_km,
+                           scene.sun.angular_radius_deg,
+                           width,
+                           height};
+  if (screen_cones_.key == key) return;
+  screen_cones_ = {key, 0, 0, 0};
+  if (!wanted.sky_regions && !wanted.far_mask) return;
+  std::vector<glm::vec3> directions;
+  if (wanted.sky_regions) {
+    directions = SkyRegionDirections(scene, params, width, height, wanted.sun_disk, &screen_cones_.ground_vertices);
+  }
+  screen_cones_.region_vertices = directions.size();
+  if (wanted.far_mask) {
+    // Triangles of the volume's sphere over the view (vertices at its radius, so they lie inside it): every
+    // pixel whose terrain is beyond the sphere is behind a triangle, and a few just nearer, which the
+    // composite's march serves as well.
+    const glm::dvec3 forward(params.camera_forward);
+    const double corner =
+        std::atan(std::sqrt(glm::dot(glm::dvec3(params.camera_right), glm::dvec3(params.camera_right)) +
+                            glm::dot(glm::dvec3(params.camera_up), glm::dvec3(params.camera_up))));
+    for (const glm::dvec3& direction : core::ConeTriangles(forward, std::min(corner + 0.05, core::kPi), 32)) {
+      directions.push_back(glm::vec3(direction * kAerialPerspectiveDepthKm));
+    }
+    screen_cones_.far_mask_vertices = directions.size() - screen_cones_.region_vertices;
+  }
+  sky_regions_array_.Bind();
+  sky_regions_.Bind(GL_ARRAY_BUFFER);
+  sky_regions_.SetData(std::as_bytes(std::span<const glm::vec3>(directions)), GL_STREAM_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindVertexArray(0);
+}
+
 void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projection projection) {
   if (std::string error = CheckRenderSize(width, height); !error.empty()) throw std::invalid_argument(error);
   EnsureTargets(width, height);
@@ -811,34 +852,13 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       sky_regions && sun_disk ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, true, SkyRegion::kSun)) : nullptr;
   const gl::Program* sky_open =
       sky_regions ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, false, SkyRegion::kOpenSky)) : nullptr;
-  std::size_t ground_vertices = 0;
-  std::size_t region_vertices = 0;
   // The LUT method's composite marks the terrain's pixels beyond the volume's depth by drawing the sphere
-  // of that radius around the camera with the depth test (its triangles lie inside it: every pixel whose
-  // terrain is farther than the sphere is marked, and a few just nearer, which the march serves as well).
+  // of that radius around the camera with the depth test (UpdateScreenCones).
   const bool far_mask = terrain && lut;
-  std::size_t far_mask_vertices = 0;
-  if (sky_regions || far_mask) {
-    std::vector<glm::vec3> directions;
-    if (sky_regions) directions = SkyRegionDirections(scene, params, width, height, sun_disk, &ground_vertices);
-    region_vertices = directions.size();
-    if (far_mask) {
-      const glm::dvec3 forward(params.camera_forward);
-      const double corner = std::atan(
-          std::sqrt(glm::dot(glm::dvec3(params.camera_right), glm::dvec3(params.camera_right)) +
-                    glm::dot(glm::dvec3(params.camera_up), glm::dvec3(params.camera_up))));
-      for (const glm::dvec3& direction : core::ConeTriangles(forward, std::min(corner + 0.05, core::kPi), 32)) {
-        directions.push_back(glm::vec3(direction * kAerialPerspectiveDepthKm));
-      }
-      far_mask_vertices = directions.size() - region_vertices;
-    }
-    sky_regions_array_.Bind();
-    sky_regions_.Bind(GL_ARRAY_BUFFER);
-    sky_regions_.SetData(std::as_bytes(std::span<const glm::vec3>(directions)), GL_STREAM_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    glBindVertexArray(0);
-  }
+  UpdateScreenCones(scene, params, width, height, {sky_regions, sun_disk, far_mask});
+  const std::size_t ground_vertices = screen_cones_.ground_vertices;
+  const std::size_t region_vertices = screen_cones_.region_vertices;
+  const std::size_t far_mask_vertices = screen_cones_.far_mask_vertices;
   const gl::Program& tonemap = programs_.Get(TonemapProgramKey(scene.render.tonemap, display_options_.view));
   const bool auto_exposure = scene.camera.exposure_mode == core::ExposureMode::kAuto;
   const gl::Program* exposure_program =

@@ -283,8 +283,36 @@ class SkyRenderer {
 
   gl::ProgramCache programs_;
   gl::VertexArray empty_;
-  // Screen regions drawn as cones of directions (core::ConeTriangles), rebuilt every frame: the sky pass's
-  // (the ground's cone, then the sun's), then the composite's far mask (the volume's sphere over the view).
+  // Screen regions drawn as cones of directions (core::ConeTriangles): the sky pass's (the ground's cone,
+  // then the sun's), then the composite's far mask (the volume's sphere over the view); rebuilt when what
+  // they depend on changes (the camera, the sun, the planet's radius, the image's size, which are wanted).
+  struct ScreenConesKey {
+    struct Wanted {
+      bool sky_regions = false;
+      bool sun_disk = false;
+      bool far_mask = false;
+      bool operator==(const Wanted&) const = default;
+    } wanted;
+    glm::vec4 camera_from_center_km{0.0f};
+    glm::vec4 camera_forward{0.0f};
+    glm::vec4 camera_right{0.0f};
+    glm::vec4 camera_up{0.0f};
+    glm::vec4 sun_direction{0.0f};
+    double planet_radius_km = 0.0;
+    double sun_angular_radius_deg = 0.0;
+    int width = 0;
+    int height = 0;
+    bool operator==(const ScreenConesKey&) const = default;
+  };
+  struct ScreenCones {
+    std::optional<ScreenConesKey> key;
+    std::size_t ground_vertices = 0;    // [0, ground): the ground's cone
+    std::size_t region_vertices = 0;    // [ground, region): the sun's cone
+    std::size_t far_mask_vertices = 0;  // then this many of the far mask
+  };
+  void UpdateScreenCones(const core::Scene& scene, const SkyParams& params, int width, int height,
+                         ScreenConesKey::Wanted wanted);
+  ScreenCones screen_cones_;
   gl::Buffer sky_regions_;
   gl::VertexArray sky_regions_array_;
   gl::UniformBuffer<SkyParams> params_;
