@@ -75,9 +75,12 @@ const std::vector<PassSpec>& PassTable() {
        {"TERRAIN_SHAFTS"}},
       {kSkyViewPass, "sky_view_lut.frag.glsl", nullptr, {"transmittance_lut", "multiple_scattering_lut"},
        {"sky_view_lut"}, RunsWhen::kViewChanges, {"TERRAIN_SHAFTS"}},
-      // With light shafts (TERRAIN_SHAFTS) it reads the shadow map, and is rebuilt when the map is.
+      // With light shafts (TERRAIN_SHAFTS) it reads the shadow map, and is rebuilt when the map is. Two
+      // draws: each froxel's piece of its ray, then the pieces summed from the camera (aerial_scan.frag.glsl,
+      // reading the first draw's atlases, aerial_piece_*).
       {kAerialPerspectivePass, "aerial_perspective.frag.glsl", nullptr,
-       {"transmittance_lut", "multiple_scattering_lut", "terrain_shadow_map"},
+       {"transmittance_lut", "multiple_scattering_lut", "terrain_shadow_map", "aerial_piece_inscatter",
+        "aerial_piece_transmittance", "aerial_piece_shaft_loss"},
        {"aerial_inscatter", "aerial_transmittance", "aerial_shaft_loss"}, RunsWhen::kViewOrOrientationChanges, {}},
       // The terrain's distance and normal per pixel (nearest first by the depth test), nothing lit.
       {kTerrainPass, "terrain.frag.glsl", "terrain.frag.glsl", {}, {"terrain_distance", "terrain_normal"},
@@ -107,14 +110,19 @@ const std::vector<PassSpec>& PassTable() {
 
 // Texture units by sampler name: 0 the HDR image (tone map), then one per LUT texture, the terrain's
 // distance, the terrain's shadow map, the antialias pass's copy of the HDR image, the multiple-scattering
-// pass's two extra outputs and the terrain's normal.
+// pass's two extra outputs, the terrain's normal and the aerial-perspective pass's pieces (its first draw's
+// atlases, which its second reads).
 // clang-format off
-constexpr std::array<const char*, 14> kSamplerUnits = {
+constexpr std::array<const char*, 17> kSamplerUnits = {
     "hdr_image",          "transmittance_lut",    "multiple_scattering_lut", "sky_view_lut",
     "aerial_inscatter",   "aerial_transmittance", "terrain_distance",        "sky_irradiance_lut",
     "terrain_shadow_map", "aerial_shaft_loss",    "hdr_unfiltered",          "multiple_scattering_sun",
-    "multiple_scattering_transfer", "terrain_normal"};
+    "multiple_scattering_transfer", "terrain_normal", "aerial_piece_inscatter", "aerial_piece_transmittance",
+    "aerial_piece_shaft_loss"};
 // clang-format on
+
+// The aerial-perspective pass's second draw: the froxels' pieces summed from the camera.
+constexpr const char* kAerialScanFragment = "aerial_scan.frag.glsl";
 
 // The table's LUT rows, in order (UpdateLuts' k): after the shadow map's.
 constexpr std::size_t kFirstLutRow = 1;
@@ -511,15 +519,21 @@ void SkyRenderer::EnsureLutTargets() {
         lut.textures.push_back(gl::Texture::Create2D(label, e.x, e.y, gl::TextureFormat::kRGBA32F));
         lut.framebuffer.AttachColor(static_cast<int>(output), lut.textures.back());
       } else {
-        // A 3D LUT is drawn into a 2D atlas of its slices (DrawLutPass), then copied into the texture.
+        // A 3D LUT is drawn into a 2D atlas of its slices' pieces, summed into a second (DrawLutPass),
+        // which is copied into the texture.
         lut.textures.push_back(gl::Texture::Create3D(label, e.x, e.y, e.z, gl::TextureFormat::kRGBA32F));
         const glm::ivec2 cells = AtlasCells(e.z);
-        lut.atlas.push_back(gl::Texture::Create2D(label + " atlas", e.x * cells.x, e.y * cells.y,
+        lut.atlas.push_back(gl::Texture::Create2D(label + " pieces", e.x * cells.x, e.y * cells.y,
                                                   gl::TextureFormat::kRGBA32F));
         lut.framebuffer.AttachColor(static_cast<int>(output), lut.atlas.back());
+        if (!lut.scan_framebuffer) lut.scan_framebuffer = gl::Framebuffer::Create(std::string(pass.name) + " sum");
+        lut.scan_atlas.push_back(gl::Texture::Create2D(label + " atlas", e.x * cells.x, e.y * cells.y,
+                                                       gl::TextureFormat::kRGBA32F));
+        lut.scan_framebuffer.AttachColor(static_cast<int>(output), lut.scan_atlas.back());
       }
     }
     lut.framebuffer.CheckComplete();
+    if (lut.scan_framebuffer) lut.scan_framebuffer.CheckComplete();
     // Zero until first written: a pass may read a LUT that its scene does not need (the sky irradiance
     // under a black ground, times the albedo 0), and undefined texels could hold NaN.
     ClearLut(lut);
@@ -556,6 +570,19 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
         if (sampler == "terrain_normal") return &terrain_normal_;
         if (sampler == "terrain_shadow_map") return &shadow_map_;
         if (sampler == "hdr_unfiltered") return &hdr_unfiltered_;
+        // The aerial-perspective pass's first draw's atlases (aerial_piece_X for its output aerial_X).
+        constexpr std::string_view kPiece = "aerial_piece_";
+        if (sampler.starts_with(kPiece)) {
+          const std::vector<std::string>& writes = Pass(kAerialPerspectivePass).writes;
+          const std::string output = "aerial_" + std::string(sampler.substr(kPiece.size()));
+          for (std::size_t k = 0; k < kLutCount; ++k) {
+            if (LutPass(k).name != std::string_view(kAerialPerspectivePass)) continue;
+            for (std::size_t o = 0; o < writes.size() && o < luts_[k].atlas.size(); ++o) {
+              if (writes[o] == output) return &luts_[k].atlas[o];
+            }
+          }
+          return nullptr;
+        }
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = LutPass(k).writes;
           for (std::size_t output = 0; output < writes.size() && output < luts_[k].textures.size();
@@ -569,7 +596,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
 }
 
 void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width,
-                              int height, int depth, int rows) {
+                              int height, int depth, int rows, const gl::Program* scan) {
   const auto scope = timer_.Measure(pass);
   program.Use();
   gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
@@ -594,10 +621,18 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
     gl::DrawFullscreenTriangle(empty_);
   }
   if (depth > 1) {
-    // A 3D LUT: every slice in one draw into the atlas, then each slice copied into the 3D texture. Drawn
-    // one slice a draw (one layer attached each), each 32 x 32 slice was a scene of its own for llvmpipe,
-    // a single tile that one of its threads drew while the others waited.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer.id());
+    // A 3D LUT: every slice in one draw into the atlas, its pieces summed by the scan into the second
+    // atlas, then each slice copied into the 3D texture. Drawn one slice a draw (one layer attached each),
+    // each 32 x 32 slice was a scene of its own for llvmpipe, a single tile that one of its threads drew
+    // while the others waited.
+    if (scan == nullptr) throw std::logic_error(std::string("3D LUT pass ") + pass + " without its scan");
+    scan->Use();
+    BindSamplers(*scan, pass);
+    scan->SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height), static_cast<float>(depth),
+                  static_cast<float>(cells.x));
+    target.scan_framebuffer.Bind();
+    gl::DrawFullscreenTriangle(empty_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.scan_framebuffer.id());
     for (std::size_t output = 0; output < target.textures.size(); ++output) {
       glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(output));
       glBindTexture(GL_TEXTURE_3D, target.textures[output].id());
@@ -681,6 +716,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   std::array<LutKey, kLutCount> keys;
   std::array<const gl::Program*, kLutCount> programs{};
   std::array<bool, kLutCount> rebuilt{};
+  std::array<const gl::Program*, kLutCount> scans{};  // a 3D LUT's second draw
   for (std::size_t k = 0; k < kLutCount; ++k) {
     const PassSpec& pass = LutPass(k);
     LutKey& key = keys[k];
@@ -712,6 +748,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     }
     rebuilt[k] = needed[k] && stale;
     if (rebuilt[k]) programs[k] = &programs_.Get(LutPassKey(pass.fragment, key.defines));
+    if (rebuilt[k] && extents[k].z > 1) scans[k] = &programs_.Get(LutPassKey(kAerialScanFragment, key.defines));
   }
   constexpr std::size_t kMs = 1;
   constexpr std::size_t kIrradiance = 2;
@@ -725,7 +762,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   }
   EnsureLutTargets();
   const auto draw = [&](std::size_t k, int rows = 0) {
-    DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows);
+    DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows,
+                scans[k]);
   };
   for (std::size_t k = 0; k < kLutCount; ++k) {
     if (programs[k] == nullptr) {

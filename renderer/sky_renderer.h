@@ -248,13 +248,17 @@ class SkyRenderer {
     int view_samples = 0;
     bool operator==(const LutKey&) const = default;
   };
-  // A LUT's textures (one, or the aerial-perspective volume's two), the framebuffer that writes them (a
+  // A LUT's textures (one, or the aerial-perspective volume's three), the framebuffer that writes them (a
   // 3D LUT's: 2D atlases of its slices, copied into the textures), and what they were last built for.
+  // The 3D LUT's pieces are summed into a second set of atlases (scan_atlas, by scan_framebuffer), which
+  // the textures are copied from.
   struct LutTarget {
     std::vector<gl::Texture> textures;
     std::vector<gl::Texture> atlas;
+    std::vector<gl::Texture> scan_atlas;
     bool blocks = false;  // a 2D LUT drawn in blocks of its rows, a tile of the atlas each (DrawLutPass)
     gl::Framebuffer framebuffer;
+    gl::Framebuffer scan_framebuffer;
     std::optional<LutKey> built_for;
   };
   static constexpr std::size_t kLutCount = 5;
@@ -275,9 +279,10 @@ class SkyRenderer {
   // the HDR image); throws gl::GlError naming a sampler that has none, which would silently read unit 0,
   // or one that `pass`'s row of the pass table does not list among what it reads.
   void BindSamplers(const gl::Program& program, std::string_view pass) const;
-  // rows > 0: only the first `rows` rows of a 2D LUT (the ground's row of the sky irradiance).
+  // rows > 0: only the first `rows` rows of a 2D LUT (the ground's row of the sky irradiance). A 3D LUT
+  // passes its scan: the program that sums the pieces `program` drew (aerial_scan.frag.glsl).
   void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
-                   int depth, int rows = 0);
+                   int depth, int rows = 0, const gl::Program* scan = nullptr);
   // Every texel the LUT's framebuffer writes to 0 (a 2D LUT's textures; a 3D LUT's atlas).
   void ClearLut(LutTarget& lut);
 

@@ -333,7 +333,11 @@ struct ViewMarch {
 // goes on below the planet's sphere (the densities and sun of its surface, altitude clamped at 0), so that
 // values along neighbouring directions stay smooth for an interpolating volume (the aerial perspective's).
 // `origin`: where the ray starts and the sun it sees (the camera's, CameraOrigin, or a LUT texel's).
-ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count, bool stop_at_ground) {
+// MarchBetween marches only the part of the ray beyond t_start km (the transmittance and in-scattering of
+// [t_start, t_limit] alone, as if the ray began there: a piece of a longer march, the aerial-perspective
+// volume's slice); MarchFrom is MarchBetween from 0.
+ViewMarch MarchBetween(MarchOrigin origin, vec3 d, float t_start, float t_limit, int sample_count,
+                       bool stop_at_ground) {
   vec3 s = origin.sun;
   vec3 oc = origin.from_center;
   float r0 = origin.r;
@@ -361,8 +365,9 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
   vec3 depth = vec3(0.0);  // optical depth from the camera (or the atmosphere's entry) so far
   float top_t0;
   float top_t1;
-  if (SolveSphere(b, (h0 - top_height) * (r0 + ground_radius + top_height), top_t0, top_t1) && top_t1 > 0.0) {
-    float t_begin = max(top_t0, 0.0);
+  if (SolveSphere(b, (h0 - top_height) * (r0 + ground_radius + top_height), top_t0, top_t1) &&
+      top_t1 > t_start) {
+    float t_begin = max(top_t0, t_start);
     float t_end = top_t1;
     float ground_t0;
     float ground_t1;
@@ -376,7 +381,7 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
     // when it is thinner than the atmosphere; the ray's parts outside it only attenuate (ozone).
     float march_begin = t_begin;
     float march_end = t_end;
-    bool quadratic = top_t0 <= 0.0;
+    bool quadratic = t_begin <= 0.0;
     vec3 depth_after = vec3(0.0);
     float layer = ScatteringLayerTop();
     if (layer < top_height && t_end > t_begin) {
@@ -540,6 +545,10 @@ ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count,
   }
   march.transmittance = exp(-depth);
   return march;
+}
+
+ViewMarch MarchFrom(MarchOrigin origin, vec3 d, float t_limit, int sample_count, bool stop_at_ground) {
+  return MarchBetween(origin, d, 0.0, t_limit, sample_count, stop_at_ground);
 }
 
 // MarchFrom the camera.
