@@ -4,8 +4,11 @@ out vec4 frag_color;
 
 // Midpoint segments per piece of the ray: one piece from the lowest point upward, and for a ray that
 // descends first one more from the start down to its lowest point (perigee), each with boundaries dense
-// near the lowest point, where the air is densest.
-const int kStepsPerPiece = 64;
+// near the lowest point, where the air is densest. 32: the optical depth within 5e-5 (median) and 2.3e-3
+// (max) of the CPU reference's (tests/renderer/lut_test.cpp, TransmittanceLutMatchesTheReference); 64 halved
+// that at twice the cost (10 ms of a cold frame on llvmpipe), 16 showed in the sky's error at 128 view
+// samples (median 0.076 -> 0.091 %).
+const int kStepsPerPiece = 32;
 
 // Optical depth over [a, b] km along the ray (altitude h, radius r, b_ray = r mu), segment boundaries
 // dense near a (dense_at_a) or near b; each segment's extinction from its mean densities

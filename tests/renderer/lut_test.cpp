@@ -531,5 +531,82 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
                              {1.65e-4, 9.26e-4}, "lut terrain vs raymarch");
 }
 
+// The transmittance LUT's texels against the CPU reference integrator's optical depth along the same rays
+// (Bruneton 2017's parameterization, lut_common.glsl's TransmittanceHMu, redone here in double): default
+// Earth and the stability suite's fog layer and dense haze (a 0.2 km Mie layer of 1/km; Mie 1/km at Earth's
+// scale height), where a step across the thin layer must keep its optical depth. The error is the optical
+// depth's, relative (an absolute 1e-4 floor), over the texels whose transmittance is above 1e-4 (below it
+// the sun's light is gone). Measured on llvmpipe (transmittance_lut.frag.glsl's 32 steps a piece): medians
+// 5.2e-5 (earth), 4.8e-5 (fog layer), 3.6e-5 (dense haze), max 2.3e-3 in each (the ozone tent's corners
+// inside a step); with 64 steps 1.8e-5 / 1.1e-3, with 16 1.5e-4 / 6.9e-3, with 8 3.8e-4 / 2.8e-2. Held at
+// 3x.
+struct TransmittanceLutErrors {
+  double median = 0.0;
+  double max = 0.0;
+};
+
+TransmittanceLutErrors TransmittanceLutAgainstTheReference(const core::Scene& scene) {
+  SkyRenderer renderer;
+  renderer.Render(scene, 8, 8, Projection::kPerspective);
+  int width = 0;
+  int height = 0;
+  const std::vector<float> texels = renderer.ReadLut("transmittance_lut", &width, &height);
+  EXPECT_GT(width, 1);
+  EXPECT_GT(height, 1);
+  const core::ReferenceIntegrator reference(scene.atmosphere);
+  const double ground = scene.atmosphere.planet.radius_km;
+  const double top = scene.atmosphere.planet.atmosphere_height_km;
+  const double big_h = std::sqrt(top * (top + 2.0 * ground));
+  std::vector<double> errors;
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      // TransmittanceHMu of the texel's unit coordinates (texel centres at the ends).
+      const double x = static_cast<double>(i) / (width - 1);
+      const double rho = big_h * static_cast<double>(j) / (height - 1);
+      const double r = std::sqrt(rho * rho + ground * ground);
+      const double h = std::min(rho * rho / (r + ground), top);
+      const double d_min = top - h;
+      const double d = d_min + x * (rho + big_h - d_min);
+      const double mu =
+          d <= 0.0 ? 1.0 : std::clamp(((top - h) * (top + h + 2.0 * ground) - d * d) / (2.0 * r * d), -1.0, 1.0);
+      const glm::dvec3 point(0.0, h, 0.0);  // scene coordinates: the ground at y = 0 under the origin
+      const glm::dvec3 direction(std::sqrt(std::max(0.0, 1.0 - mu * mu)), mu, 0.0);
+      const core::Rgb depth = reference.OpticalDepth(point, point + d * direction);
+      const std::size_t at = (static_cast<std::size_t>(j) * width + i) * 4;
+      for (int c = 0; c < 3; ++c) {
+        if (std::exp(-depth[c]) < 1e-4) continue;
+        const double gpu = -std::log(std::max(static_cast<double>(texels[at + c]), 1e-38));
+        errors.push_back(std::abs(gpu - depth[c]) / std::max(depth[c], 1e-4));
+      }
+    }
+  }
+  EXPECT_FALSE(errors.empty());
+  if (errors.empty()) return {};
+  return {Percentile(errors, 0.5), *std::max_element(errors.begin(), errors.end())};
+}
+
+TEST_F(GlTest, TransmittanceLutMatchesTheReference) {
+  core::Scene earth = SkyOnly();
+  core::Scene fog = SkyOnly();
+  fog.atmosphere.mie.scattering_per_km = core::Rgb(1.0);
+  fog.atmosphere.mie.scale_height_km = 0.2;
+  core::Scene haze = SkyOnly();
+  haze.atmosphere.mie.scattering_per_km = core::Rgb(1.0);
+  struct Case {
+    const char* name;
+    core::Scene scene;
+    double median;  // measured
+    double max;
+  };
+  for (const Case& c : {Case{"earth", earth, 5.2e-5, 2.3e-3}, Case{"fog layer", fog, 4.8e-5, 2.3e-3},
+                        Case{"dense haze", haze, 3.6e-5, 2.3e-3}}) {
+    const TransmittanceLutErrors e = TransmittanceLutAgainstTheReference(c.scene);
+    std::printf("transmittance LUT vs reference, %s: optical depth median %.2e, max %.2e relative\n", c.name,
+                e.median, e.max);
+    EXPECT_LE(e.median, 3.0 * c.median) << c.name;
+    EXPECT_LE(e.max, 3.0 * c.max) << c.name;
+  }
+}
+
 }  // namespace
 }  // namespace sky::render
