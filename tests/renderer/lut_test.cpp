@@ -535,15 +535,20 @@ TEST_F(GlTest, LutTerrainMatchesTheRaymarch) {
 // (Bruneton 2017's parameterization, lut_common.glsl's TransmittanceHMu, redone here in double): default
 // Earth and the stability suite's fog layer and dense haze (a 0.2 km Mie layer of 1/km; Mie 1/km at Earth's
 // scale height), where a step across the thin layer must keep its optical depth. The error is the optical
-// depth's, relative (an absolute 1e-4 floor), over the texels whose transmittance is above 1e-4 (below it
-// the sun's light is gone). Measured on llvmpipe (transmittance_lut.frag.glsl's 32 steps a piece): medians
-// 5.2e-5 (earth), 4.8e-5 (fog layer), 3.6e-5 (dense haze), max 2.3e-3 in each (the ozone tent's corners
-// inside a step); with 64 steps 1.8e-5 / 1.1e-3, with 16 1.5e-4 / 6.9e-3, with 8 3.8e-4 / 2.8e-2. Held at
-// 3x.
+// depth's, relative (absolute below kDepthFloor), over the texels whose transmittance is above 1e-4 (below
+// it the sun's light is gone). Measured on llvmpipe (transmittance_lut.frag.glsl's 16 steps a piece, the
+// ozone tent integrated apart between its corners): medians 1.7e-6 in all three, max 3.3e-5 (earth),
+// 3.6e-4 (fog layer), 3.4e-5 (dense haze); 32 steps 4.4e-7 / 1.2e-5 / 5.8e-5 / 1.8e-5, 8 steps 8.4e-6 /
+// 1.4e-3 / 1.1e-2 / 5.0e-4. With the ozone in the steps' Simpson rule (a corner inside a step) the medians
+// were 5.2e-5 at 32 steps and 1.8e-5 at 64. Held at 3x.
 struct TransmittanceLutErrors {
   double median = 0.0;
   double max = 0.0;
 };
+
+// Below this optical depth the error is taken as absolute, in units of it: a float transmittance near 1
+// holds its optical depth to about 1e-7 (6e-8 of T), so relative errors there say nothing of the LUT.
+constexpr double kDepthFloor = 1e-2;
 
 TransmittanceLutErrors TransmittanceLutAgainstTheReference(const core::Scene& scene) {
   SkyRenderer renderer;
@@ -576,7 +581,7 @@ TransmittanceLutErrors TransmittanceLutAgainstTheReference(const core::Scene& sc
       for (int c = 0; c < 3; ++c) {
         if (std::exp(-depth[c]) < 1e-4) continue;
         const double gpu = -std::log(std::max(static_cast<double>(texels[at + c]), 1e-38));
-        errors.push_back(std::abs(gpu - depth[c]) / std::max(depth[c], 1e-4));
+        errors.push_back(std::abs(gpu - depth[c]) / std::max(depth[c], kDepthFloor));
       }
     }
   }
@@ -598,8 +603,8 @@ TEST_F(GlTest, TransmittanceLutMatchesTheReference) {
     double median;  // measured
     double max;
   };
-  for (const Case& c : {Case{"earth", earth, 5.2e-5, 2.3e-3}, Case{"fog layer", fog, 4.8e-5, 2.3e-3},
-                        Case{"dense haze", haze, 3.6e-5, 2.3e-3}}) {
+  for (const Case& c : {Case{"earth", earth, 1.7e-6, 3.3e-5}, Case{"fog layer", fog, 1.7e-6, 3.6e-4},
+                        Case{"dense haze", haze, 1.7e-6, 3.4e-5}}) {
     const TransmittanceLutErrors e = TransmittanceLutAgainstTheReference(c.scene);
     std::printf("transmittance LUT vs reference, %s: optical depth median %.2e, max %.2e relative\n", c.name,
                 e.median, e.max);
