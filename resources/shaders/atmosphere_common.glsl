@@ -115,10 +115,30 @@ float MeanExponential(float ha, float hm, float hb, float scale_height) {
   return exp(-low * inv_h) * ratio;
 }
 
+// The integral of the ozone tent max(0, 1 - |x - peak| / width) over x < h (km): piecewise quadratic.
+float OzoneTentIntegral(float h, float peak, float width) {
+  float below = clamp(h - (peak - width), 0.0, width);  // the rising side's part under h
+  float above = clamp(h - peak, 0.0, width);            // the falling side's
+  return below * below / (2.0 * width) + above - above * above / (2.0 * width);
+}
+
+// The tent's mean over altitudes from ha to hb, the altitude linear between them: (F(hb) - F(ha)) / (hb - ha)
+// with F its integral (OzoneTentIntegral), exact across a corner; its value at the middle where the two
+// are too close for the difference.
+float OzoneTentMean(float ha, float hb, float peak, float width) {
+  float dh = hb - ha;
+  if (abs(dh) < 1e-3 * width) return max(0.0, 1.0 - abs(0.5 * (ha + hb) - peak) / width);
+  return (OzoneTentIntegral(hb, peak, width) - OzoneTentIntegral(ha, peak, width)) / dh;
+}
+
 // Mean relative densities (Rayleigh, Mie, ozone) over a step with altitudes ha, hm and hb at its start,
 // middle and end (clamped to [0, atmosphere height]): the exponentials by MeanExponential, exact for a
-// straight climb of any steepness; the ozone tent by Simpson's rule (exact unless a corner of the tent
-// lies inside the step).
+// straight climb of any steepness; the ozone tent over the step's two halves, the altitude linear on each
+// (OzoneTentMean: exact across the tent's corners, the altitude's curvature kept to second order by the
+// middle). Simpson's rule, which had been used, is exact for the curvature but not across a corner: the
+// raymarch at 8 x 2 samples was 4.6 % off the reference, now 2.0 % (tests/renderer/sky_renderer_test.cpp,
+// ErrorFallsWithSamples); Simpson's rule where no corner lies inside a step gave the same figures and cost
+// the raymarch 3 % more.
 vec3 MeanDensities(float ha, float hm, float hb) {
   float top = planet.y;
   ha = clamp(ha, 0.0, top);
@@ -135,8 +155,7 @@ vec3 MeanDensities(float ha, float hm, float hb) {
 #else
   float width = max(planet.z, 1e-30);
   float peak = ozone_absorption.w;
-  float ozone = (max(0.0, 1.0 - abs(ha - peak) / width) + 4.0 * max(0.0, 1.0 - abs(hm - peak) / width) +
-                 max(0.0, 1.0 - abs(hb - peak) / width)) / 6.0;
+  float ozone = 0.5 * (OzoneTentMean(ha, hm, peak, width) + OzoneTentMean(hm, hb, peak, width));
 #endif
   return vec3(rayleigh, mie, ozone);
 }

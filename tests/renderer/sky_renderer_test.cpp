@@ -57,11 +57,13 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::ValuesIn(test::Refere
                          [](const auto& info) { return test::TestName(info.param.name); });
 
 // Error against the reference falls as the sample counts grow (earth-sunset: the light march
-// matters at a low sun), and each count stays near its measured error (median, p95): (8, 2) 4.59 %,
-// 17.6 %; (32, 8), the defaults, 0.125 %, 0.192 %; (128, 32) 0.0142 %, 0.188 % (the ground's sky light from the
-// sky irradiance LUT, issue 12, sets the floor: 0.0091 % / 0.126 % and 0.0092 % / 0.0375 % before). Since the samples are
-// placed by optical depth (issue 15; before: 31.8 % / 1.60 % / 0.095 % median) the median reaches the
-// float32 floor at the defaults, so the 95th percentile is what falls with the counts. The coarse counts,
+// matters at a low sun), and each count stays near its measured error (median, p95): (8, 2) 1.97 %,
+// 4.05 %; (32, 8), the defaults, 0.123 %, 0.194 %; (128, 32) 0.0111 %, 0.196 % (with the ozone tent by
+// Simpson's rule across its corners, atmosphere_common.glsl's MeanDensities: 4.59 % / 17.6 %, 0.125 % /
+// 0.192 %, 0.0142 % / 0.188 %; the ground's sky light from the sky irradiance LUT, issue 12, sets the floor:
+// 0.0091 % / 0.126 % and 0.0092 % / 0.0375 % before). Since the samples are placed by optical depth (issue 15; before: 31.8 % / 1.60 % / 0.095 % median) and the ozone's corners
+// integrated exactly, the median falls tenfold with each step of the counts while the 95th percentile, the
+// ground's, stays at the sky irradiance LUT's 0.19 % from the defaults on. The coarse counts,
 // whose error is the scheme's and not the float's, are held at 1.25x of their figures both ways (a 0.5 %
 // change of a term moves them by about that much of their own size); the others at 3x (test::Bound).
 TEST_F(GlTest, ErrorFallsWithSamples) {
@@ -73,10 +75,11 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
     test::MeasuredError measured;
     bool coarse;
   };
-  const Step steps[] = {{8, 2, {4.591e-2, 0.1760}, true},
-                        {32, 8, {1.249e-3, 1.924e-3}, false},
-                        {128, 32, {1.42e-4, 1.878e-3}, false}};
+  const Step steps[] = {{8, 2, {1.965e-2, 4.054e-2}, true},
+                        {32, 8, {1.230e-3, 1.935e-3}, false},
+                        {128, 32, {1.11e-4, 1.962e-3}, false}};
   std::vector<double> p95s;
+  std::vector<double> medians;
   for (const Step& step : steps) {
     scene.render.view_samples = step.view;
     scene.render.light_samples = step.light;
@@ -84,6 +87,7 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
     std::printf("(%d, %d): median %.4f%%, p95 %.4f%%\n", step.view, step.light, 100.0 * stats.median,
                 100.0 * stats.p95);
     p95s.push_back(stats.p95);
+    medians.push_back(stats.median);
     if (step.coarse) {
       EXPECT_LE(stats.median, 1.25 * step.measured.median) << step.view << " x " << step.light;
       EXPECT_LE(stats.p95, 1.25 * step.measured.p95) << step.view << " x " << step.light;
@@ -93,8 +97,12 @@ TEST_F(GlTest, ErrorFallsWithSamples) {
                                  std::to_string(step.view) + " x " + std::to_string(step.light));
     }
   }
+  EXPECT_GT(medians[0], medians[1]);
+  EXPECT_GT(medians[1], medians[2]);
   EXPECT_GT(p95s[0], p95s[1]);
-  EXPECT_GT(p95s[1], p95s[2]);
+  // At the defaults and above the 95th percentile is the ground's, whose sky light comes from the sky
+  // irradiance LUT (0.19 % at both counts): it must not grow with the counts beyond that LUT's noise.
+  EXPECT_LT(p95s[2], 1.05 * p95s[1]);
 }
 
 class StiffTest : public GlTest, public ::testing::WithParamInterface<NamedScene> {};
