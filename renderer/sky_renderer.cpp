@@ -143,6 +143,11 @@ const PassSpec& Pass(std::string_view name) {
   throw std::logic_error("no pass \"" + std::string(name) + "\" in the pass table");
 }
 
+// The index (UpdateLuts' k) of the LUT that the pass `name` writes.
+std::size_t LutIndex(std::string_view name) {
+  return static_cast<std::size_t>(&Pass(name) - &PassTable()[kFirstLutRow]);
+}
+
 GLuint SamplerUnit(std::string_view sampler) {
   for (std::size_t unit = 0; unit < kSamplerUnits.size(); ++unit) {
     if (sampler == kSamplerUnits[unit]) return static_cast<GLuint>(unit);
@@ -574,14 +579,11 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
         constexpr std::string_view kPiece = "aerial_piece_";
         if (sampler.starts_with(kPiece)) {
           const std::vector<std::string>& writes = Pass(kAerialPerspectivePass).writes;
-          const std::string output = "aerial_" + std::string(sampler.substr(kPiece.size()));
-          for (std::size_t k = 0; k < kLutCount; ++k) {
-            if (LutPass(k).name != std::string_view(kAerialPerspectivePass)) continue;
-            for (std::size_t o = 0; o < writes.size() && o < luts_[k].atlas.size(); ++o) {
-              if (writes[o] == output) return &luts_[k].atlas[o];
-            }
-          }
-          return nullptr;
+          const auto output =
+              std::find(writes.begin(), writes.end(), "aerial_" + std::string(sampler.substr(kPiece.size())));
+          const std::vector<gl::Texture>& atlas = luts_[LutIndex(kAerialPerspectivePass)].atlas;
+          const auto o = static_cast<std::size_t>(output - writes.begin());
+          return o < atlas.size() ? &atlas[o] : nullptr;
         }
         for (std::size_t k = 0; k < kLutCount; ++k) {
           const std::vector<std::string>& writes = LutPass(k).writes;
@@ -724,14 +726,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     key.defines = defines;
     for (const std::string& ignored : pass.ignores) key.defines.erase(ignored);
     if (pass.runs_when != RunsWhen::kAtmosphereChanges) {
-      key.camera_from_center_km = params.camera_from_center_km;
-      key.sun_direction = params.sun_direction;
+      key.view = ViewFrame::Of(params, pass.runs_when == RunsWhen::kViewOrOrientationChanges);
       key.view_samples = params.samples.x;
-    }
-    if (pass.runs_when == RunsWhen::kViewOrOrientationChanges) {
-      key.camera_forward = params.camera_forward;
-      key.camera_right = params.camera_right;
-      key.camera_up = params.camera_up;
     }
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.
@@ -803,18 +799,22 @@ void SkyRenderer::ClearLut(LutTarget& lut) {
   gl::Framebuffer::BindDefault();
 }
 
+SkyRenderer::ViewFrame SkyRenderer::ViewFrame::Of(const SkyParams& params, bool orientation) {
+  ViewFrame frame;
+  frame.camera_from_center_km = params.camera_from_center_km;
+  frame.sun_direction = params.sun_direction;
+  if (orientation) {
+    frame.camera_forward = params.camera_forward;
+    frame.camera_right = params.camera_right;
+    frame.camera_up = params.camera_up;
+  }
+  return frame;
+}
+
 void SkyRenderer::UpdateScreenCones(const core::Scene& scene, const SkyParams& params, int width, int height,
                                     ScreenConesKey::Wanted wanted) {
-  const ScreenConesKey key{wanted,
-                           params.camera_from_center_km,
-                           params.camera_forward,
-                           params.camera_right,
-                           params.camera_up,
-                           params.sun_direction,
-                           scene.atmosphere.planet.radius_km,
-                           scene.sun.angular_radius_deg,
-                           width,
-                           height};
+  const ScreenConesKey key{wanted, ViewFrame::Of(params), scene.atmosphere.planet.radius_km,
+                           scene.sun.angular_radius_deg, width, height};
   if (screen_cones_.key == key) return;
   screen_cones_ = {key, 0, 0, 0};
   if (!wanted.sky_regions && !wanted.far_mask) return;

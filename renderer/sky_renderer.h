@@ -234,17 +234,25 @@ class SkyRenderer {
   gl::GpuTimer& timer() noexcept { return timer_; }
 
  private:
+  // The camera's position, the sun and the camera's orientation and field of view (SkyParams' members), on
+  // which the view-dependent caches key.
+  struct ViewFrame {
+    glm::vec4 camera_from_center_km{0.0f};
+    glm::vec4 sun_direction{0.0f};
+    glm::vec4 camera_forward{0.0f};
+    glm::vec4 camera_right{0.0f};
+    glm::vec4 camera_up{0.0f};
+    // `params`' frame; without `orientation` its forward, right and up stay zero.
+    static ViewFrame Of(const SkyParams& params, bool orientation = true);
+    bool operator==(const ViewFrame&) const = default;
+  };
   // What a LUT's content depends on: the atmosphere and the variant, and for the view LUTs the camera's
   // position and the sun (the sky view), plus its orientation and field of view (the aerial perspective).
   // Members a LUT does not depend on stay zero.
   struct LutKey {
     core::Atmosphere atmosphere;
     gl::Defines defines;
-    glm::vec4 camera_from_center_km{0.0f};
-    glm::vec4 sun_direction{0.0f};
-    glm::vec4 camera_forward{0.0f};
-    glm::vec4 camera_right{0.0f};
-    glm::vec4 camera_up{0.0f};
+    ViewFrame view;
     int view_samples = 0;
     bool operator==(const LutKey&) const = default;
   };
@@ -298,11 +306,7 @@ class SkyRenderer {
       bool far_mask = false;
       bool operator==(const Wanted&) const = default;
     } wanted;
-    glm::vec4 camera_from_center_km{0.0f};
-    glm::vec4 camera_forward{0.0f};
-    glm::vec4 camera_right{0.0f};
-    glm::vec4 camera_up{0.0f};
-    glm::vec4 sun_direction{0.0f};
+    ViewFrame view;
     double planet_radius_km = 0.0;
     double sun_angular_radius_deg = 0.0;
     int width = 0;

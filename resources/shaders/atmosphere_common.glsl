@@ -138,8 +138,9 @@ float OzoneTentMean(float ha, float hb, float peak, float width) {
 // middle). Simpson's rule, which had been used, is exact for the curvature but not across a corner: the
 // raymarch at 8 x 2 samples was 4.6 % off the reference, now 2.0 % (tests/renderer/sky_renderer_test.cpp,
 // ErrorFallsWithSamples); Simpson's rule where no corner lies inside a step gave the same figures and cost
-// the raymarch 3 % more.
-vec3 MeanDensities(float ha, float hm, float hb) {
+// the raymarch 3 % more. MeanDensitiesWithoutOzone: the same with the ozone 0 (a pass that integrates the
+// tent apart: transmittance_lut.frag.glsl).
+vec3 MeanDensitiesWithoutOzone(float ha, float hm, float hb) {
   float top = planet.y;
   ha = clamp(ha, 0.0, top);
   hm = clamp(hm, 0.0, top);
@@ -150,14 +151,21 @@ vec3 MeanDensities(float ha, float hm, float hb) {
 #else
   float mie = MeanExponential(ha, hm, hb, mie_scattering.w);
 #endif
-#ifdef NO_OZONE
-  float ozone = 0.0;
-#else
+  return vec3(rayleigh, mie, 0.0);
+}
+
+vec3 MeanDensities(float ha, float hm, float hb) {
+  vec3 densities = MeanDensitiesWithoutOzone(ha, hm, hb);
+#ifndef NO_OZONE
+  float top = planet.y;
+  ha = clamp(ha, 0.0, top);
+  hm = clamp(hm, 0.0, top);
+  hb = clamp(hb, 0.0, top);
   float width = max(planet.z, 1e-30);
   float peak = ozone_absorption.w;
-  float ozone = 0.5 * (OzoneTentMean(ha, hm, peak, width) + OzoneTentMean(hm, hb, peak, width));
+  densities.z = 0.5 * (OzoneTentMean(ha, hm, peak, width) + OzoneTentMean(hm, hb, peak, width));
 #endif
-  return vec3(rayleigh, mie, ozone);
+  return densities;
 }
 
 // Phase functions (1/sr) of cos_theta between the view direction and the direction to the sun

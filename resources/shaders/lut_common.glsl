@@ -16,6 +16,14 @@ uniform vec4 lut_size;
 // LUTs, DrawLutPass): the offset (texels, xy) from a fragment's window position to the texel it fills.
 uniform vec4 lut_texel_offset;
 
+// Gauss–Legendre rules on [-1, 1], 2, 3 and 4 points (the sky irradiance and transmittance passes): nodes
+// and weights of rule n at [RuleStart(n), + n).
+const float kRuleX[9] = float[9](-0.5773502692, 0.5773502692, -0.7745966692, 0.0, 0.7745966692, -0.8611363116,
+                                 -0.3399810436, 0.3399810436, 0.8611363116);
+const float kRuleW[9] = float[9](1.0, 1.0, 0.5555555556, 0.8888888889, 0.5555555556, 0.3478548451, 0.6521451549,
+                                 0.6521451549, 0.3478548451);
+int RuleStart(int n) { return n == 2 ? 0 : (n == 3 ? 2 : 5); }
+
 // How far (radians) the sun can sink below 90 degrees of zenith angle at a point and still light air that a
 // writer pass's rays from there meet, for `hops` chords: air at radius r is lit while the sun's zenith
 // angle there is below 90 deg + acos(R / r) <= 90 deg + A, A = acos(R / (R + top)), and a ray from a point of

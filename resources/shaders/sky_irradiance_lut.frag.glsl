@@ -5,16 +5,10 @@
 // MULTIPLE_SCATTERING), weighted by cos(zenith). The directions are those of the CPU table
 // (renderer/core/sky_irradiance.cpp): a frame around the sun (angle gamma from it, azimuth psi about it),
 // so the Mie peak is one smooth variable, pieces of gamma that end where the visible part of a circle around
-// the sun changes form, Gauss–Legendre points on each (here 4 x 4, 3 x 3 and 2 x 2 on the pieces nearest the
-// sun; 8 x 8 in the CPU table), crowded at the kinks.
+// the sun changes form, Gauss–Legendre points on each (lut_common.glsl's rules: here 4 x 4, 3 x 3 and 2 x 2
+// on the pieces nearest the sun; 8 x 8 in the CPU table), crowded at the kinks.
 out vec4 frag_color;
 
-// Gauss–Legendre rules on [-1, 1], 2, 3 and 4 points: nodes and weights of rule n at [RuleStart(n), + n).
-const float kRuleX[9] = float[9](-0.5773502692, 0.5773502692, -0.7745966692, 0.0, 0.7745966692, -0.8611363116,
-                                 -0.3399810436, 0.3399810436, 0.8611363116);
-const float kRuleW[9] = float[9](1.0, 1.0, 0.5555555556, 0.8888888889, 0.5555555556, 0.3478548451, 0.6521451549,
-                                 0.6521451549, 0.3478548451);
-int RuleStart(int n) { return n == 2 ? 0 : (n == 3 ? 2 : 5); }
 // Points per piece of gamma and over psi: 2 x 2 on the pieces that end within kSmallPieceEnd of the sun (the
 // Mie peak's two smallest, [0, 0.02] and [0.02, 0.08] rad), 3 x 3 on the next ([0.08, 0.25]), 4 x 4 on the
 // wider ones, and on any piece narrower than the Mie peak's width 1 - |g| over kPeakWidthsSmall (2 x 2) or

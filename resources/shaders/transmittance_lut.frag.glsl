@@ -15,8 +15,6 @@ const int kStepsPerPiece = 16;
 // (MeanDensities, atmosphere_common.glsl: exponential across the step), so a segment across a thin,
 // dense layer keeps its optical depth. The altitude is monotone on each piece (split at the perigee).
 vec3 PieceDepth(float h, float r, float b_ray, float a, float b, bool dense_at_a) {
-  // Rayleigh and Mie: the ozone's tent is integrated apart (OzoneDepth).
-  const vec3 kNoOzone = vec3(1.0, 1.0, 0.0);
   vec3 depth = vec3(0.0);
   float length_km = b - a;
   float previous = dense_at_a ? a : b;
@@ -26,7 +24,8 @@ vec3 PieceDepth(float h, float r, float b_ray, float a, float b, bool dense_at_a
     float next = dense_at_a ? a + length_km * v * v : b - length_km * v * v;
     float h_next = max(AltitudeAlong(h, r, b_ray, next), 0.0);
     float h_mid = max(AltitudeAlong(h, r, b_ray, 0.5 * (previous + next)), 0.0);
-    depth += Extinction(kNoOzone * MeanDensities(h_previous, h_mid, h_next)) * abs(next - previous);
+    // Rayleigh and Mie: the ozone's tent is integrated apart (OzoneDepth).
+    depth += Extinction(MeanDensitiesWithoutOzone(h_previous, h_mid, h_next)) * abs(next - previous);
     previous = next;
     h_previous = h_next;
   }
@@ -38,8 +37,6 @@ vec3 PieceDepth(float h, float r, float b_ray, float a, float b, bool dense_at_a
 // width), so the piece is cut where the ray crosses them and each part integrated by 4-point Gauss–Legendre:
 // exact but for the altitude's curvature along a part, where Simpson's rule across a corner inside a step
 // had been the LUT's largest error (2e-3 of the optical depth at 32 steps).
-const float kGaussX[4] = float[4](-0.8611363116, -0.3399810436, 0.3399810436, 0.8611363116);
-const float kGaussW[4] = float[4](0.3478548451, 0.6521451549, 0.6521451549, 0.3478548451);
 
 float OzoneDepth(float h, float r, float b_ray, float a, float b) {
 #ifdef NO_OZONE
@@ -69,12 +66,13 @@ float OzoneDepth(float h, float r, float b_ray, float a, float b) {
   float middle = cuts[0] + cuts[1] + cuts[2] - first - last;
   float bounds[5] = float[5](a, first, middle, last, b);
   float depth = 0.0;
+  int start = RuleStart(4);
   for (int part = 0; part < 4; ++part) {
     float half_length = 0.5 * (bounds[part + 1] - bounds[part]);
     float centre = bounds[part] + half_length;
-    for (int i = 0; i < 4; ++i) {
-      float altitude = AltitudeAlong(h, r, b_ray, centre + half_length * kGaussX[i]);
-      depth += kGaussW[i] * half_length * max(0.0, 1.0 - abs(altitude - peak) / width);
+    for (int i = start; i < start + 4; ++i) {
+      float altitude = AltitudeAlong(h, r, b_ray, centre + half_length * kRuleX[i]);
+      depth += kRuleW[i] * half_length * max(0.0, 1.0 - abs(altitude - peak) / width);
     }
   }
   return depth;
