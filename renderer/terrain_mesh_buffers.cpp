@@ -27,7 +27,8 @@ bool TerrainMeshBuffers::Update(const core::Terrain& terrain, double planet_radi
   if (built_ && terrain == last_terrain_ && planet_radius_km == last_radius_km_ && view == last_view_)
     return false;
   const core::TerrainMesh& mesh = lod_.Build(terrain, planet_radius_km, view);
-  std::vector<float> interleaved;
+  std::vector<float>& interleaved = interleaved_;  // keeps its capacity between builds
+  interleaved.clear();
   interleaved.reserve(mesh.positions.size() * 6);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::dvec3 relative = mesh.positions[i] - view.position_km;

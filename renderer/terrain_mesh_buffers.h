@@ -49,6 +49,7 @@ class TerrainMeshBuffers {
   gl::Buffer indices_;
   gl::VertexArray vertex_array_;
   std::size_t index_count_ = 0;
+  std::vector<float> interleaved_;           // the upload's staging: position, normal (float)
   std::vector<std::size_t> nearest_first_;  // indices into mesh().groups
   int builds_ = 0;
   bool built_ = false;

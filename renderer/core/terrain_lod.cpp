@@ -287,7 +287,12 @@ const TerrainMesh& TerrainLod::Build(const Terrain& terrain, double planet_radiu
     configured_ = true;
   }
   ++build_;
-  mesh_ = {};
+  // Cleared, not reassigned: the vectors keep their capacity from the last build (a moving camera rebuilds
+  // every frame, and growing ~3 MB of vectors from empty each time was most of a build).
+  mesh_.positions.clear();
+  mesh_.normals.clear();
+  mesh_.indices.clear();
+  mesh_.groups.clear();
   regions_.clear();
   coordinates_.clear();
   if (!(finest_cell_km_ > 0.0) || !(planet_radius_km > 0.0)) return mesh_;
