@@ -218,18 +218,34 @@ gl::ProgramKey SkyProgramKey(gl::Defines defines, bool lut, bool sky_view, bool 
   return {{"fullscreen.vert.glsl"}, std::move(fragment), defines};
 }
 
+// The sky pass's ground mask over the ground region's triangles (sky_ground_mask.frag.glsl).
+gl::ProgramKey SkyGroundMaskKey(gl::Defines defines) {
+  std::vector<std::string> vertex = {kConstants, "atmosphere_common.glsl", "lut_common.glsl"};
+  AddShadowChunk(vertex, defines);
+  vertex.emplace_back("sky_region.vert.glsl");
+  std::vector<std::string> fragment = {kConstants, "atmosphere_common.glsl", "lut_common.glsl"};
+  AddShadowChunk(fragment, defines);
+  fragment.emplace_back("sky_ground_mask.frag.glsl");
+  return {std::move(vertex), std::move(fragment), defines};
+}
+
 // The directions (camera-relative, float) of the sky pass's regions: the ground's cone, then the sun's (with
 // `sun_disk`); `ground_vertices` says where the first ends. Margins: two pixels at the image's centre (where
 // a perspective pixel subtends the largest angle) plus 1e-4 rad for the shaders' float ground test (its
 // error near the ground is about 2e-5 rad); the sun's cone holds the drawn disk (at least
 // kSunDiskMinRadiusPixels), its half-pixel edge and the derivative's neighbours.
 std::vector<glm::vec3> SkyRegionDirections(const core::Scene& scene, const SkyParams& params, int width, int height,
-                                           bool sun_disk, std::size_t* ground_vertices) {
+                                           bool sun_disk, std::size_t* ground_inner_vertices,
+                                           std::size_t* ground_vertices) {
   const double pixel_rad = std::max(2.0 * glm::length(glm::dvec3(params.camera_right)) / width,
                                     2.0 * glm::length(glm::dvec3(params.camera_up)) / height);
-  const core::Cone ground = core::GroundCone(glm::dvec3(params.camera_from_center_km),
-                                             scene.atmosphere.planet.radius_km, 2.0 * pixel_rad + 1e-4);
-  std::vector<glm::dvec3> directions = core::ConeTriangles(ground.axis, ground.half_angle_rad);
+  const double margin = 2.0 * pixel_rad + 1e-4;
+  const core::Cone ground =
+      core::GroundCone(glm::dvec3(params.camera_from_center_km), scene.atmosphere.planet.radius_km, margin);
+  // Its core, the same margin inside the sphere's cone, holds only rays that hit it; the band beyond, the
+  // rays near the horizon either way.
+  std::vector<glm::dvec3> directions = core::SplitConeTriangles(ground.axis, ground.half_angle_rad - 2.0 * margin,
+                                                                ground.half_angle_rad, ground_inner_vertices);
   *ground_vertices = directions.size();
   if (sun_disk) {
     const double disk_rad =
@@ -700,7 +716,7 @@ void SkyRenderer::DrawTerrainShadow(const gl::Program& program, const core::Terr
 }
 
 void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
-                             bool sky_view, bool terrain, bool shadow_changed) {
+                             bool sky_view, bool sky_half_only, bool terrain, bool shadow_changed) {
   // The sky irradiance lights the ground and the terrain (both methods); under a black ground it is
   // multiplied by 0.
   const bool lut = scene.render.method == core::Method::kLut;
@@ -729,6 +745,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
       key.view = ViewFrame::Of(params, pass.runs_when == RunsWhen::kViewOrOrientationChanges);
       key.view_samples = params.samples.x;
     }
+    if (pass.name == std::string_view(kSkyViewPass) && sky_half_only) key.rows = extents[k].y / 2;
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.
     bool stale = luts_[k].built_for != key;
@@ -757,7 +774,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     ground_update = &programs_.Get(LutPassKey(LutPass(kMs).fragment, update_defines));
   }
   EnsureLutTargets();
-  const auto draw = [&](std::size_t k, int rows = 0) {
+  const auto draw = [&](std::size_t k, int rows) {
     DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows,
                 scans[k]);
   };
@@ -779,7 +796,7 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
                     luts_[kMs], extents[kMs].x, extents[kMs].y, 1);
       }
     }
-    draw(k);
+    draw(k, keys[k].rows);
     luts_[k].built_for = keys[k];
   }
 }
@@ -816,11 +833,12 @@ void SkyRenderer::UpdateScreenCones(const core::Scene& scene, const SkyParams& p
   const ScreenConesKey key{wanted, ViewFrame::Of(params), scene.atmosphere.planet.radius_km,
                            scene.sun.angular_radius_deg, width, height};
   if (screen_cones_.key == key) return;
-  screen_cones_ = {key, 0, 0, 0};
+  screen_cones_ = {key, 0, 0, 0, 0};
   if (!wanted.sky_regions && !wanted.far_mask) return;
   std::vector<glm::vec3> directions;
   if (wanted.sky_regions) {
-    directions = SkyRegionDirections(scene, params, width, height, wanted.sun_disk, &screen_cones_.ground_vertices);
+    directions = SkyRegionDirections(scene, params, width, height, wanted.sun_disk,
+                                     &screen_cones_.ground_inner_vertices, &screen_cones_.ground_vertices);
   }
   screen_cones_.region_vertices = directions.size();
   if (wanted.far_mask) {
@@ -884,8 +902,13 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   // The sky pass in regions (core/sky_regions.h) for a perspective image: the whole program over the
   // ground's cone, the sun's over its cone, the open sky's elsewhere; one whole pass for equirect.
   const bool sky_regions = projection == Projection::kPerspective && !overrides_.whole_sky_pass;
-  const gl::Program& sky = programs_.Get(sky_regions ? SkyProgramKey(defines, lut, sky_view, sun_disk, SkyRegion::kGround)
-                                                     : sky_key);
+  // The ground the terrain leaves: where the terrain is drawn it covers the ground's cone (the terrain reaches
+  // the horizon), so the sky-view LUT holds only its sky half and the ground region marches its few pixels
+  // that the terrain does not cover, those whose ray hits the sphere (the mask's), instead of reading them.
+  const bool ground_marched = sky_view && sky_regions && terrain;
+  const gl::Program& sky = programs_.Get(
+      sky_regions ? SkyProgramKey(defines, lut, sky_view && !ground_marched, sun_disk, SkyRegion::kGround) : sky_key);
+  const gl::Program* ground_mask = ground_marched ? &programs_.Get(SkyGroundMaskKey(defines)) : nullptr;
   const gl::Program* sky_sun =
       sky_regions && sun_disk ? &programs_.Get(SkyProgramKey(defines, lut, sky_view, true, SkyRegion::kSun)) : nullptr;
   const gl::Program* sky_open =
@@ -894,6 +917,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   // of that radius around the camera with the depth test (UpdateScreenCones).
   const bool far_mask = terrain && lut;
   UpdateScreenCones(scene, params, width, height, {sky_regions, sun_disk, far_mask});
+  const std::size_t ground_inner_vertices = screen_cones_.ground_inner_vertices;
   const std::size_t ground_vertices = screen_cones_.ground_vertices;
   const std::size_t region_vertices = screen_cones_.region_vertices;
   const std::size_t far_mask_vertices = screen_cones_.far_mask_vertices;
@@ -1002,7 +1026,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
   } else {
     report_.skipped.emplace_back(kTerrainShadowPass);
   }
-  UpdateLuts(scene, params, lut_defines, sky_view, terrain, shadow_changed);
+  UpdateLuts(scene, params, lut_defines, sky_view, ground_marched, terrain, shadow_changed);
 
   glViewport(0, 0, width, height);
   if (terrain) {
@@ -1112,8 +1136,29 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glStencilMask(0x02);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
       sky_regions_array_.Bind();
-      use(sky);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ground_vertices));
+      if (ground_mask != nullptr) {
+        // The ground's march over the cone's core (every ray there hits the sphere); over its band only where
+        // the mask finds that the ray does (bit 3; a discarding program has its stencil test after it runs,
+        // so it is drawn on the band alone), the rest of the band left to the open sky's program.
+        const auto band_first = static_cast<GLint>(ground_inner_vertices);
+        const auto band_count = static_cast<GLsizei>(ground_vertices - ground_inner_vertices);
+        use(sky);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ground_inner_vertices));
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glStencilMask(0x04);
+        ground_mask->Use();
+        gl::BindUniformBlock(*ground_mask, "SkyParams", kSkyParamsBinding, params_);
+        glDrawArrays(GL_TRIANGLES, band_first, band_count);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glStencilFunc(GL_EQUAL, 0x04, 0xFF);
+        glStencilMask(0x02);
+        use(sky);
+        glDrawArrays(GL_TRIANGLES, band_first, band_count);
+        glStencilFunc(GL_EQUAL, 0, 0xFF);
+      } else {
+        use(sky);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(ground_vertices));
+      }
       if (sky_sun != nullptr) {
         use(*sky_sun);
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(ground_vertices),

@@ -254,6 +254,7 @@ class SkyRenderer {
     gl::Defines defines;
     ViewFrame view;
     int view_samples = 0;
+    int rows = 0;  // > 0: only the LUT's first `rows` rows were drawn (the sky-view LUT's sky half)
     bool operator==(const LutKey&) const = default;
   };
   // A LUT's textures (one, or the aerial-perspective volume's three), the framebuffer that writes them (a
@@ -277,8 +278,9 @@ class SkyRenderer {
   LutSizes built_lut_sizes_;  // what luts_ were created at
   // The LUT method's passes, from the pass table in dependency order: each runs when the frame needs it
   // and what it was built for differs, or a LUT it reads was rebuilt this frame.
+  // sky_half_only: the sky-view LUT's rows above the horizon alone (the sky pass marches the ground's).
   void UpdateLuts(const core::Scene& scene, const SkyParams& params, const gl::Defines& defines,
-                  bool sky_view, bool terrain, bool shadow_changed);
+                  bool sky_view, bool sky_half_only, bool terrain, bool shadow_changed);
   // The terrain_shadow pass: each cascade's depth map from the mesh's groups that can cast into it.
   // Draws the cascades flagged in `redraw` (their maps in shadow_maps_ and the block already set for them).
   void DrawTerrainShadow(const gl::Program& program, const core::TerrainShadowFrame& frame,
@@ -315,6 +317,7 @@ class SkyRenderer {
   };
   struct ScreenCones {
     std::optional<ScreenConesKey> key;
+    std::size_t ground_inner_vertices = 0;  // [0, inner): the ground's cone's core, then its band
     std::size_t ground_vertices = 0;    // [0, ground): the ground's cone
     std::size_t region_vertices = 0;    // [ground, region): the sun's cone
     std::size_t far_mask_vertices = 0;  // then this many of the far mask

@@ -7,6 +7,7 @@
 // unit directions a, b, c covers are exactly the rays in the spherical triangle abc. GL-free; double.
 #pragma once
 
+#include <cstddef>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -18,6 +19,15 @@ namespace sky::core {
 // tan(outer) = tan(half_angle) / cos(pi / around); wider, the edges already bulge outward), and inner rings
 // no more than 30 degrees apart so that no triangle nears a hemisphere.
 std::vector<glm::dvec3> ConeTriangles(const glm::dvec3& axis, double half_angle_rad, int around = 64);
+
+// The same cover in two parts, for a region whose core needs no per-pixel test: first a disc of directions
+// within `inner_half_angle_rad` of the axis (its outer ring not pushed out: for a ring narrower than a
+// hemisphere each great-circle edge between neighbours comes nearer the axis, so the disc lies inside that
+// cone), then the band from that ring to ConeTriangles' pushed outer ring for `half_angle_rad`, sharing the
+// ring's points (no gap between them). Together they cover every direction within half_angle_rad.
+// *inner_vertices: where the disc ends (0 when inner_half_angle_rad <= 0: the band is then the whole fan).
+std::vector<glm::dvec3> SplitConeTriangles(const glm::dvec3& axis, double inner_half_angle_rad, double half_angle_rad,
+                                           std::size_t* inner_vertices, int around = 64);
 
 // The cone of the rays from a camera at `camera_from_center` (km) that hit the planet's sphere of
 // `radius_km`: axis toward the centre, half-angle asin(R / r) (a hemisphere at r <= R), widened by

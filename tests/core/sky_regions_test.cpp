@@ -66,6 +66,44 @@ TEST(SkyRegions, ConeTrianglesCoverTheConeAndLittleMore) {
   }
 }
 
+// The split cover: the disc and the band together cover the cone as ConeTriangles does, and the disc lies
+// inside its own cone (its edges are chords inside the ring), so every direction it covers is within it.
+TEST(SkyRegions, SplitConeTrianglesCoverTheConeWithTheirCoreInside) {
+  std::mt19937_64 random(13);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(-0.2, -0.95, 0.1));
+  for (const double half_deg : {10.0, 45.0, 89.0, 90.0, 90.2, 120.0}) {
+    const double half = Radians(half_deg);
+    for (const double inner_deg : {-1.0, 0.5 * half_deg, half_deg - 0.05}) {
+      std::size_t inner_vertices = 99;
+      const std::vector<glm::dvec3> all = SplitConeTriangles(axis, Radians(inner_deg), half, &inner_vertices);
+      ASSERT_FALSE(all.empty());
+      ASSERT_EQ(inner_vertices % 3, 0u);
+      ASSERT_LE(inner_vertices, all.size());
+      if (inner_deg <= 0.0) {
+        EXPECT_EQ(inner_vertices, 0u);
+      }
+      const std::vector<glm::dvec3> core(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(inner_vertices));
+      for (int k = 0; k < 2048; ++k) {
+        const double azimuth = 2.0 * kPi * (k + 0.37) / 2048;
+        EXPECT_TRUE(Covered(all, AtAngle(axis, half * (1.0 - 1e-9), azimuth))) << half_deg << " deg, edge " << k;
+        if (inner_deg > 0.0 && inner_deg < 90.0) {
+          // Just outside the core's cone: not in the core.
+          EXPECT_FALSE(Covered(core, AtAngle(axis, Radians(inner_deg) * (1.0 + 1e-9), azimuth))) << inner_deg;
+        }
+      }
+      for (int i = 0; i < 4000; ++i) {
+        const glm::dvec3 d = RandomDirection(random);
+        if (glm::dot(d, axis) >= std::cos(half)) {
+          EXPECT_TRUE(Covered(all, d)) << half_deg << " deg, " << i;
+        }
+        if (inner_deg > 0.0 && inner_deg < 90.0 && Covered(core, d)) {
+          EXPECT_GE(glm::dot(d, axis), std::cos(Radians(inner_deg)) - 1e-12) << inner_deg << " deg, " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(SkyRegions, GroundConeHoldsTheRaysThatHitTheSphere) {
   constexpr double kRadius = 6360.0;
   std::mt19937_64 random(11);

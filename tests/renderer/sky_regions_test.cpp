@@ -4,9 +4,14 @@
 // outside the ground's cone would lose its ground, one on the disk outside the sun's cone its sun. Scenes
 // where the horizon, the limb or the sun cross the image: the built-ins as shipped and without terrain,
 // both methods, a camera 1 m up, one looking straight down and up, the sun on the horizon and in view.
+// With the terrain drawn the sky-view LUT holds only its sky half, and the ground's pixels that the terrain
+// leaves (a few at the horizon, where the mesh's chords dip under the sphere) are marched: those must be the
+// whole program's with the direct march (RendererOverrides::direct_sky_march), and few.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -76,26 +81,51 @@ std::vector<Case> Cases() {
   return cases;
 }
 
+// The largest relative difference between pixel p's three channels in a and b.
+double PixelDifference(const std::vector<float>& a, const std::vector<float>& b, std::size_t p) {
+  double worst = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double difference = std::abs(double(a[4 * p + c]) - double(b[4 * p + c]));
+    worst = std::max(worst, difference / std::max(std::abs(double(b[4 * p + c])), 1e-12));
+  }
+  return worst;
+}
+
 TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
   SkyRenderer in_regions;
   SkyRenderer whole_pass;
   whole_pass.set_overrides({.whole_sky_pass = true});
+  SkyRenderer whole_march;
+  whole_march.set_overrides({.direct_sky_march = true, .whole_sky_pass = true});
+  std::size_t marched_total = 0;
   for (const Case& c : Cases()) {
     SCOPED_TRACE(c.name);
     const std::vector<float> regions = RenderSky(in_regions, c.scene);
     const std::vector<float> whole = RenderSky(whole_pass, c.scene);
     ASSERT_EQ(regions.size(), whole.size());
+    // Only the LUT method with the terrain drawn marches the ground it leaves.
+    const bool ground_marched = c.scene.render.method == core::Method::kLut && in_regions.info().terrain;
+    const std::vector<float> march = ground_marched ? RenderSky(whole_march, c.scene) : std::vector<float>{};
     std::size_t differing = 0;
+    std::size_t marched = 0;
     double worst = 0.0;
-    for (std::size_t i = 0; i < whole.size(); ++i) {
-      const double difference = std::abs(double(regions[i]) - double(whole[i]));
-      const double relative = difference / std::max(std::abs(double(whole[i])), 1e-12);
-      if (relative > 1e-6) ++differing;
+    for (std::size_t p = 0; p < whole.size() / 4; ++p) {
+      const double relative = PixelDifference(regions, whole, p);
+      if (relative <= 1e-6) continue;
+      if (ground_marched && PixelDifference(regions, march, p) <= 1e-6) {
+        ++marched;
+        continue;
+      }
+      ++differing;
       worst = std::max(worst, relative);
     }
     EXPECT_EQ(differing, 0u) << "worst relative difference " << worst;
+    // The terrain covers the ground's cone: what is marched is a few pixels along the horizon.
+    EXPECT_LE(marched, std::size_t{kWidth / 4}) << marched << " pixels marched";
+    marched_total += marched;
     EXPECT_TRUE(test::AllFinite(regions));
   }
+  std::cout << "ground pixels the terrain left, marched: " << marched_total << " over the scenes\n";
 }
 
 }  // namespace
