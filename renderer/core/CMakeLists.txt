@@ -15,6 +15,7 @@ add_library(sky_core
   terrain_lod.cpp
   terrain_shadow.cpp
   terrain_albedo.cpp
+  tone_map.cpp
 )
 add_library(sky::core ALIAS sky_core)
 target_include_directories(sky_core PUBLIC "${PROJECT_SOURCE_DIR}")

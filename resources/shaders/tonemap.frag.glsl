@@ -11,10 +11,18 @@ out vec4 frag_color;
 // Narkowicz 2015, "ACES Filmic Tone Mapping Curve": a fit of the ACES RRT + ODT.
 vec3 Aces(vec3 x) { return clamp(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0); }
 
-// The sRGB transfer function (IEC 61966-2-1).
+// The sRGB transfer function (IEC 61966-2-1): 12.92 c up to 0.0031308, else 1.055 c^(1/2.4) - 0.055, the
+// power replaced by a minimax fit over [0.0031308, 1] in c^(1/2), c^(1/4), c^(1/8) and c (three square
+// roots, which llvmpipe runs natively, where pow is a log2 and an exp2 polynomial: the pass 4.6-5.0 -> 4.0-4.1
+// ms at 1280 x 720). Largest error 3.2e-5, 1/120 of an 8-bit step (the dither is half a step); the CPU twin,
+// renderer/core/tone_map.h, is exact, and tests/renderer/sky_renderer_test.cpp holds this pass to it.
 vec3 EncodeSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  return mix(1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, 12.92 * c, lessThanEqual(c, vec3(0.0031308)));
+  vec3 s1 = sqrt(c);
+  vec3 s2 = sqrt(s1);
+  vec3 s3 = sqrt(s2);
+  vec3 curve = 0.65396138 * s1 + 0.68878054 * s2 - 0.31853649 * s3 - 0.02018569 * c - 0.00405125;
+  return mix(curve, 12.92 * c, lessThanEqual(c, vec3(0.0031308)));
 }
 
 // A uniform value in [0, 1) from integer pixel coordinates (integer hash, after Jarzynski and Olano 2020, PCG).

@@ -17,6 +17,7 @@
 #include "renderer/core/geometry.h"
 #include "renderer/core/reference_integrator.h"
 #include "renderer/core/sun_disk.h"
+#include "renderer/core/tone_map.h"
 #include "renderer/expected_radiance.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -295,6 +296,47 @@ TEST_F(GlTest, DisplayImageIsToneMappedTopDown) {
     const std::size_t bottom = ((kHeight - 1) * kWidth + 10) * 4;
     EXPECT_GT(display[top + 2], display[bottom + 2] + 20) << static_cast<int>(tonemap);
     EXPECT_EQ(display[top + 3], 255);
+  }
+}
+
+// The display image is the CPU twin's display transform (renderer/core/tone_map.h) of the HDR image, pixel
+// by pixel, within the pass's dither (+-0.5/255) and the 8-bit rounding: every channel within one step,
+// and unbiased (the dither's mean is 0: the mean signed difference under a tenth of a step). Each tone
+// curve; the terrain's view and the sunset's, at exposures that put the sky across the curve's range.
+TEST_F(GlTest, DisplayImageIsTheCpuDisplayTransform) {
+  SkyRenderer renderer;
+  constexpr int kW = 160;
+  constexpr int kH = 90;
+  for (const char* name : {"earth-clear", "earth-sunset"}) {
+    for (const core::Tonemap tonemap : {core::Tonemap::kAces, core::Tonemap::kReinhard, core::Tonemap::kNone}) {
+      const presets::LoadResult loaded = presets::LoadBuiltinPreset(name);  // with its terrain
+      ASSERT_TRUE(loaded.Ok()) << name;
+      core::Scene scene = loaded.preset->scene;
+      scene.render.tonemap = tonemap;
+      SCOPED_TRACE(std::string(name) + " " + std::to_string(static_cast<int>(tonemap)));
+      renderer.Render(scene, kW, kH, Projection::kPerspective);
+      const std::vector<float> hdr = renderer.ReadLinearRgba();
+      const std::vector<std::uint8_t> display = renderer.ReadDisplayRgba8();
+      ASSERT_EQ(hdr.size(), display.size());
+      double worst = 0.0;
+      double signed_sum = 0.0;
+      std::size_t mid_tones = 0;
+      for (std::size_t p = 0; p < hdr.size() / 4; ++p) {
+        const core::Rgb expected = core::DisplayValue(
+            {hdr[4 * p], hdr[4 * p + 1], hdr[4 * p + 2]}, renderer.exposure().ev, tonemap);
+        for (int c = 0; c < 3; ++c) {
+          const double difference = display[4 * p + static_cast<std::size_t>(c)] - 255.0 * expected[c];
+          worst = std::max(worst, std::abs(difference));
+          if (expected[c] > 0.05 && expected[c] < 0.95) {
+            signed_sum += difference;
+            ++mid_tones;
+          }
+        }
+      }
+      EXPECT_LE(worst, 1.0);
+      ASSERT_GT(mid_tones, hdr.size() / 8) << "the exposure leaves too few mid tones to test";
+      EXPECT_LT(std::abs(signed_sum / static_cast<double>(mid_tones)), 0.1);
+    }
   }
 }
 
