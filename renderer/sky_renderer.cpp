@@ -614,15 +614,19 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
 }
 
 void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width,
-                              int height, int depth, int rows, const gl::Program* scan) {
+                              int height, int depth, int rows, const gl::Program* scan, const gl::Program* above,
+                              int above_row) {
   const auto scope = timer_.Measure(pass);
-  program.Use();
-  gl::BindUniformBlock(program, "SkyParams", kSkyParamsBinding, params_);
-  gl::BindUniformBlock(program, "ShadowParams", kShadowParamsBinding, shadow_params_);
-  BindSamplers(program, pass);
   const glm::ivec2 cells = depth == 1 ? glm::ivec2(1) : AtlasCells(depth);
-  program.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height),
-                  static_cast<float>(depth), static_cast<float>(cells.x));
+  const auto use = [&](const gl::Program& p) {
+    p.Use();
+    gl::BindUniformBlock(p, "SkyParams", kSkyParamsBinding, params_);
+    gl::BindUniformBlock(p, "ShadowParams", kShadowParamsBinding, shadow_params_);
+    BindSamplers(p, pass);
+    p.SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height), static_cast<float>(depth),
+              static_cast<float>(cells.x));
+  };
+  use(program);
   target.framebuffer.Bind();
   if (target.blocks) {
     // One draw a block, each in its own tile (LutBlocks), its fragments offset to their texels.
@@ -634,6 +638,22 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
       gl::DrawFullscreenTriangle(empty_);
     }
     CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
+  } else if (above != nullptr && depth > 1 && above_row < height) {
+    // Each slice's rows below above_row with `program`, those from it up with `above`: a scissored band
+    // across each row of the atlas's cells.
+    glViewport(0, 0, width * cells.x, height * cells.y);
+    glEnable(GL_SCISSOR_TEST);
+    for (const bool upper : {false, true}) {
+      const int first = upper ? above_row : 0;
+      const int count = upper ? height - above_row : above_row;
+      if (count <= 0) continue;
+      if (upper) use(*above);
+      for (int cell_row = 0; cell_row < cells.y; ++cell_row) {
+        glScissor(0, cell_row * height + first, width * cells.x, count);
+        gl::DrawFullscreenTriangle(empty_);
+      }
+    }
+    glDisable(GL_SCISSOR_TEST);
   } else {
     glViewport(0, 0, width * cells.x, rows > 0 && depth == 1 ? std::min(rows, height) : height * cells.y);
     gl::DrawFullscreenTriangle(empty_);
@@ -735,6 +755,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   std::array<const gl::Program*, kLutCount> programs{};
   std::array<bool, kLutCount> rebuilt{};
   std::array<const gl::Program*, kLutCount> scans{};  // a 3D LUT's second draw
+  const gl::Program* volume_above = nullptr;          // the volume's rows above the hills, without shaft taps
+  int volume_above_row = 0;
   for (std::size_t k = 0; k < kLutCount; ++k) {
     const PassSpec& pass = LutPass(k);
     LutKey& key = keys[k];
@@ -761,6 +783,22 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     }
     rebuilt[k] = needed[k] && stale;
     if (rebuilt[k]) programs[k] = &programs_.Get(LutPassKey(pass.fragment, key.defines));
+    // The volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere, with 10 m
+    // for the shader's float altitudes) cross no light shaft: drawn without the shadow taps, the same
+    // values (their taps' results are discarded above the top).
+    if (rebuilt[k] && pass.name == std::string_view(kAerialPerspectivePass) &&
+        key.defines.count("TERRAIN_SHAFTS") != 0 && !overrides_.volume_taps_everywhere) {
+      constexpr double kTopMarginKm = 0.01;
+      volume_above_row = core::FirstRowAboveSphere(
+          glm::dvec3(params.camera_from_center_km), glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right),
+          glm::dvec3(params.camera_up), scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + kTopMarginKm,
+          extents[k].y);
+      if (volume_above_row < extents[k].y) {
+        gl::Defines no_taps = key.defines;
+        no_taps.erase("TERRAIN_SHAFTS");
+        volume_above = &programs_.Get(LutPassKey(pass.fragment, no_taps));
+      }
+    }
     if (rebuilt[k] && extents[k].z > 1) scans[k] = &programs_.Get(LutPassKey(kAerialScanFragment, key.defines));
   }
   constexpr std::size_t kMs = 1;
@@ -775,8 +813,9 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   }
   EnsureLutTargets();
   const auto draw = [&](std::size_t k, int rows) {
+    const bool volume = LutPass(k).name == std::string_view(kAerialPerspectivePass);
     DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows,
-                scans[k]);
+                scans[k], volume ? volume_above : nullptr, volume_above_row);
   };
   for (std::size_t k = 0; k < kLutCount; ++k) {
     if (programs[k] == nullptr) {

@@ -151,6 +151,7 @@ struct RendererOverrides {
   bool full_ground_rounds = false;   // each round marches the multiple-scattering LUT anew, not GROUND_UPDATE
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
   bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
+  bool volume_taps_everywhere = false;  // the volume's shaft taps on every froxel row, above the hills too
 };
 
 // What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
@@ -291,8 +292,10 @@ class SkyRenderer {
   void BindSamplers(const gl::Program& program, std::string_view pass) const;
   // rows > 0: only the first `rows` rows of a 2D LUT (the ground's row of the sky irradiance). A 3D LUT
   // passes its scan: the program that sums the pieces `program` drew (aerial_scan.frag.glsl).
+  // above, above_row (a 3D LUT): the rows from above_row up of every slice drawn with `above` instead.
   void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
-                   int depth, int rows = 0, const gl::Program* scan = nullptr);
+                   int depth, int rows = 0, const gl::Program* scan = nullptr, const gl::Program* above = nullptr,
+                   int above_row = 0);
   // Every texel the LUT's framebuffer writes to 0 (a 2D LUT's textures; a 3D LUT's atlas).
   void ClearLut(LutTarget& lut);
 

@@ -38,6 +38,15 @@ struct Cone {
 };
 Cone GroundCone(const glm::dvec3& camera_from_center, double radius_km, double margin_rad);
 
+// The first row of an n x n grid of a perspective camera's directions, column (i, j) along forward +
+// (2 i / (n - 1) - 1) right + (2 j / (n - 1) - 1) up (j counted upward: the aerial-perspective volume's
+// froxel columns), from which every direction's ray, at any distance, stays farther than `floor_radius_km`
+// from the planet's centre (`camera_from_center`, km): rows j..n-1 all do, row j - 1 does not. n when the
+// top row does not (or the camera is not above that sphere). The volume's light shafts lie below the hills'
+// top: its rows from there up need no shadow taps.
+int FirstRowAboveSphere(const glm::dvec3& camera_from_center, const glm::dvec3& forward, const glm::dvec3& right,
+                        const glm::dvec3& up, double floor_radius_km, int n);
+
 // True when unit `direction` lies within `cone` (the definition the tests check ConeTriangles with).
 bool InCone(const Cone& cone, const glm::dvec3& direction);
 

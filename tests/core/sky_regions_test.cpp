@@ -104,6 +104,47 @@ TEST(SkyRegions, SplitConeTrianglesCoverTheConeWithTheirCoreInside) {
   }
 }
 
+// The rows from FirstRowAboveSphere's up: no direction's ray meets the sphere; in the row below, one does.
+TEST(SkyRegions, FirstRowAboveSphereSplitsTheGridWhereARayFirstMeetsTheSphere) {
+  constexpr double kRadius = 6360.0;
+  constexpr int kN = 32;
+  int split_somewhere = 0;
+  for (const double altitude : {0.5, 1.5, 6.0, 400.0}) {
+    for (const double pitch_deg : {-60.0, -10.0, 0.0, 5.0, 30.0, 89.0}) {
+      for (const double floor_km : {0.0, 1.2}) {
+        const glm::dvec3 camera(0.0, kRadius + altitude, 0.0);
+        const double pitch = Radians(pitch_deg);
+        const glm::dvec3 forward(0.0, std::sin(pitch), -std::cos(pitch));
+        const glm::dvec3 right = 1.0264 * glm::dvec3(1.0, 0.0, 0.0);  // 60 deg vertical at 16:9
+        const glm::dvec3 up = 0.5774 * glm::dvec3(0.0, std::cos(pitch), std::sin(pitch));
+        const double floor_radius = kRadius + floor_km;
+        const int first = FirstRowAboveSphere(camera, forward, right, up, floor_radius, kN);
+        ASSERT_GE(first, 0);
+        ASSERT_LE(first, kN);
+        const auto meets = [&](int i, int j) {
+          const glm::dvec3 d =
+              glm::normalize(forward + (2.0 * i / (kN - 1) - 1.0) * right + (2.0 * j / (kN - 1) - 1.0) * up);
+          return DistanceToGround(camera, d, glm::dvec3(0.0), floor_radius).has_value();
+        };
+        for (int j = first; j < kN; ++j) {
+          for (int i = 0; i < kN; ++i) EXPECT_FALSE(meets(i, j)) << altitude << " " << pitch_deg << " " << j;
+        }
+        if (altitude > floor_km && first > 0) {
+          bool any = false;
+          for (int i = 0; i < kN; ++i) any = any || meets(i, first - 1);
+          EXPECT_TRUE(any) << altitude << " " << pitch_deg << " row " << first - 1;
+        }
+        if (first > 0 && first < kN) ++split_somewhere;
+      }
+    }
+  }
+  EXPECT_GT(split_somewhere, 4);
+  // A camera below the sphere: no row.
+  EXPECT_EQ(FirstRowAboveSphere(glm::dvec3(0.0, kRadius + 1.0, 0.0), glm::dvec3(0.0, 0.0, -1.0),
+                                glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 1.0, 0.0), kRadius + 1.2, kN),
+            kN);
+}
+
 TEST(SkyRegions, GroundConeHoldsTheRaysThatHitTheSphere) {
   constexpr double kRadius = 6360.0;
   std::mt19937_64 random(11);

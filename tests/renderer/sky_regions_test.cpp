@@ -17,6 +17,8 @@
 
 #include "presets/builtin_presets.h"
 #include "renderer/core/scene.h"
+#include "renderer/core/sky_regions.h"
+#include "renderer/sky_params.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -126,6 +128,38 @@ TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
     EXPECT_TRUE(test::AllFinite(regions));
   }
   std::cout << "ground pixels the terrain left, marched: " << marched_total << " over the scenes\n";
+}
+
+// The aerial-perspective volume's froxel rows whose rays stay above the hills' top are drawn without the
+// light shafts' shadow taps (core::FirstRowAboveSphere): the images are those with the taps on every row
+// (RendererOverrides::volume_taps_everywhere), for the built-ins with terrain and shafts, the split in use.
+TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheTappedVolumesImage) {
+  SkyRenderer split;
+  SkyRenderer tapped;
+  tapped.set_overrides({.volume_taps_everywhere = true});
+  int scenes_split = 0;
+  for (const char* name : {"earth-clear", "earth-sunset", "red-dwarf", "mars"}) {
+    SCOPED_TRACE(name);
+    const core::Scene scene = Shipped(name);
+    const std::vector<float> a = RenderSky(split, scene);
+    const std::vector<float> b = RenderSky(tapped, scene);
+    ASSERT_TRUE(split.info().light_shafts);
+    std::size_t differing = 0;
+    double worst = 0.0;
+    for (std::size_t p = 0; p < b.size() / 4; ++p) {
+      const double relative = PixelDifference(a, b, p);
+      if (relative > 1e-6) ++differing;
+      worst = std::max(worst, relative);
+    }
+    EXPECT_EQ(differing, 0u) << "worst relative difference " << worst;
+    const SkyParams params = MakeSkyParams(scene, kWidth, kHeight, Projection::kPerspective);
+    const int first = core::FirstRowAboveSphere(
+        glm::dvec3(params.camera_from_center_km), glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right),
+        glm::dvec3(params.camera_up), scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + 0.01,
+        kAerialPerspectiveSize);
+    if (first > 0 && first < kAerialPerspectiveSize) ++scenes_split;
+  }
+  EXPECT_GE(scenes_split, 2);
 }
 
 }  // namespace
