@@ -768,6 +768,13 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
       key.view_samples = params.samples.x;
     }
     if (pass.name == std::string_view(kSkyViewPass) && sky_half_only) key.rows = extents[k].y / 2;
+    // The sky irradiance LUT's rows up to the terrain's highest point (the ground's row without terrain):
+    // no lookup reads higher (core::SkyIrradianceRowsRead); the rows above keep the pass's clear, 0.
+    if (pass.name == std::string_view(kSkyIrradiancePass) && !overrides_.every_irradiance_row) {
+      const int read = core::SkyIrradianceRowsRead(terrain ? scene.terrain.max_height_km : 0.0,
+                                                   scene.atmosphere.planet.atmosphere_height_km, extents[k].y);
+      key.rows = read < extents[k].y ? read : 0;
+    }
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.
     bool stale = luts_[k].built_for != key;

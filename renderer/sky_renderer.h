@@ -152,6 +152,7 @@ struct RendererOverrides {
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
   bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
   bool volume_taps_everywhere = false;  // the volume's shaft taps on every froxel row, above the hills too
+  bool every_irradiance_row = false;  // the sky irradiance LUT's every row, not only those a lookup reads
 };
 
 // What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
@@ -255,7 +256,7 @@ class SkyRenderer {
     gl::Defines defines;
     ViewFrame view;
     int view_samples = 0;
-    int rows = 0;  // > 0: only the LUT's first `rows` rows were drawn (the sky-view LUT's sky half)
+    int rows = 0;  // > 0: only the first `rows` rows drawn (the sky-view LUT's sky half; the irradiance's read)
     bool operator==(const LutKey&) const = default;
   };
   // A LUT's textures (one, or the aerial-perspective volume's three), the framebuffer that writes them (a

@@ -249,6 +249,13 @@ glm::dvec2 SkyIrradianceUnit(double altitude_km, double mu_s, double atmosphere_
   return {x, y};
 }
 
+int SkyIrradianceRowsRead(double highest_km, double atmosphere_height_km, int rows) {
+  if (rows <= 1) return std::max(rows, 0);
+  const double y = SkyIrradianceUnit(std::max(highest_km, 0.0), 0.0, atmosphere_height_km).y;
+  const double row = std::ceil((rows - 1) * y);
+  return static_cast<int>(std::min(row + 2.0, static_cast<double>(rows)));
+}
+
 Rgb SkySingleScatteringIrradiance(const Atmosphere& atmosphere, double altitude_km, double mu_s,
                                   SkyIrradianceQuadrature quadrature) {
   const glm::dvec3 p(0.0, atmosphere.planet.radius_km + std::max(altitude_km, 0.0), 0.0);

@@ -31,6 +31,12 @@ inline constexpr double kSkyIrradianceTopKm = 20.0;
 // The table's altitude range H (km): min(atmosphere height, kSkyIrradianceTopKm).
 double SkyIrradianceTop(double atmosphere_height_km);
 
+// How many of a LUT's `rows` rows (from the ground up) its lookups read when no lit surface is higher than
+// `highest_km` (the terrain's highest point; 0 without terrain): the row at or above that altitude and one
+// more (rows - 1 times SkyIrradianceUnit's y, rounded up, plus 2), at most `rows`. The renderer builds only
+// those (SkyRenderer::UpdateLuts): the ground (the planet's, the multiple-scattering LUT's) reads row 0.
+int SkyIrradianceRowsRead(double highest_km, double atmosphere_height_km, int rows);
+
 // The unit-range coordinates (x: cos sun zenith, y: altitude) of a point, each in [0, 1] (altitudes above
 // the range clamp to its top).
 glm::dvec2 SkyIrradianceUnit(double altitude_km, double mu_s, double atmosphere_height_km);

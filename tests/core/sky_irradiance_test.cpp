@@ -118,5 +118,28 @@ TEST(SkyIrradiance, TableInterpolatesItsNodes) {
   EXPECT_LT(worst, 0.006);
 }
 
+// The rows read: every row a bilinear lookup at an altitude up to the highest touches is among them, one
+// to spare, never more than the LUT has; the ground alone reads two.
+TEST(SkyIrradiance, RowsReadHoldEveryLookupUpToTheHighest) {
+  for (const double atmosphere_km : {100.0, 12.0}) {
+    for (const int rows : {16, 8}) {
+      EXPECT_EQ(SkyIrradianceRowsRead(0.0, atmosphere_km, rows), 2);
+      for (const double highest : {0.001, 0.089, 0.5, 1.2, 3.0, 19.9, 20.0, 50.0}) {
+        const int read = SkyIrradianceRowsRead(highest, atmosphere_km, rows);
+        EXPECT_LE(read, rows);
+        for (double h = 0.0; h <= highest; h += highest / 64.0) {
+          const double y = SkyIrradianceUnit(h, 0.3, atmosphere_km).y * (rows - 1);
+          const int upper = static_cast<int>(std::ceil(y));  // the bilinear filter's upper row
+          EXPECT_LT(upper, read) << atmosphere_km << " " << rows << " " << highest << " " << h;
+        }
+        if (read < rows) {
+          const double y = SkyIrradianceUnit(highest, 0.3, atmosphere_km).y * (rows - 1);
+          EXPECT_LE(read, static_cast<int>(std::ceil(y)) + 2);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sky::core

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "presets/builtin_presets.h"
 #include "renderer/core/sky_irradiance.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
@@ -22,6 +24,7 @@ using gl::test::GlTest;
 // the zenith to just below the horizon.
 std::vector<double> LutErrors(const core::Scene& scene) {
   SkyRenderer renderer;
+  renderer.set_overrides({.every_irradiance_row = true});  // rows above any terrain too
   renderer.Render(scene, 8, 8, Projection::kPerspective);
   int width = 0;
   int height = 0;
@@ -112,9 +115,11 @@ TEST_F(GlTest, GroundUpdateMatchesTheFullPass) {
   };
   RendererOverrides full;
   full.full_ground_rounds = true;
+  full.every_irradiance_row = true;
   RendererOverrides none;
   none.ground_bounce_rounds = 0;
-  const Luts update = build({});
+  none.every_irradiance_row = true;
+  const Luts update = build({.every_irradiance_row = true});
   const Luts marched = build(full);
   const Luts without = build(none);
   // The largest relative difference from `marched` over the texels above 1e-6 of its largest (the night's are
@@ -146,6 +151,45 @@ TEST_F(GlTest, GroundUpdateMatchesTheFullPass) {
   EXPECT_LT(irradiance, 0.002);
   EXPECT_GT(ms_moved, 0.5);
   EXPECT_GT(irradiance_moved, 0.1);
+}
+
+// Only the rows a lookup reads are built (core::SkyIrradianceRowsRead: up to the terrain's highest point):
+// the images are those with every row built, for built-ins whose hills reach different rows, and the rows
+// above are the pass's clear (not built).
+TEST_F(GlTest, OnlyTheIrradianceRowsReadAreBuilt) {
+  SkyRenderer partial;
+  SkyRenderer every;
+  every.set_overrides({.every_irradiance_row = true});
+  for (const char* name : {"earth-clear", "red-dwarf", "mars"}) {
+    SCOPED_TRACE(name);
+    const presets::LoadResult loaded = presets::LoadBuiltinPreset(name);
+    ASSERT_TRUE(loaded.Ok());
+    const core::Scene& scene = loaded.preset->scene;
+    ASSERT_TRUE(scene.terrain.enabled);
+    constexpr int kW = 160;
+    constexpr int kH = 90;
+    partial.Render(scene, kW, kH, Projection::kPerspective);
+    every.Render(scene, kW, kH, Projection::kPerspective);
+    const std::vector<float> a = partial.ReadLinearRgba();
+    const std::vector<float> b = every.ReadLinearRgba();
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (std::abs(double(a[i]) - b[i]) > 1e-6 * std::abs(double(b[i])) + 1e-30) ++differing;
+    }
+    EXPECT_EQ(differing, 0u);
+    int width = 0;
+    int height = 0;
+    const std::vector<float> texels = partial.ReadLut("sky_irradiance_lut", &width, &height);
+    const int read = core::SkyIrradianceRowsRead(scene.terrain.max_height_km,
+                                                 scene.atmosphere.planet.atmosphere_height_km, height);
+    ASSERT_LT(read, height) << "the hills reach the table's top: nothing left out";
+    double above = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(read) * width * 4; i < texels.size(); ++i) {
+      if (i % 4 != 3) above = std::max(above, std::abs(double(texels[i])));
+    }
+    EXPECT_EQ(above, 0.0) << "rows from " << read << " were built";
+  }
 }
 
 }  // namespace
