@@ -638,14 +638,15 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
       gl::DrawFullscreenTriangle(empty_);
     }
     CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
-  } else if (above != nullptr && depth > 1 && above_row < height) {
-    // Each slice's rows below above_row with `program`, those from it up with `above`: a scissored band
-    // across each row of the atlas's cells.
+  } else if (depth > 1 && rows > 0 && rows < height) {
+    // Each slice's first `rows` rows: those below above_row with `program`, the rest with `above` (when
+    // given), each a scissored band across a row of the atlas's cells.
     glViewport(0, 0, width * cells.x, height * cells.y);
     glEnable(GL_SCISSOR_TEST);
+    const int split = above != nullptr ? std::clamp(above_row, 0, rows) : rows;
     for (const bool upper : {false, true}) {
-      const int first = upper ? above_row : 0;
-      const int count = upper ? height - above_row : above_row;
+      const int first = upper ? split : 0;
+      const int count = upper ? rows - split : split;
       if (count <= 0) continue;
       if (upper) use(*above);
       for (int cell_row = 0; cell_row < cells.y; ++cell_row) {
@@ -669,7 +670,22 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
     scan->SetVec4("lut_size", static_cast<float>(width), static_cast<float>(height), static_cast<float>(depth),
                   static_cast<float>(cells.x));
     target.scan_framebuffer.Bind();
-    gl::DrawFullscreenTriangle(empty_);
+    if (rows > 0 && rows < height) {
+      // The sums of the rows drawn; the rows above are 0 (rows > 0: what reads them there reads a 0).
+      glEnable(GL_SCISSOR_TEST);
+      const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+      for (int cell_row = 0; cell_row < cells.y; ++cell_row) {
+        glScissor(0, cell_row * height, width * cells.x, rows);
+        gl::DrawFullscreenTriangle(empty_);
+        glScissor(0, cell_row * height + rows, width * cells.x, height - rows);
+        for (std::size_t output = 0; output < target.scan_atlas.size(); ++output) {
+          glClearBufferfv(GL_COLOR, static_cast<GLint>(output), zero);
+        }
+      }
+      glDisable(GL_SCISSOR_TEST);
+    } else {
+      gl::DrawFullscreenTriangle(empty_);
+    }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target.scan_framebuffer.id());
     for (std::size_t output = 0; output < target.textures.size(); ++output) {
       glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(output));
@@ -775,6 +791,25 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
                                                    scene.atmosphere.planet.atmosphere_height_km, extents[k].y);
       key.rows = read < extents[k].y ? read : 0;
     }
+    // The volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere, with 10 m
+    // for the shader's float altitudes) hold no terrain pixel and cross no light shaft: of them only the
+    // first two are drawn (the composite's bilinear reads reach one row above a terrain pixel's), without the
+    // shadow taps (their results are discarded above the top), and the rows above are left at 0 (all the
+    // sky pass reads there, the shafts' loss, is 0). Only where the image's up is the sky's up: a pixel
+    // between two rows then looks between their elevations.
+    if (pass.name == std::string_view(kAerialPerspectivePass) && !overrides_.whole_volume) {
+      const glm::dvec3 up_km = glm::dvec3(params.camera_from_center_km);
+      const glm::dvec3 camera_up = glm::dvec3(params.camera_up);
+      const double cos_pitch = glm::dot(glm::normalize(camera_up), glm::normalize(up_km));
+      const double sin_pitch = glm::dot(glm::normalize(glm::dvec3(params.camera_forward)), glm::normalize(up_km));
+      if (cos_pitch > 1.05 * std::abs(sin_pitch) * glm::dot(camera_up, camera_up)) {
+        constexpr double kTopMarginKm = 0.01;
+        volume_above_row = core::FirstRowAboveSphere(
+            up_km, glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right), camera_up,
+            scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + kTopMarginKm, extents[k].y);
+        if (volume_above_row + 2 < extents[k].y) key.rows = volume_above_row + 2;
+      }
+    }
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.
     bool stale = luts_[k].built_for != key;
@@ -790,21 +825,10 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     }
     rebuilt[k] = needed[k] && stale;
     if (rebuilt[k]) programs[k] = &programs_.Get(LutPassKey(pass.fragment, key.defines));
-    // The volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere, with 10 m
-    // for the shader's float altitudes) cross no light shaft: drawn without the shadow taps, the same
-    // values (their taps' results are discarded above the top).
-    if (rebuilt[k] && pass.name == std::string_view(kAerialPerspectivePass) &&
-        key.defines.count("TERRAIN_SHAFTS") != 0 && !overrides_.volume_taps_everywhere) {
-      constexpr double kTopMarginKm = 0.01;
-      volume_above_row = core::FirstRowAboveSphere(
-          glm::dvec3(params.camera_from_center_km), glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right),
-          glm::dvec3(params.camera_up), scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + kTopMarginKm,
-          extents[k].y);
-      if (volume_above_row < extents[k].y) {
-        gl::Defines no_taps = key.defines;
-        no_taps.erase("TERRAIN_SHAFTS");
-        volume_above = &programs_.Get(LutPassKey(pass.fragment, no_taps));
-      }
+    if (rebuilt[k] && extents[k].z > 1 && key.rows > 0 && key.defines.count("TERRAIN_SHAFTS") != 0) {
+      gl::Defines no_taps = key.defines;
+      no_taps.erase("TERRAIN_SHAFTS");
+      volume_above = &programs_.Get(LutPassKey(pass.fragment, no_taps));
     }
     if (rebuilt[k] && extents[k].z > 1) scans[k] = &programs_.Get(LutPassKey(kAerialScanFragment, key.defines));
   }

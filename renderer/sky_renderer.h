@@ -151,7 +151,7 @@ struct RendererOverrides {
   bool full_ground_rounds = false;   // each round marches the multiple-scattering LUT anew, not GROUND_UPDATE
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
   bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
-  bool volume_taps_everywhere = false;  // the volume's shaft taps on every froxel row, above the hills too
+  bool whole_volume = false;  // every froxel row of the volume drawn, and with the shafts' taps, above the hills too
   bool every_irradiance_row = false;  // the sky irradiance LUT's every row, not only those a lookup reads
 };
 
@@ -293,7 +293,8 @@ class SkyRenderer {
   void BindSamplers(const gl::Program& program, std::string_view pass) const;
   // rows > 0: only the first `rows` rows of a 2D LUT (the ground's row of the sky irradiance). A 3D LUT
   // passes its scan: the program that sums the pieces `program` drew (aerial_scan.frag.glsl).
-  // above, above_row (a 3D LUT): the rows from above_row up of every slice drawn with `above` instead.
+  // A 3D LUT: rows > 0 draws only the first `rows` rows of every slice (the rest of its sums 0), and the
+  // rows from above_row up with `above` instead of `program` when it is given.
   void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
                    int depth, int rows = 0, const gl::Program* scan = nullptr, const gl::Program* above = nullptr,
                    int above_row = 0);

@@ -94,14 +94,15 @@ int FirstRowAboveSphere(const glm::dvec3& camera_from_center, const glm::dvec3& 
                         const glm::dvec3& up, double floor_radius_km, int n) {
   const double r2 = glm::dot(camera_from_center, camera_from_center);
   if (n < 2 || !(r2 > floor_radius_km * floor_radius_km)) return std::max(n, 0);
-  const auto stays_above = [&](int i, int j) {
+  const auto stays_above = [&](double i, int j) {
     const glm::dvec3 d = glm::normalize(forward + (2.0 * i / (n - 1) - 1.0) * right + (2.0 * j / (n - 1) - 1.0) * up);
     const double along = glm::dot(camera_from_center, d);  // < 0: the ray nears the centre, closest at -along
     return along >= 0.0 || r2 - along * along > floor_radius_km * floor_radius_km;
   };
+  constexpr int kBetween = 4;  // the columns and three points between each two
   for (int j = n - 1; j >= 0; --j) {
-    for (int i = 0; i < n; ++i) {
-      if (!stays_above(i, j)) return j + 1;
+    for (int k = 0; k <= kBetween * (n - 1); ++k) {
+      if (!stays_above(static_cast<double>(k) / kBetween, j)) return j + 1;
     }
   }
   return 0;

@@ -41,9 +41,9 @@ Cone GroundCone(const glm::dvec3& camera_from_center, double radius_km, double m
 // The first row of an n x n grid of a perspective camera's directions, column (i, j) along forward +
 // (2 i / (n - 1) - 1) right + (2 j / (n - 1) - 1) up (j counted upward: the aerial-perspective volume's
 // froxel columns), from which every direction's ray, at any distance, stays farther than `floor_radius_km`
-// from the planet's centre (`camera_from_center`, km): rows j..n-1 all do, row j - 1 does not. n when the
-// top row does not (or the camera is not above that sphere). The volume's light shafts lie below the hills'
-// top: its rows from there up need no shadow taps.
+// from the planet's centre (`camera_from_center`, km): rows j..n-1 all do, at their n columns and three
+// points between each two, and row j - 1 does not. n when the top row does not (or the camera is not above
+// that sphere). The volume's light shafts lie below the hills' top, and so does every terrain pixel.
 int FirstRowAboveSphere(const glm::dvec3& camera_from_center, const glm::dvec3& forward, const glm::dvec3& right,
                         const glm::dvec3& up, double floor_radius_km, int n);
 

@@ -104,7 +104,8 @@ TEST(SkyRegions, SplitConeTrianglesCoverTheConeWithTheirCoreInside) {
   }
 }
 
-// The rows from FirstRowAboveSphere's up: no direction's ray meets the sphere; in the row below, one does.
+// The rows from FirstRowAboveSphere's up: no direction's ray meets the sphere (checked at 16 points a column
+// apart, where the function checks 4); in the row below, one of its points does.
 TEST(SkyRegions, FirstRowAboveSphereSplitsTheGridWhereARayFirstMeetsTheSphere) {
   constexpr double kRadius = 6360.0;
   constexpr int kN = 32;
@@ -121,17 +122,19 @@ TEST(SkyRegions, FirstRowAboveSphereSplitsTheGridWhereARayFirstMeetsTheSphere) {
         const int first = FirstRowAboveSphere(camera, forward, right, up, floor_radius, kN);
         ASSERT_GE(first, 0);
         ASSERT_LE(first, kN);
-        const auto meets = [&](int i, int j) {
+        const auto meets = [&](double i, int j) {
           const glm::dvec3 d =
               glm::normalize(forward + (2.0 * i / (kN - 1) - 1.0) * right + (2.0 * j / (kN - 1) - 1.0) * up);
           return DistanceToGround(camera, d, glm::dvec3(0.0), floor_radius).has_value();
         };
         for (int j = first; j < kN; ++j) {
-          for (int i = 0; i < kN; ++i) EXPECT_FALSE(meets(i, j)) << altitude << " " << pitch_deg << " " << j;
+          for (int k = 0; k <= 16 * (kN - 1); ++k) {
+            EXPECT_FALSE(meets(k / 16.0, j)) << altitude << " " << pitch_deg << " " << j << " " << k;
+          }
         }
         if (altitude > floor_km && first > 0) {
           bool any = false;
-          for (int i = 0; i < kN; ++i) any = any || meets(i, first - 1);
+          for (int k = 0; k <= 4 * (kN - 1); ++k) any = any || meets(k / 4.0, first - 1);
           EXPECT_TRUE(any) << altitude << " " << pitch_deg << " row " << first - 1;
         }
         if (first > 0 && first < kN) ++split_somewhere;

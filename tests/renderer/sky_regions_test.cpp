@@ -130,13 +130,14 @@ TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
   std::cout << "ground pixels the terrain left, marched: " << marched_total << " over the scenes\n";
 }
 
-// The aerial-perspective volume's froxel rows whose rays stay above the hills' top are drawn without the
-// light shafts' shadow taps (core::FirstRowAboveSphere): the images are those with the taps on every row
-// (RendererOverrides::volume_taps_everywhere), for the built-ins with terrain and shafts, the split in use.
-TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheTappedVolumesImage) {
+// The aerial-perspective volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere)
+// hold no terrain pixel and no light shaft: only the first two of them are drawn, without the shafts' shadow
+// taps, the rest left at 0. The images are those of the whole volume with the taps on every row
+// (RendererOverrides::whole_volume), for the built-ins with terrain and shafts, the split in use.
+TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheWholeVolumesImage) {
   SkyRenderer split;
   SkyRenderer tapped;
-  tapped.set_overrides({.volume_taps_everywhere = true});
+  tapped.set_overrides({.whole_volume = true});
   int scenes_split = 0;
   for (const char* name : {"earth-clear", "earth-sunset", "red-dwarf", "mars"}) {
     SCOPED_TRACE(name);
