@@ -467,23 +467,26 @@ struct LutBlock {
 int TileStride(int width) { return kTileTexels * ((width + kTileTexels - 1) / kTileTexels); }
 
 // The blocks of a `width`-texel-wide LUT's rows [0, rows).
-std::vector<LutBlock> LutBlocks(int width, int rows) {
+// The blocks of the LUT's width x rows texels from (x0, y0).
+std::vector<LutBlock> LutBlocks(int x0, int y0, int width, int rows) {
   std::vector<LutBlock> blocks;
   if (rows >= kLutBlocks) {
     const int step = (rows + kLutBlocks - 1) / kLutBlocks;
     for (int y = 0; y < rows; y += step) {
       blocks.push_back(
-          {0, y, width, std::min(step, rows - y), static_cast<int>(blocks.size()) * TileStride(width)});
+          {x0, y0 + y, width, std::min(step, rows - y), static_cast<int>(blocks.size()) * TileStride(width)});
     }
   } else {
     const int step = (width + kLutBlocks - 1) / kLutBlocks;
     for (int x = 0; x < width; x += step) {
       blocks.push_back(
-          {x, 0, std::min(step, width - x), rows, static_cast<int>(blocks.size()) * TileStride(step)});
+          {x0 + x, y0, std::min(step, width - x), rows, static_cast<int>(blocks.size()) * TileStride(step)});
     }
   }
   return blocks;
 }
+
+std::vector<LutBlock> LutBlocks(int width, int rows) { return LutBlocks(0, 0, width, rows); }
 
 // The atlas that holds every layout of LutBlocks for a width x height LUT.
 glm::ivec2 LutBlockAtlas(int width, int height) {
@@ -615,7 +618,7 @@ void SkyRenderer::BindSamplers(const gl::Program& program, std::string_view pass
 
 void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width,
                               int height, int depth, int rows, const gl::Program* scan, const gl::Program* above,
-                              int above_row) {
+                              int above_row, int column_first, int column_count) {
   const auto scope = timer_.Measure(pass);
   const glm::ivec2 cells = depth == 1 ? glm::ivec2(1) : AtlasCells(depth);
   const auto use = [&](const gl::Program& p) {
@@ -629,15 +632,26 @@ void SkyRenderer::DrawLutPass(const gl::Program& program, const char* pass, LutT
   use(program);
   target.framebuffer.Bind();
   if (target.blocks) {
-    // One draw a block, each in its own tile (LutBlocks), its fragments offset to their texels.
-    const std::vector<LutBlock> blocks = LutBlocks(width, rows > 0 ? std::min(rows, height) : height);
-    for (const LutBlock& b : blocks) {
-      glViewport(b.atlas_x, 0, b.width, b.height);
-      program.SetVec4("lut_texel_offset", static_cast<float>(b.x - b.atlas_x), static_cast<float>(b.y), 0.0f,
-                      0.0f);
-      gl::DrawFullscreenTriangle(empty_);
+    // One draw a block, each in its own tile (LutBlocks), its fragments offset to their texels; with a
+    // column range, the first row whole and the rows above over the range alone (each set copied out of
+    // the tiles before the next is drawn into them).
+    const int drawn_rows = rows > 0 ? std::min(rows, height) : height;
+    std::vector<std::vector<LutBlock>> sets;
+    if (column_count > 0 && drawn_rows > 1) {
+      sets.push_back(LutBlocks(width, 1));
+      sets.push_back(LutBlocks(column_first, 1, column_count, drawn_rows - 1));
+    } else {
+      sets.push_back(LutBlocks(width, drawn_rows));
     }
-    CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
+    for (const std::vector<LutBlock>& blocks : sets) {
+      for (const LutBlock& b : blocks) {
+        glViewport(b.atlas_x, 0, b.width, b.height);
+        program.SetVec4("lut_texel_offset", static_cast<float>(b.x - b.atlas_x), static_cast<float>(b.y), 0.0f,
+                        0.0f);
+        gl::DrawFullscreenTriangle(empty_);
+      }
+      CopyLutBlocks(target.framebuffer.id(), target.textures, blocks);
+    }
   } else if (depth > 1 && rows > 0 && rows < height) {
     // Each slice's first `rows` rows: those below above_row with `program`, the rest with `above` (when
     // given), each a scissored band across a row of the atlas's cells.
@@ -787,9 +801,19 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
     // The sky irradiance LUT's rows up to the terrain's highest point (the ground's row without terrain):
     // no lookup reads higher (core::SkyIrradianceRowsRead); the rows above keep the pass's clear, 0.
     if (pass.name == std::string_view(kSkyIrradiancePass) && !overrides_.every_irradiance_row) {
-      const int read = core::SkyIrradianceRowsRead(terrain ? scene.terrain.max_height_km : 0.0,
-                                                   scene.atmosphere.planet.atmosphere_height_km, extents[k].y);
+      const double highest_km = terrain ? scene.terrain.max_height_km : 0.0;
+      const int read =
+          core::SkyIrradianceRowsRead(highest_km, scene.atmosphere.planet.atmosphere_height_km, extents[k].y);
       key.rows = read < extents[k].y ? read : 0;
+      // Above the ground's row only the terrain reads it, at the cos sun zeniths of the surface in view:
+      // those columns alone (core::SkyIrradianceColumnsRead); the first row, the ground's, is whole.
+      const core::SkyIrradianceColumns columns = core::SkyIrradianceColumnsRead(
+          glm::dvec3(params.camera_from_center_km), glm::dvec3(params.sun_direction),
+          scene.atmosphere.planet.radius_km, highest_km, extents[k].x);
+      if (columns.count < extents[k].x) {
+        key.column_first = columns.first;
+        key.column_count = columns.count;
+      }
     }
     // The volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere, with 10 m
     // for the shader's float altitudes) hold no terrain pixel and cross no light shaft: of them only the
@@ -846,7 +870,8 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
   const auto draw = [&](std::size_t k, int rows) {
     const bool volume = LutPass(k).name == std::string_view(kAerialPerspectivePass);
     DrawLutPass(*programs[k], LutPass(k).name, luts_[k], extents[k].x, extents[k].y, extents[k].z, rows,
-                scans[k], volume ? volume_above : nullptr, volume_above_row);
+                scans[k], volume ? volume_above : nullptr, volume_above_row, keys[k].column_first,
+                keys[k].column_count);
   };
   for (std::size_t k = 0; k < kLutCount; ++k) {
     if (programs[k] == nullptr) {

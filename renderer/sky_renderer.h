@@ -152,7 +152,7 @@ struct RendererOverrides {
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
   bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
   bool whole_volume = false;  // every froxel row of the volume drawn, and with the shafts' taps, above the hills too
-  bool every_irradiance_row = false;  // the sky irradiance LUT's every row, not only those a lookup reads
+  bool every_irradiance_row = false;  // the sky irradiance LUT's every texel, not only those a lookup reads
 };
 
 // What a cascade of the terrain's shadow map was last drawn for, but the camera's position: the terrain, the
@@ -257,6 +257,8 @@ class SkyRenderer {
     ViewFrame view;
     int view_samples = 0;
     int rows = 0;  // > 0: only the first `rows` rows drawn (the sky-view LUT's sky half; the irradiance's read)
+    int column_first = 0;  // column_count > 0: the rows above the first drawn only over these columns
+    int column_count = 0;
     bool operator==(const LutKey&) const = default;
   };
   // A LUT's textures (one, or the aerial-perspective volume's three), the framebuffer that writes them (a
@@ -294,10 +296,11 @@ class SkyRenderer {
   // rows > 0: only the first `rows` rows of a 2D LUT (the ground's row of the sky irradiance). A 3D LUT
   // passes its scan: the program that sums the pieces `program` drew (aerial_scan.frag.glsl).
   // A 3D LUT: rows > 0 draws only the first `rows` rows of every slice (the rest of its sums 0), and the
-  // rows from above_row up with `above` instead of `program` when it is given.
+  // rows from above_row up with `above` instead of `program` when it is given. A 2D LUT drawn in blocks:
+  // column_count > 0 draws its rows above the first only over [column_first, column_first + column_count).
   void DrawLutPass(const gl::Program& program, const char* pass, LutTarget& target, int width, int height,
                    int depth, int rows = 0, const gl::Program* scan = nullptr, const gl::Program* above = nullptr,
-                   int above_row = 0);
+                   int above_row = 0, int column_first = 0, int column_count = 0);
   // Every texel the LUT's framebuffer writes to 0 (a 2D LUT's textures; a 3D LUT's atlas).
   void ClearLut(LutTarget& lut);
 

@@ -256,6 +256,22 @@ int SkyIrradianceRowsRead(double highest_km, double atmosphere_height_km, int ro
   return static_cast<int>(std::min(row + 2.0, static_cast<double>(rows)));
 }
 
+SkyIrradianceColumns SkyIrradianceColumnsRead(const glm::dvec3& camera_from_center, const glm::dvec3& sun,
+                                              double radius_km, double highest_km, int columns) {
+  const double r = glm::length(camera_from_center);
+  const double sun_length = glm::length(sun);
+  if (columns < 2 || !(r > 0.0) || !(sun_length > 0.0) || !(radius_km > 0.0)) return {0, std::max(columns, 0)};
+  const double reach = std::acos(std::clamp(radius_km / r, 0.0, 1.0)) +
+                       std::acos(std::clamp(radius_km / (radius_km + std::max(highest_km, 0.0)), 0.0, 1.0));
+  const double zenith = std::acos(std::clamp(glm::dot(camera_from_center / r, sun / sun_length), -1.0, 1.0));
+  const double mu_low = std::cos(std::min(zenith + reach, kPi));
+  const double mu_high = std::cos(std::max(zenith - reach, 0.0));
+  const double n = columns - 1;
+  const int first = std::max(static_cast<int>(std::floor((0.5 * mu_low + 0.5) * n)) - 1, 0);
+  const int last = std::min(static_cast<int>(std::ceil((0.5 * mu_high + 0.5) * n)) + 1, columns - 1);
+  return {first, last - first + 1};
+}
+
 Rgb SkySingleScatteringIrradiance(const Atmosphere& atmosphere, double altitude_km, double mu_s,
                                   SkyIrradianceQuadrature quadrature) {
   const glm::dvec3 p(0.0, atmosphere.planet.radius_km + std::max(altitude_km, 0.0), 0.0);

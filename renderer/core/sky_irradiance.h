@@ -37,6 +37,18 @@ double SkyIrradianceTop(double atmosphere_height_km);
 // those (SkyRenderer::UpdateLuts): the ground (the planet's, the multiple-scattering LUT's) reads row 0.
 int SkyIrradianceRowsRead(double highest_km, double atmosphere_height_km, int rows);
 
+// The columns of a LUT of `columns` columns that lookups on the terrain in view read (the rows above the
+// ground's): a surface point a camera at `camera_from_center` (km) can see is within acos(R / r) +
+// acos(R / (R + highest)) of the camera's nadir (the sphere's horizon, and a hill top beyond it), so its
+// cos sun zenith lies within that angle of the camera's sun zenith; those columns, the bilinear filter's
+// next, and one to spare each side.
+struct SkyIrradianceColumns {
+  int first = 0;
+  int count = 0;
+};
+SkyIrradianceColumns SkyIrradianceColumnsRead(const glm::dvec3& camera_from_center, const glm::dvec3& sun,
+                                              double radius_km, double highest_km, int columns);
+
 // The unit-range coordinates (x: cos sun zenith, y: altitude) of a point, each in [0, 1] (altitudes above
 // the range clamp to its top).
 glm::dvec2 SkyIrradianceUnit(double altitude_km, double mu_s, double atmosphere_height_km);

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
+
+#include <glm/geometric.hpp>
 
 #include "renderer/core/atmosphere.h"
 #include "renderer/core/geometry.h"
@@ -136,6 +139,40 @@ TEST(SkyIrradiance, RowsReadHoldEveryLookupUpToTheHighest) {
           const double y = SkyIrradianceUnit(highest, 0.3, atmosphere_km).y * (rows - 1);
           EXPECT_LE(read, static_cast<int>(std::ceil(y)) + 2);
         }
+      }
+    }
+  }
+}
+
+// The columns read: every surface point in view (on the sphere or a hill up to the highest, within the
+// camera's horizon and a hill top's beyond it) has its cos sun zenith's bilinear columns in the range.
+TEST(SkyIrradiance, ColumnsReadHoldEverySurfacePointInView) {
+  constexpr double kRadius = 6360.0;
+  constexpr int kColumns = 64;
+  std::mt19937_64 random(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double altitude : {0.01, 1.5, 30.0, 400.0}) {
+    for (const double sun_deg : {90.0, 30.0, 3.0, -5.0, -60.0}) {
+      const glm::dvec3 camera(0.0, kRadius + altitude, 0.0);
+      const glm::dvec3 sun(std::cos(Radians(sun_deg)), std::sin(Radians(sun_deg)), 0.0);
+      const SkyIrradianceColumns range = SkyIrradianceColumnsRead(camera, sun, kRadius, 1.2, kColumns);
+      ASSERT_GE(range.first, 0);
+      ASSERT_LE(range.first + range.count, kColumns);
+      const double reach = std::acos(kRadius / (kRadius + altitude)) + std::acos(kRadius / (kRadius + 1.2));
+      for (int i = 0; i < 2000; ++i) {
+        // A surface point's radial direction within `reach` of the camera's.
+        const double angle = reach * std::sqrt(unit(random));
+        const double around = 2.0 * kPi * unit(random);
+        const glm::dvec3 up(std::sin(angle) * std::cos(around), std::cos(angle), std::sin(angle) * std::sin(around));
+        const double x = SkyIrradianceUnit(0.5, glm::dot(up, sun), 100.0).x * (kColumns - 1);
+        // The bilinear filter's two columns, floor(x) and floor(x) + 1 (where it weighs the second 0, x is a
+        // texel centre at the LUT's last column: the filter clamps).
+        const int low = static_cast<int>(std::floor(x));
+        EXPECT_GE(low, range.first) << altitude << " " << sun_deg;
+        EXPECT_LE(std::min(low + 1, kColumns - 1), range.first + range.count - 1) << altitude << " " << sun_deg;
+      }
+      if (altitude < 10.0) {
+        EXPECT_LE(range.count, 8) << altitude << " " << sun_deg;
       }
     }
   }

@@ -11,6 +11,7 @@
 
 #include "presets/builtin_presets.h"
 #include "renderer/core/sky_irradiance.h"
+#include "renderer/sky_params.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -153,14 +154,15 @@ TEST_F(GlTest, GroundUpdateMatchesTheFullPass) {
   EXPECT_GT(irradiance_moved, 0.1);
 }
 
-// Only the rows a lookup reads are built (core::SkyIrradianceRowsRead: up to the terrain's highest point):
-// the images are those with every row built, for built-ins whose hills reach different rows, and the rows
-// above are the pass's clear (not built).
+// Only the texels a lookup reads are built: the rows up to the terrain's highest point
+// (core::SkyIrradianceRowsRead) and above the ground's row only the columns of the cos sun zeniths in view
+// (core::SkyIrradianceColumnsRead). The images are those with every texel built, for built-ins whose hills
+// reach different rows, a low sun and the view from orbit; the texels left out are the pass's clear.
 TEST_F(GlTest, OnlyTheIrradianceRowsReadAreBuilt) {
   SkyRenderer partial;
   SkyRenderer every;
   every.set_overrides({.every_irradiance_row = true});
-  for (const char* name : {"earth-clear", "red-dwarf", "mars"}) {
+  for (const char* name : {"earth-clear", "red-dwarf", "mars", "earth-sunset", "earth-orbit"}) {
     SCOPED_TRACE(name);
     const presets::LoadResult loaded = presets::LoadBuiltinPreset(name);
     ASSERT_TRUE(loaded.Ok());
@@ -184,11 +186,22 @@ TEST_F(GlTest, OnlyTheIrradianceRowsReadAreBuilt) {
     const int read = core::SkyIrradianceRowsRead(scene.terrain.max_height_km,
                                                  scene.atmosphere.planet.atmosphere_height_km, height);
     ASSERT_LT(read, height) << "the hills reach the table's top: nothing left out";
-    double above = 0.0;
-    for (std::size_t i = static_cast<std::size_t>(read) * width * 4; i < texels.size(); ++i) {
-      if (i % 4 != 3) above = std::max(above, std::abs(double(texels[i])));
+    const SkyParams params = MakeSkyParams(scene, kW, kH, Projection::kPerspective);
+    const core::SkyIrradianceColumns columns = core::SkyIrradianceColumnsRead(
+        glm::dvec3(params.camera_from_center_km), glm::dvec3(params.sun_direction),
+        scene.atmosphere.planet.radius_km, scene.terrain.max_height_km, width);
+    ASSERT_LT(columns.count, width / 2) << "the sun's columns in view: most left out";
+    double left_out = 0.0;
+    for (int row = 1; row < height; ++row) {
+      for (int column = 0; column < width; ++column) {
+        const bool built = row < read && column >= columns.first && column < columns.first + columns.count;
+        if (built) continue;
+        const std::size_t at = (static_cast<std::size_t>(row) * width + column) * 4;
+        for (int c = 0; c < 3; ++c) left_out = std::max(left_out, std::abs(double(texels[at + c])));
+      }
     }
-    EXPECT_EQ(above, 0.0) << "rows from " << read << " were built";
+    EXPECT_EQ(left_out, 0.0) << "texels outside rows [1, " << read << ") x columns [" << columns.first << ", "
+                             << columns.first + columns.count << ") were built";
   }
 }
 
