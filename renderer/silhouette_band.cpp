@@ -7,18 +7,22 @@
 
 namespace sky::render {
 
-RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height) {
+namespace {
+
+// sin of the elevation of the horizon of the sphere of radius `sphere` seen from radius r > sphere.
+double Horizon(double r, double sphere) { return -std::sqrt(std::max(0.0, 1.0 - (sphere / r) * (sphere / r))); }
+
+// sin of the elevation of the ray from radius r that meets the sphere of radius `sphere` at distance t.
+double ElevationMeeting(double r, double sphere, double t) {
+  return std::clamp((sphere * sphere - r * r - t * t) / (2.0 * r * t), -1.0, 1.0);
+}
+
+}  // namespace
+
+RowBand RowsMeetingElevations(const SkyParams& params, int height, double sin_low, double sin_high) {
   const glm::dvec3 from_center(params.camera_from_center_km);
   const double r = glm::length(from_center);
   const glm::dvec3 up = from_center / r;
-  const double radius = scene.atmosphere.planet.radius_km;
-  const double top = radius + std::max(scene.terrain.max_height_km, 0.0);
-  // sin of the elevations: the sphere's horizon (lowest sky) and the terrain ball's (highest terrain).
-  const auto horizon = [r](double sphere) {
-    return -std::sqrt(std::max(0.0, 1.0 - (sphere / r) * (sphere / r)));
-  };
-  const double sky_lowest = r > radius ? horizon(radius) : 0.0;
-  const double terrain_highest = r > top ? horizon(top) : 1.0;
   const glm::dvec3 forward(params.camera_forward);
   const glm::dvec3 right(params.camera_right);
   const glm::dvec3 camera_up(params.camera_up);
@@ -43,6 +47,7 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
       }
     }
   };
+  if (!(sin_low <= sin_high)) return band;
   for (int row = 0; row < height; ++row) {
     // The pixel row's whole height, its bottom and top lines (the elevation is monotone in y along a
     // column): an interval narrower than a row, between two pixel centres, still selects the row.
@@ -50,7 +55,7 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
     double high = -2.0;
     range(2.0 * row / height - 1.0, low, high);
     range(2.0 * (row + 1) / height - 1.0, low, high);
-    if (high >= sky_lowest && low <= terrain_highest) {
+    if (high >= sin_low && low <= sin_high) {
       band.lo = std::min(band.lo, row);
       band.hi = std::max(band.hi, row);
     }
@@ -59,6 +64,29 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
   band.lo = std::max(band.lo - 2, 0);
   band.hi = std::min(band.hi + 2, height - 1);
   return band;
+}
+
+RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height) {
+  const double r = glm::length(glm::dvec3(params.camera_from_center_km));
+  const double radius = scene.atmosphere.planet.radius_km;
+  const double top = radius + std::max(scene.terrain.max_height_km, 0.0);
+  // The sphere's horizon (lowest sky) and the terrain ball's (highest terrain).
+  const double sky_lowest = r > radius ? Horizon(r, radius) : 0.0;
+  const double terrain_highest = r > top ? Horizon(r, top) : 1.0;
+  return RowsMeetingElevations(params, height, sky_lowest, terrain_highest);
+}
+
+RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int height, double depth_km) {
+  const double r = glm::length(glm::dvec3(params.camera_from_center_km));
+  const double radius = scene.atmosphere.planet.radius_km;
+  const double top = radius + std::max(scene.terrain.max_height_km, 0.0);
+  // Below the ray that meets the sphere at depth_km, every ray meets the sphere nearer, and the terrain,
+  // which covers it, nearer still. Above the terrain ball's horizon no ray meets the terrain (a camera above
+  // it); nor does one that is outside the ball at depth_km and rising (a camera inside it).
+  const double lowest = ElevationMeeting(r, radius, depth_km);
+  const double inside = ElevationMeeting(r, top, depth_km);
+  const double highest = r > top ? std::max(Horizon(r, top), inside) : inside;
+  return RowsMeetingElevations(params, height, lowest, highest);
 }
 
 }  // namespace sky::render

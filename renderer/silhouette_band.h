@@ -1,5 +1,6 @@
-// The rows of a perspective image where the terrain's silhouette against the sky can lie: the silhouette
-// filter (render.antialias, resources/shaders/antialias.frag.glsl) runs only there.
+// The rows of a perspective image where the terrain's silhouette against the sky can lie (the silhouette
+// filter, render.antialias, resources/shaders/antialias.frag.glsl, runs only there), and where it can lie
+// beyond the aerial-perspective volume (the composite marches only there).
 #pragma once
 
 #include "renderer/core/scene.h"
@@ -23,5 +24,16 @@ struct RowBand {
 // plus 2 rows each side: the silhouette pixel's neighbour across the edge, and rounding. `params` is the
 // frame's (its camera basis and position).
 RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int height);
+
+// The rows where the terrain can lie farther than `depth_km` from the camera (the aerial-perspective
+// volume's depth: the composite marks and marches those pixels): elevations between the ray that meets the
+// planet's sphere at that distance (every lower ray meets the sphere, and the terrain over it, nearer) and
+// the terrain ball's horizon (a camera inside the ball: the ray that leaves it at that distance), plus 2
+// rows each side. Empty when no terrain can be that far.
+RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int height, double depth_km);
+
+// The rows whose pixels' elevations (over each row's whole height) meet [sin_low, sin_high] (sines of the
+// elevation at the camera), plus 2 rows each side; empty when none does.
+RowBand RowsMeetingElevations(const SkyParams& params, int height, double sin_low, double sin_high);
 
 }  // namespace sky::render

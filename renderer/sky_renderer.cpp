@@ -1178,7 +1178,15 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         gl::DrawFullscreenTriangle(empty_);
       };
       constexpr GLint kFar = 3;
-      if (far_mask) {
+      // Only the rows where terrain can lie beyond the volume (FarTerrainRows): the mask and the march are
+      // scissored to them, and left out where there are none.
+      const RowBand far_rows = !far_mask                      ? RowBand{}
+                               : overrides_.far_band_every_row ? RowBand{0, height - 1}
+                                                               : FarTerrainRows(scene, params, height,
+                                                                                kAerialPerspectiveDepthKm);
+      if (!far_rows.empty()) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, far_rows.lo, width, far_rows.hi - far_rows.lo + 1);
         if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(reversed_z ? GL_GREATER : GL_LESS);
@@ -1195,11 +1203,16 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
         glDepthMask(GL_TRUE);
         glDisable(GL_DEPTH_TEST);
         if (reversed_z) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+        glDisable(GL_SCISSOR_TEST);
       }
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       if (composite_volume != nullptr) {
         draw(*composite_volume, 1, 0xFF);
-        draw(*composite_march, kFar, 0xFF);
+        if (!far_rows.empty()) {
+          glEnable(GL_SCISSOR_TEST);
+          draw(*composite_march, kFar, 0xFF);
+          glDisable(GL_SCISSOR_TEST);
+        }
       } else {
         draw(*composite_march, 1, 0xFF);
       }

@@ -19,6 +19,7 @@
 #include "renderer/core/scene.h"
 #include "renderer/core/sky_regions.h"
 #include "renderer/sky_params.h"
+#include "renderer/silhouette_band.h"
 #include "renderer/sky_renderer.h"
 #include "tests/gl/gl_test_context.h"
 #include "tests/renderer/reference_support.h"
@@ -161,6 +162,41 @@ TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheWholeVolumesImage) {
     if (first > 0 && first < kAerialPerspectiveSize) ++scenes_split;
   }
   EXPECT_GE(scenes_split, 2);
+}
+
+// The composite's far mask and march (the terrain beyond the aerial-perspective volume) drawn only on the
+// rows where such terrain can lie (FarTerrainRows): the images are those with both over every row, for the
+// built-ins with terrain and views from 6 and 30 km, where the band lies elsewhere in the image.
+TEST_F(GlTest, FarTerrainRowsGiveTheWholeFarMasksImage) {
+  SkyRenderer banded;
+  SkyRenderer every;
+  every.set_overrides({.far_band_every_row = true});
+  std::vector<Case> cases;
+  for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) cases.push_back({info.name, Shipped(info.name)});
+  for (const double altitude : {6.0, 30.0}) {
+    core::Scene scene = Shipped("earth-clear");
+    scene.camera.position_km = {0.0, altitude, 0.0};
+    scene.camera.pitch_deg = -20.0;
+    cases.push_back({"earth-clear " + std::to_string(altitude) + " km up", scene});
+  }
+  int with_band = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::vector<float> a = RenderSky(banded, c.scene);
+    const std::vector<float> b = RenderSky(every, c.scene);
+    std::size_t differing = 0;
+    double worst = 0.0;
+    for (std::size_t p = 0; p < b.size() / 4; ++p) {
+      const double relative = PixelDifference(a, b, p);
+      if (relative > 1e-6) ++differing;
+      worst = std::max(worst, relative);
+    }
+    EXPECT_EQ(differing, 0u) << "worst relative difference " << worst;
+    const SkyParams params = MakeSkyParams(c.scene, kWidth, kHeight, Projection::kPerspective);
+    const RowBand rows = FarTerrainRows(c.scene, params, kHeight, kAerialPerspectiveDepthKm);
+    if (!rows.empty() && rows.hi - rows.lo < kHeight / 2) ++with_band;
+  }
+  EXPECT_GE(with_band, 3);  // the band is a narrow part of the image in most of the views
 }
 
 }  // namespace
