@@ -229,8 +229,9 @@ gl::ProgramKey SkyGroundMaskKey(gl::Defines defines) {
   return {std::move(vertex), std::move(fragment), defines};
 }
 
-// The directions (camera-relative, float) of the sky pass's regions: the ground's cone, then the sun's (with
-// `sun_disk`); `ground_vertices` says where the first ends. Margins: two pixels at the image's centre (where
+// The directions (camera-relative, float) of the sky pass's regions: the ground's cone (its core, whose rays
+// all hit the sphere, then its band: core::SplitConeTriangles), then the sun's (with `sun_disk`);
+// `ground_inner_vertices` and `ground_vertices` say where the core and the cone end. Margins: two pixels at the image's centre (where
 // a perspective pixel subtends the largest angle) plus 1e-4 rad for the shaders' float ground test (its
 // error near the ground is about 2e-5 rad); the sun's cone holds the drawn disk (at least
 // kSunDiskMinRadiusPixels), its half-pixel edge and the derivative's neighbours.
@@ -466,7 +467,6 @@ struct LutBlock {
 
 int TileStride(int width) { return kTileTexels * ((width + kTileTexels - 1) / kTileTexels); }
 
-// The blocks of a `width`-texel-wide LUT's rows [0, rows).
 // The blocks of the LUT's width x rows texels from (x0, y0).
 std::vector<LutBlock> LutBlocks(int x0, int y0, int width, int rows) {
   std::vector<LutBlock> blocks;
@@ -486,6 +486,7 @@ std::vector<LutBlock> LutBlocks(int x0, int y0, int width, int rows) {
   return blocks;
 }
 
+// The blocks of a `width`-texel-wide LUT's rows [0, rows).
 std::vector<LutBlock> LutBlocks(int width, int rows) { return LutBlocks(0, 0, width, rows); }
 
 // The atlas that holds every layout of LutBlocks for a width x height LUT.
