@@ -76,6 +76,18 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
   return RowsMeetingElevations(params, height, sky_lowest, terrain_highest);
 }
 
+RowBand TerrainRows(const core::Scene& scene, const SkyParams& params, int height) {
+  const double r = glm::length(glm::dvec3(params.camera_from_center_km));
+  const double top = scene.atmosphere.planet.radius_km + std::max(scene.terrain.max_height_km, 0.0);
+  return RowsMeetingElevations(params, height, -1.0, r > top ? Horizon(r, top) : 1.0);
+}
+
+RowBand SkyRows(const core::Scene& scene, const SkyParams& params, int height) {
+  const double r = glm::length(glm::dvec3(params.camera_from_center_km));
+  const double radius = scene.atmosphere.planet.radius_km;
+  return RowsMeetingElevations(params, height, r > radius ? Horizon(r, radius) : 0.0, 1.0);
+}
+
 RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int height, double depth_km) {
   const double r = glm::length(glm::dvec3(params.camera_from_center_km));
   const double radius = scene.atmosphere.planet.radius_km;

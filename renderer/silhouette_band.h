@@ -1,6 +1,6 @@
 // The rows of a perspective image where the terrain's silhouette against the sky can lie (the silhouette
-// filter, render.antialias, resources/shaders/antialias.frag.glsl, runs only there), and where it can lie
-// beyond the aerial-perspective volume (the composite marches only there).
+// filter, render.antialias, resources/shaders/antialias.frag.glsl, runs only there), where it can lie beyond
+// the aerial-perspective volume (the composite marches only there), and the rows of terrain and of sky.
 #pragma once
 
 #include "renderer/core/scene.h"
@@ -31,6 +31,12 @@ RowBand SilhouetteRows(const core::Scene& scene, const SkyParams& params, int he
 // the terrain ball's horizon (a camera inside the ball: the ray that leaves it at that distance), plus 2
 // rows each side. Empty when no terrain can be that far.
 RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int height, double depth_km);
+
+// The rows where the terrain can lie (below the terrain ball's horizon: every row for a camera inside the
+// ball), and where the sky can (above the planet sphere's horizon), plus 2 rows each side: the composite's
+// and the open sky's full-screen draws are scissored to them.
+RowBand TerrainRows(const core::Scene& scene, const SkyParams& params, int height);
+RowBand SkyRows(const core::Scene& scene, const SkyParams& params, int height);
 
 // The rows whose pixels' elevations (over each row's whole height) meet [sin_low, sin_high] (sines of the
 // elevation at the camera), plus 2 rows each side; empty when none does.

@@ -1182,7 +1182,7 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       // Only the rows where terrain can lie beyond the volume (FarTerrainRows): the mask and the march are
       // scissored to them, and left out where there are none.
       const RowBand far_rows = !far_mask                      ? RowBand{}
-                               : overrides_.far_band_every_row ? RowBand{0, height - 1}
+                               : overrides_.every_row          ? RowBand{0, height - 1}
                                                                : FarTerrainRows(scene, params, height,
                                                                                 kAerialPerspectiveDepthKm);
       if (!far_rows.empty()) {
@@ -1208,7 +1208,15 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       }
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       if (composite_volume != nullptr) {
-        draw(*composite_volume, 1, 0xFF);
+        // Only the rows where terrain can lie (TerrainRows): the rest of the full-screen draw would only fail
+        // the stencil test.
+        const RowBand rows = overrides_.every_row ? RowBand{0, height - 1} : TerrainRows(scene, params, height);
+        if (!rows.empty()) {
+          glEnable(GL_SCISSOR_TEST);
+          glScissor(0, rows.lo, width, rows.hi - rows.lo + 1);
+          draw(*composite_volume, 1, 0xFF);
+          glDisable(GL_SCISSOR_TEST);
+        }
         if (!far_rows.empty()) {
           glEnable(GL_SCISSOR_TEST);
           draw(*composite_march, kFar, 0xFF);
@@ -1276,8 +1284,15 @@ void SkyRenderer::Render(const core::Scene& scene, int width, int height, Projec
       glBindVertexArray(0);
       glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
       glStencilMask(0xFF);
-      use(*sky_open);
-      gl::DrawFullscreenTriangle(empty_);
+      // The open sky only on the rows where sky can lie (SkyRows: above the sphere's horizon).
+      const RowBand rows = overrides_.every_row ? RowBand{0, height - 1} : SkyRows(scene, params, height);
+      if (!rows.empty()) {
+        use(*sky_open);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, rows.lo, width, rows.hi - rows.lo + 1);
+        gl::DrawFullscreenTriangle(empty_);
+        glDisable(GL_SCISSOR_TEST);
+      }
     } else {
       use(sky);
       gl::DrawFullscreenTriangle(empty_);

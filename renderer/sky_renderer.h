@@ -152,7 +152,7 @@ struct RendererOverrides {
   bool antialias_every_row = false;  // the silhouette filter over the whole image, not SilhouetteRows' band
   bool whole_sky_pass = false;  // the sky pass's full program on every pixel, not split into its regions
   bool whole_volume = false;  // every froxel row of the volume drawn, and with the shafts' taps, above the hills too
-  bool far_band_every_row = false;  // the composite's far mask and march over every row, not FarTerrainRows'
+  bool every_row = false;  // the composite's and the open sky's draws over every row, not their row bands
   bool every_irradiance_row = false;  // the sky irradiance LUT's every texel, not only those a lookup reads
 };
 

@@ -165,12 +165,13 @@ TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheWholeVolumesImage) {
 }
 
 // The composite's far mask and march (the terrain beyond the aerial-perspective volume) drawn only on the
-// rows where such terrain can lie (FarTerrainRows): the images are those with both over every row, for the
-// built-ins with terrain and views from 6 and 30 km, where the band lies elsewhere in the image.
-TEST_F(GlTest, FarTerrainRowsGiveTheWholeFarMasksImage) {
+// rows where such terrain can lie (FarTerrainRows), its volume's draw on the rows of terrain and the open
+// sky on the rows of sky (TerrainRows, SkyRows): the images are those with every draw over every row, for
+// the built-ins with terrain and views from 6 and 30 km, where the bands lie elsewhere in the image.
+TEST_F(GlTest, RowBandsGiveTheEveryRowImage) {
   SkyRenderer banded;
   SkyRenderer every;
-  every.set_overrides({.far_band_every_row = true});
+  every.set_overrides({.every_row = true});
   std::vector<Case> cases;
   for (const presets::BuiltinPresetInfo& info : presets::ListBuiltinPresets()) cases.push_back({info.name, Shipped(info.name)});
   for (const double altitude : {6.0, 30.0}) {
