@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/core/sky_regions.h"
+
 namespace sky::render {
 
 namespace {
@@ -86,6 +88,19 @@ RowBand SkyRows(const core::Scene& scene, const SkyParams& params, int height) {
   const double r = glm::length(glm::dvec3(params.camera_from_center_km));
   const double radius = scene.atmosphere.planet.radius_km;
   return RowsMeetingElevations(params, height, r > radius ? Horizon(r, radius) : 0.0, 1.0);
+}
+
+int VolumeFirstRowAboveHills(const core::Scene& scene, const SkyParams& params, int rows) {
+  const glm::dvec3 from_center(params.camera_from_center_km);
+  const glm::dvec3 camera_up(params.camera_up);
+  const glm::dvec3 up = glm::normalize(from_center);
+  const double cos_pitch = glm::dot(glm::normalize(camera_up), up);
+  const double sin_pitch = glm::dot(glm::normalize(glm::dvec3(params.camera_forward)), up);
+  if (!(cos_pitch > 1.05 * std::abs(sin_pitch) * glm::dot(camera_up, camera_up))) return rows;
+  constexpr double kTopMarginKm = 0.01;
+  return core::FirstRowAboveSphere(
+      from_center, glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right), camera_up,
+      scene.atmosphere.planet.radius_km + std::max(scene.terrain.max_height_km, 0.0) + kTopMarginKm, rows);
 }
 
 RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int height, double depth_km) {

@@ -38,6 +38,12 @@ RowBand FarTerrainRows(const core::Scene& scene, const SkyParams& params, int he
 RowBand TerrainRows(const core::Scene& scene, const SkyParams& params, int height);
 RowBand SkyRows(const core::Scene& scene, const SkyParams& params, int height);
 
+// The first of the aerial-perspective volume's `rows` froxel rows (its columns' rays, core::FirstRowAboveSphere)
+// from which every ray stays 10 m (the shaders' float altitudes) above the hills' top: those rows hold no
+// terrain pixel and cross no light shaft. `rows` (none) unless the image's up is the sky's up
+// (cos pitch > 1.05 |sin pitch| |up|^2), where a pixel between two rows looks between their elevations.
+int VolumeFirstRowAboveHills(const core::Scene& scene, const SkyParams& params, int rows);
+
 // The rows whose pixels' elevations (over each row's whole height) meet [sin_low, sin_high] (sines of the
 // elevation at the camera), plus 2 rows each side; empty when none does.
 RowBand RowsMeetingElevations(const SkyParams& params, int height, double sin_low, double sin_high);

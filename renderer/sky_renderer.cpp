@@ -816,24 +816,13 @@ void SkyRenderer::UpdateLuts(const core::Scene& scene, const SkyParams& params, 
         key.column_count = columns.count;
       }
     }
-    // The volume's froxel rows whose rays stay above the hills' top (core::FirstRowAboveSphere, with 10 m
-    // for the shader's float altitudes) hold no terrain pixel and cross no light shaft: of them only the
-    // first two are drawn (the composite's bilinear reads reach one row above a terrain pixel's), without the
-    // shadow taps (their results are discarded above the top), and the rows above are left at 0 (all the
-    // sky pass reads there, the shafts' loss, is 0). Only where the image's up is the sky's up: a pixel
-    // between two rows then looks between their elevations.
+    // The volume's froxel rows whose rays stay above the hills' top (VolumeFirstRowAboveHills) hold no
+    // terrain pixel and cross no light shaft: of them only the first two are drawn (the composite's bilinear
+    // reads reach one row above a terrain pixel's), without the shadow taps (their results are discarded
+    // above the top), and the rows above are left at 0 (all the sky pass reads there, the shafts' loss, is 0).
     if (pass.name == std::string_view(kAerialPerspectivePass) && !overrides_.whole_volume) {
-      const glm::dvec3 up_km = glm::dvec3(params.camera_from_center_km);
-      const glm::dvec3 camera_up = glm::dvec3(params.camera_up);
-      const double cos_pitch = glm::dot(glm::normalize(camera_up), glm::normalize(up_km));
-      const double sin_pitch = glm::dot(glm::normalize(glm::dvec3(params.camera_forward)), glm::normalize(up_km));
-      if (cos_pitch > 1.05 * std::abs(sin_pitch) * glm::dot(camera_up, camera_up)) {
-        constexpr double kTopMarginKm = 0.01;
-        volume_above_row = core::FirstRowAboveSphere(
-            up_km, glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right), camera_up,
-            scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + kTopMarginKm, extents[k].y);
-        if (volume_above_row + 2 < extents[k].y) key.rows = volume_above_row + 2;
-      }
+      volume_above_row = VolumeFirstRowAboveHills(scene, params, extents[k].y);
+      if (volume_above_row + 2 < extents[k].y) key.rows = volume_above_row + 2;
     }
     // A pass runs when its scene needs it and what it was built for differs, or a LUT it reads was
     // rebuilt this frame.

@@ -125,6 +125,26 @@ bool AllFinite(const std::vector<float>& pixels) {
   return std::all_of(pixels.begin(), pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
 }
 
+double PixelDifference(const std::vector<float>& a, const std::vector<float>& b, std::size_t p) {
+  double worst = 0.0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double difference = std::abs(double(a[4 * p + c]) - double(b[4 * p + c]));
+    worst = std::max(worst, difference / std::max(std::abs(double(b[4 * p + c])), 1e-12));
+  }
+  return worst;
+}
+
+ImageDifference CompareImages(const std::vector<float>& a, const std::vector<float>& b, double tolerance) {
+  ImageDifference result;
+  if (a.size() != b.size()) return {std::max(a.size(), b.size()) / 4, 1.0};
+  for (std::size_t p = 0; p < b.size() / 4; ++p) {
+    const double relative = PixelDifference(a, b, p);
+    if (relative > tolerance) ++result.differing;
+    result.worst = std::max(result.worst, relative);
+  }
+  return result;
+}
+
 glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j) {
   const std::size_t p =
       (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;

@@ -77,6 +77,18 @@ std::vector<NamedScene> StiffCases();
 // Every value finite and >= 0.
 bool AllFinite(const std::vector<float>& pixels);
 
+// The largest relative difference between pixel p's three channels in RGBA float images a and b (relative
+// to b's, with 1e-12 as the smallest denominator).
+double PixelDifference(const std::vector<float>& a, const std::vector<float>& b, std::size_t p);
+
+// How two same-sized RGBA float images differ: the pixels differing by more than `tolerance` relative
+// (PixelDifference), and the largest difference.
+struct ImageDifference {
+  std::size_t differing = 0;
+  double worst = 0.0;
+};
+ImageDifference CompareImages(const std::vector<float>& a, const std::vector<float>& b, double tolerance = 1e-6);
+
 // Pixel (i, j) of an RGBA float image `width` wide (row 0 at the top), its RGB in double.
 glm::dvec3 Pixel(const std::vector<float>& image, int width, int i, int j);
 

@@ -174,12 +174,8 @@ TEST_F(GlTest, OnlyTheIrradianceRowsReadAreBuilt) {
     every.Render(scene, kW, kH, Projection::kPerspective);
     const std::vector<float> a = partial.ReadLinearRgba();
     const std::vector<float> b = every.ReadLinearRgba();
-    ASSERT_EQ(a.size(), b.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (std::abs(double(a[i]) - b[i]) > 1e-6 * std::abs(double(b[i])) + 1e-30) ++differing;
-    }
-    EXPECT_EQ(differing, 0u);
+    const test::ImageDifference difference = test::CompareImages(a, b);
+    EXPECT_EQ(difference.differing, 0u) << "worst relative difference " << difference.worst;
     int width = 0;
     int height = 0;
     const std::vector<float> texels = partial.ReadLut("sky_irradiance_lut", &width, &height);

@@ -17,7 +17,6 @@
 
 #include "presets/builtin_presets.h"
 #include "renderer/core/scene.h"
-#include "renderer/core/sky_regions.h"
 #include "renderer/sky_params.h"
 #include "renderer/silhouette_band.h"
 #include "renderer/sky_renderer.h"
@@ -84,16 +83,6 @@ std::vector<Case> Cases() {
   return cases;
 }
 
-// The largest relative difference between pixel p's three channels in a and b.
-double PixelDifference(const std::vector<float>& a, const std::vector<float>& b, std::size_t p) {
-  double worst = 0.0;
-  for (std::size_t c = 0; c < 3; ++c) {
-    const double difference = std::abs(double(a[4 * p + c]) - double(b[4 * p + c]));
-    worst = std::max(worst, difference / std::max(std::abs(double(b[4 * p + c])), 1e-12));
-  }
-  return worst;
-}
-
 TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
   SkyRenderer in_regions;
   SkyRenderer whole_pass;
@@ -113,9 +102,9 @@ TEST_F(GlTest, SkyRegionsGiveTheWholeSkyPassesImage) {
     std::size_t marched = 0;
     double worst = 0.0;
     for (std::size_t p = 0; p < whole.size() / 4; ++p) {
-      const double relative = PixelDifference(regions, whole, p);
+      const double relative = test::PixelDifference(regions, whole, p);
       if (relative <= 1e-6) continue;
-      if (ground_marched && PixelDifference(regions, march, p) <= 1e-6) {
+      if (ground_marched && test::PixelDifference(regions, march, p) <= 1e-6) {
         ++marched;
         continue;
       }
@@ -146,19 +135,10 @@ TEST_F(GlTest, VolumeRowsAboveTheHillsGiveTheWholeVolumesImage) {
     const std::vector<float> a = RenderSky(split, scene);
     const std::vector<float> b = RenderSky(tapped, scene);
     ASSERT_TRUE(split.info().light_shafts);
-    std::size_t differing = 0;
-    double worst = 0.0;
-    for (std::size_t p = 0; p < b.size() / 4; ++p) {
-      const double relative = PixelDifference(a, b, p);
-      if (relative > 1e-6) ++differing;
-      worst = std::max(worst, relative);
-    }
-    EXPECT_EQ(differing, 0u) << "worst relative difference " << worst;
+    const test::ImageDifference difference = test::CompareImages(a, b);
+    EXPECT_EQ(difference.differing, 0u) << "worst relative difference " << difference.worst;
     const SkyParams params = MakeSkyParams(scene, kWidth, kHeight, Projection::kPerspective);
-    const int first = core::FirstRowAboveSphere(
-        glm::dvec3(params.camera_from_center_km), glm::dvec3(params.camera_forward), glm::dvec3(params.camera_right),
-        glm::dvec3(params.camera_up), scene.atmosphere.planet.radius_km + scene.terrain.max_height_km + 0.01,
-        kAerialPerspectiveSize);
+    const int first = VolumeFirstRowAboveHills(scene, params, kAerialPerspectiveSize);
     if (first > 0 && first < kAerialPerspectiveSize) ++scenes_split;
   }
   EXPECT_GE(scenes_split, 2);
@@ -185,14 +165,8 @@ TEST_F(GlTest, RowBandsGiveTheEveryRowImage) {
     SCOPED_TRACE(c.name);
     const std::vector<float> a = RenderSky(banded, c.scene);
     const std::vector<float> b = RenderSky(every, c.scene);
-    std::size_t differing = 0;
-    double worst = 0.0;
-    for (std::size_t p = 0; p < b.size() / 4; ++p) {
-      const double relative = PixelDifference(a, b, p);
-      if (relative > 1e-6) ++differing;
-      worst = std::max(worst, relative);
-    }
-    EXPECT_EQ(differing, 0u) << "worst relative difference " << worst;
+    const test::ImageDifference difference = test::CompareImages(a, b);
+    EXPECT_EQ(difference.differing, 0u) << "worst relative difference " << difference.worst;
     const SkyParams params = MakeSkyParams(c.scene, kWidth, kHeight, Projection::kPerspective);
     const RowBand rows = FarTerrainRows(c.scene, params, kHeight, kAerialPerspectiveDepthKm);
     if (!rows.empty() && rows.hi - rows.lo < kHeight / 2) ++with_band;
